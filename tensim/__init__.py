@@ -1,0 +1,35 @@
+"""tensim: coupled platform / riser-tensioner / riser / mooring simulation in waves."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+__version__ = "0.1.0"
+
+if TYPE_CHECKING:
+    from tensim.case.schema import Case
+    from tensim.result import Result
+
+
+def load_case(path: Any, overrides: Any = None) -> Case:
+    """Load and validate a case file (see :func:`tensim.case.load.load_case`)."""
+    from tensim.case.load import load_case as _load
+
+    return _load(path, overrides)
+
+
+def run(case: Case) -> Result:
+    """Run a validated case and return its :class:`~tensim.result.Result`."""
+    from tensim.api import run_case
+
+    return run_case(case)
+
+
+def open_result(path: Any) -> Result:
+    """Read a result HDF5 file written by tensim."""
+    from tensim.io.hdf5 import read_result
+
+    return read_result(path)
+
+
+__all__ = ["__version__", "load_case", "open_result", "run"]

@@ -1,0 +1,105 @@
+"""The validated case: root model and the sections shared by all runs (SPEC Sec. 8).
+
+A section that is omitted or ``null`` means that component is absent: ``platform`` +
+``waves`` alone is a free-floating platform run, ``tensioner`` + ``stroke`` alone a
+prescribed-stroke run. All values are SI after validation.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from tensim.case.mooring_schema import MooringSection
+from tensim.case.platform_schema import PlatformSection
+from tensim.case.riser_schema import RiserSection
+from tensim.case.tensioner_schema import StrokeSection, TensionerSection
+from tensim.case.types import (
+    Density,
+    Length,
+    NonNegative,
+    Positive,
+    StrictModel,
+    Time,
+    Velocity,
+)
+from tensim.case.waves_schema import WavesSection
+
+
+class Current(StrictModel):
+    """Current profile on Morison members: uniform (exponent 0) or power law [m/s]."""
+
+    surface_speed: NonNegative[Velocity]
+    heading_deg: float = Field(0.0, ge=-360.0, le=360.0)
+    exponent: float = Field(0.0, ge=0.0, le=1.0)
+
+
+class EnvironmentSection(StrictModel):
+    """Water depth [m], water density [kg/m3], gravity [m/s2], current."""
+
+    water_depth: Positive[Length] = 1500.0
+    water_density: Positive[Density] = 1025.0
+    gravity: float = Field(9.80665, gt=9.7, lt=9.9)
+    current: Current | None = None
+
+
+class SolverSection(StrictModel):
+    """Fixed-step time integration [s]. ``ramp`` None: the default of SPEC Sec. 3."""
+
+    dt: Positive[Time] = 1.0e-3
+    duration: Positive[Time] = 1000.0
+    ramp: NonNegative[Time] | None = None
+    integrator: Literal["implicit_midpoint", "newmark", "rk4", "exact"] = "newmark"
+
+
+class OutputSection(StrictModel):
+    """Output sampling interval and the transient excluded from statistics [s]."""
+
+    dt: Positive[Time] = 0.1
+    transient: NonNegative[Time] = 0.0
+
+
+class Case(StrictModel):
+    """A complete tensim case, every value in SI."""
+
+    name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.\-]+$")
+    description: str = ""
+    environment: EnvironmentSection = EnvironmentSection()
+    waves: WavesSection | None = None
+    stroke: StrokeSection | None = None
+    tensioner: TensionerSection | None = None
+    platform: PlatformSection | None = None
+    riser: RiserSection | None = None
+    mooring: MooringSection | None = None
+    solver: SolverSection = SolverSection()
+    output: OutputSection = OutputSection()
+
+    @model_validator(mode="after")
+    def _runnable(self) -> Case:
+        if self.stroke is not None and self.tensioner is None:
+            raise ValueError("a prescribed 'stroke' needs a 'tensioner' section")
+        if self.stroke is None and self.platform is None:
+            raise ValueError(
+                "nothing to run: give 'tensioner' + 'stroke' (prescribed stroke) or a "
+                "'platform' section"
+            )
+        if self.output.transient >= self.solver.duration:
+            raise ValueError(
+                f"output.transient must be < solver.duration (got {self.output.transient} s "
+                f">= {self.solver.duration} s)"
+            )
+        if self.output.dt < self.solver.dt:
+            raise ValueError(
+                f"output.dt must be >= solver.dt (got {self.output.dt} s < {self.solver.dt} s)"
+            )
+        return self
+
+    @property
+    def kind(self) -> Literal["prescribed_stroke", "coupled", "platform"]:
+        """What kind of run this case describes."""
+        if self.stroke is not None:
+            return "prescribed_stroke"
+        if self.tensioner is not None and self.riser is not None:
+            return "coupled"
+        return "platform"

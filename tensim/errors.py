@@ -1,0 +1,38 @@
+"""Exception hierarchy of tensim.
+
+Every error a user can cause is a :class:`TensimError`; the CLI maps them to exit codes
+(SPEC Sec. 10): :class:`CaseError` -> 1 (bad input, nothing was run), :class:`RunError` -> 2
+(a run failed at run time).
+"""
+
+from __future__ import annotations
+
+
+class TensimError(Exception):
+    """Base class of all errors tensim raises on purpose."""
+
+
+class CaseError(TensimError, ValueError):
+    """Invalid case input. ``problems`` holds one line per problem (file: field: message)."""
+
+    def __init__(self, problems: str | list[str]) -> None:
+        self.problems = [problems] if isinstance(problems, str) else list(problems)
+        super().__init__("\n".join(self.problems))
+
+
+class RunError(TensimError, RuntimeError):
+    """A run failed at run time (divergence, gas volume through zero, stroke past the end stop).
+
+    ``time`` is the simulated time of the failure [s] and ``state`` a short description of the
+    state at that time.
+    """
+
+    def __init__(self, message: str, time: float | None = None, state: str = "") -> None:
+        self.time = time
+        self.state = state
+        text = message
+        if time is not None:
+            text = f"t = {time:.4f} s: {text}"
+        if state:
+            text = f"{text} ({state})"
+        super().__init__(text)
