@@ -78,15 +78,20 @@ def _read_with_extends(path: Path, depth: int = 0) -> dict[str, Any]:
     if depth > _MAX_EXTENDS_DEPTH:
         raise CaseError(f"{path}: extends: chain deeper than {_MAX_EXTENDS_DEPTH} (a cycle?)")
     data = _resolve_paths(read_yaml(path), path.parent)
-    parent = data.pop("extends", None)
-    if parent is None:
+    parents = data.pop("extends", None)
+    if parents is None:
         return data
-    if not isinstance(parent, str):
-        raise CaseError(f"{path}: extends: must be a file path (got {parent!r})")
-    parent_path = (path.parent / parent).resolve()
-    if not parent_path.is_file():
-        raise CaseError(f"{path}: extends: file not found (got {parent!r} -> {parent_path})")
-    return deep_merge(_read_with_extends(parent_path, depth + 1), data)
+    if isinstance(parents, str):
+        parents = [parents]
+    if not isinstance(parents, list) or not all(isinstance(p, str) for p in parents):
+        raise CaseError(f"{path}: extends: must be a file path or a list of them (got {parents!r})")
+    merged: dict[str, Any] = {}
+    for parent in parents:
+        parent_path = (path.parent / parent).resolve()
+        if not parent_path.is_file():
+            raise CaseError(f"{path}: extends: file not found (got {parent!r} -> {parent_path})")
+        merged = deep_merge(merged, _read_with_extends(parent_path, depth + 1))
+    return deep_merge(merged, data)
 
 
 def parse_override(text: str) -> tuple[list[str], Any]:

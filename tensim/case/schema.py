@@ -79,11 +79,6 @@ class Case(StrictModel):
     def _runnable(self) -> Case:
         if self.stroke is not None and self.tensioner is None:
             raise ValueError("a prescribed 'stroke' needs a 'tensioner' section")
-        if self.stroke is None and self.platform is None:
-            raise ValueError(
-                "nothing to run: give 'tensioner' + 'stroke' (prescribed stroke) or a "
-                "'platform' section"
-            )
         if self.output.transient >= self.solver.duration:
             raise ValueError(
                 f"output.transient must be < solver.duration (got {self.output.transient} s "
@@ -96,10 +91,12 @@ class Case(StrictModel):
         return self
 
     @property
-    def kind(self) -> Literal["prescribed_stroke", "coupled", "platform"]:
-        """What kind of run this case describes."""
+    def kind(self) -> Literal["prescribed_stroke", "coupled", "platform", "none"]:
+        """What kind of run this case describes (``none``: nothing to run, e.g. mooring only)."""
         if self.stroke is not None:
             return "prescribed_stroke"
-        if self.tensioner is not None and self.riser is not None:
+        if self.platform is not None and self.tensioner is not None and self.riser is not None:
             return "coupled"
-        return "platform"
+        if self.platform is not None:
+            return "platform"
+        return "none"
