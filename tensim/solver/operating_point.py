@@ -1,0 +1,115 @@
+"""Tensioner built from its case section, at its operating point (SPEC Sec. 2).
+
+- ``mode: stroke`` keeps Table 1's pressures and solves the static stroke s0 with
+  ``n_cylinders F_hyd(s0) = nominal_tension`` (3 cylinders, 6.17 MN: s0 = -2.981 m);
+- ``mode: pressure`` keeps mid-stroke (s0 = 0) and scales PA0 so that
+  ``n_cylinders (PA0 Ar - PB0 Ap) = nominal_tension`` (3 cylinders: 10.165 MPa);
+- ``mode: initial_stroke`` takes s0 as given.
+
+The operating point is that of the intact tensioner, also when ``n_failed > 0``.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import replace
+
+import numpy as np
+from scipy.optimize import brentq
+
+from tensim.case.tensioner_schema import TensionerSection
+from tensim.errors import CaseError
+from tensim.physics.tensioner import Tensioner, cylinder_areas
+
+LOG = logging.getLogger(__name__)
+
+
+def tensioner_from_section(section: TensionerSection, source: str = "case") -> Tensioner:
+    """The :class:`Tensioner` of a validated section, at its operating point."""
+    ap, ar = cylinder_areas(section.cylinder.piston_diameter, section.cylinder.rod_diameter)
+    friction = section.friction
+    tensioner = Tensioner(
+        piston_area=ap,
+        rod_annulus_area=ar,
+        hp_volume=section.hp_gas.volume,
+        hp_pressure=section.hp_gas.pressure,
+        lp_volume=section.lp_gas.volume,
+        lp_pressure=section.lp_gas.pressure,
+        gas_exponent=section.gas_exponent,
+        pressure_drop=friction.pressure_drop,
+        coulomb_ratio=friction.coulomb_ratio,
+        stribeck_velocity=friction.stribeck_velocity,
+        viscous_coefficient=friction.viscous_coefficient,
+        viscous_exponent=friction.viscous_exponent,
+        stroke_limit=section.cylinder.stroke_limit,
+        end_stop_stiffness=section.end_stop.stiffness,
+        end_stop_damping=section.end_stop.damping,
+        end_stop_travel=section.end_stop.travel,
+        model=section.model,
+        stribeck=friction.stribeck,
+        viscous=friction.viscous,
+        pressure=friction.pressure,
+        n_cylinders=section.n_cylinders,
+        n_failed=section.n_failed,
+    )
+    _check_gas_volumes(tensioner, source)
+    tensioner = _at_operating_point(tensioner, section, source)
+    LOG.info(
+        "tensioner: %d cylinders (%d failed), s0 = %.4f m, PA0 = %.4f MPa, static tension %.4f MN",
+        tensioner.n_cylinders,
+        tensioner.n_failed,
+        tensioner.operating_stroke,
+        tensioner.hp_pressure / 1e6,
+        tensioner.n_cylinders * float(tensioner.gas_force(tensioner.operating_stroke)) / 1e6,
+    )
+    return tensioner
+
+
+def _check_gas_volumes(tensioner: Tensioner, source: str) -> None:
+    """Both gas volumes must stay positive over the whole travel (limit + end-stop travel)."""
+    travel = tensioner.travel_limit
+    hp_margin, _ = tensioner.gas_margins(travel)
+    _, lp_margin = tensioner.gas_margins(-travel)
+    if hp_margin <= 0.0:
+        s_zero = tensioner.hp_volume / tensioner.rod_annulus_area
+        raise CaseError(
+            f"{source}: tensioner.hp_gas.volume: the HP gas volume reaches zero at stroke "
+            f"{s_zero:.3f} m, inside the travel +-{travel:.3f} m "
+            f"(got {tensioner.hp_volume} m3; need > {tensioner.rod_annulus_area * travel:.4f} m3)"
+        )
+    if lp_margin <= 0.0:
+        s_zero = -tensioner.lp_volume / tensioner.piston_area
+        raise CaseError(
+            f"{source}: tensioner.lp_gas.volume: the LP gas volume reaches zero at stroke "
+            f"{s_zero:.3f} m, inside the travel +-{travel:.3f} m "
+            f"(got {tensioner.lp_volume} m3; need > {tensioner.piston_area * travel:.4f} m3)"
+        )
+
+
+def _at_operating_point(tensioner: Tensioner, section: TensionerSection, source: str) -> Tensioner:
+    mode = section.operating_point.mode
+    n = tensioner.n_cylinders
+    limit = tensioner.stroke_limit
+    if mode == "initial_stroke":
+        s0 = section.operating_point.initial_stroke
+        assert s0 is not None  # guaranteed by the schema
+        return tensioner.with_operating_stroke(s0)
+    target = section.nominal_tension
+    assert target is not None  # guaranteed by the schema
+    if mode == "pressure":
+        pa0 = (target / n + tensioner.lp_pressure * tensioner.piston_area) / (
+            tensioner.rod_annulus_area
+        )
+        return replace(tensioner, hp_pressure=pa0, operating_stroke=0.0)
+    low = n * float(tensioner.gas_force(-limit))
+    high = n * float(tensioner.gas_force(limit))
+    if not low < target < high:
+        raise CaseError(
+            f"{source}: tensioner.nominal_tension: unreachable inside the stroke limits "
+            f"+-{limit} m: {n} cylinders give {low / 1e6:.4f} to {high / 1e6:.4f} MN "
+            f"(got {target / 1e6:.4f} MN)"
+        )
+    s0 = brentq(
+        lambda s: n * float(tensioner.gas_force(s)) - target, -limit, limit, xtol=1e-12, rtol=1e-14
+    )
+    return tensioner.with_operating_stroke(float(np.float64(s0)))
