@@ -7,6 +7,8 @@ Every error a user can cause is a :class:`TensimError`; the CLI maps them to exi
 
 from __future__ import annotations
 
+from typing import Any
+
 
 class TensimError(Exception):
     """Base class of all errors tensim raises on purpose."""
@@ -23,13 +25,16 @@ class CaseError(TensimError, ValueError):
 class RunError(TensimError, RuntimeError):
     """A run failed at run time (divergence, gas volume through zero, stroke past the end stop).
 
-    ``time`` is the simulated time of the failure [s] and ``state`` a short description of the
-    state at that time.
+    ``time`` is the simulated time of the failure [s], ``state`` a short description of the
+    state at that time, ``partial`` the result up to the failure (or None).
     """
 
-    def __init__(self, message: str, time: float | None = None, state: str = "") -> None:
+    def __init__(
+        self, message: str, time: float | None = None, state: str = "", partial: Any = None
+    ) -> None:
         self.time = time
         self.state = state
+        self.partial = partial  # a Result up to the failure, written marked incomplete
         text = message
         if time is not None:
             text = f"t = {time:.4f} s: {text}"

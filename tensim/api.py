@@ -1,0 +1,100 @@
+"""Python API behind the CLI: run a case, write its outputs (SPEC Secs 9-10)."""
+
+from __future__ import annotations
+
+import logging
+import math
+import time as wallclock
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from tensim import __version__
+from tensim.case.schema import Case
+from tensim.errors import CaseError, RunError
+from tensim.result import Result
+
+LOG = logging.getLogger(__name__)
+
+
+def resolved_yaml(case: Case) -> str:
+    """The validated case (SI values) as YAML, stored with every result."""
+    return yaml.safe_dump(case.model_dump(mode="json"), sort_keys=False)
+
+
+def _solver_for(case: Case) -> Any:
+    kind = case.kind
+    if kind == "prescribed_stroke":
+        from tensim.solver.prescribed import run_prescribed_stroke
+
+        return run_prescribed_stroke
+    if kind == "coupled":
+        from tensim.solver.coupled import run_coupled
+
+        return run_coupled
+    if kind == "platform":
+        from tensim.solver.platform import run_platform
+
+        return run_platform
+    raise CaseError(
+        f"{case.name}: nothing to run: give 'tensioner' + 'stroke' (prescribed stroke), "
+        "'platform' (+ 'waves') for a free-floating platform, or 'platform' + 'tensioner' + "
+        "'riser' for a coupled run"
+    )
+
+
+def run_case(case: Case) -> Result:
+    """Run a validated case. Raises :class:`RunError` (with ``partial``) when it fails."""
+    solver = _solver_for(case)
+    started = wallclock.perf_counter()
+    result: Result = solver(case)
+    result.metadata.setdefault("wall_time", wallclock.perf_counter() - started)
+    result.metadata["case_yaml"] = resolved_yaml(case)
+    result.metadata["tensim_version"] = __version__
+    result.metadata.setdefault("seed", case.waves.seed if case.waves is not None else -1)
+    result.metadata.setdefault("complete", True)
+    return result
+
+
+def default_out_dir(case: Case) -> Path:
+    """``results/<case name>/`` (SPEC Sec. 10)."""
+    return Path("results") / case.name
+
+
+def failed_summary(case: Case, error: BaseException) -> dict[str, Any]:
+    """A summary row for a run that failed: status ``failed`` and the one-line error."""
+    from tensim.post.stats import summary_defaults
+
+    row = summary_defaults()
+    model = case.tensioner.model if case.tensioner is not None else ""
+    row.update(case=case.name, model=model, status="failed", error=str(error).splitlines()[0])
+    row["simulated_time"] = getattr(error, "time", None) or math.nan
+    return row
+
+
+def run_and_write(case: Case, out_dir: Path | None = None) -> tuple[Result | None, list[Path]]:
+    """Run ``case`` and write ``<out>/<name>.h5`` and ``<out>/summary.csv``.
+
+    On a run failure the partial result (if any) is written marked incomplete, the summary
+    row says ``failed``, and the :class:`RunError` is raised again after writing.
+    """
+    from tensim.io.hdf5 import write_result
+    from tensim.io.summary import write_summary
+
+    out = out_dir if out_dir is not None else default_out_dir(case)
+    h5_path = out / f"{case.name}.h5"
+    csv_path = out / "summary.csv"
+    try:
+        result = run_case(case)
+    except RunError as error:
+        partial = error.partial
+        if partial is not None:
+            partial.metadata["case_yaml"] = resolved_yaml(case)
+            partial.metadata["complete"] = False
+            write_result(partial, h5_path)
+        write_summary([failed_summary(case, error)], csv_path)
+        raise
+    write_result(result, h5_path)
+    write_summary([result.summary], csv_path)
+    return result, [h5_path, csv_path]

@@ -1,0 +1,209 @@
+"""Command line (SPEC Sec. 10): a thin Typer layer over :mod:`tensim.api`.
+
+Exit codes: 0 success, 1 bad input (nothing was run), 2 a run failed. Every error is one
+line per problem on stderr, never a traceback (``--verbose`` adds it for bug reports).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections.abc import Callable
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, Any, TypeVar
+
+import typer
+
+from tensim.errors import CaseError, RunError, TensimError
+
+LOG = logging.getLogger("tensim")
+EXIT_BAD_INPUT = 1
+EXIT_RUN_FAILED = 2
+
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    help="tensim: platform / riser tensioner / riser / mooring simulation in waves.",
+)
+
+CaseArg = Annotated[Path, typer.Argument(help="Case file (YAML).")]
+SetOpt = Annotated[
+    list[str] | None,
+    typer.Option("--set", help="Override a case field: key.path=value (repeatable)."),
+]
+OutOpt = Annotated[Path | None, typer.Option("--out", help="Output folder.")]
+QuietOpt = Annotated[bool, typer.Option("--quiet", help="Only errors.")]
+VerboseOpt = Annotated[bool, typer.Option("--verbose", help="Debug logging, tracebacks.")]
+
+T = TypeVar("T")
+
+
+def _setup_logging(quiet: bool = False, verbose: bool = False) -> None:
+    level = logging.DEBUG if verbose else logging.WARNING if quiet else logging.INFO
+    logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s", force=True)
+    for noisy in ("numba", "matplotlib", "distributed", "h5py", "capytaine", "fsspec"):
+        logging.getLogger(noisy).setLevel(max(level, logging.WARNING))
+
+
+def _fail(code: int, lines: list[str]) -> typer.Exit:
+    for line in lines:
+        typer.echo(line, err=True)
+    return typer.Exit(code)
+
+
+def guarded(action: Callable[[], T], verbose: bool = False) -> T:
+    """Run ``action``, mapping tensim errors to exit codes and one-line messages."""
+    try:
+        return action()
+    except CaseError as exc:
+        raise _fail(EXIT_BAD_INPUT, [f"error: {p}" for p in exc.problems]) from None
+    except RunError as exc:
+        raise _fail(EXIT_RUN_FAILED, [f"run failed: {exc}"]) from None
+    except TensimError as exc:
+        raise _fail(EXIT_RUN_FAILED, [f"error: {exc}"]) from None
+    except KeyboardInterrupt:
+        raise _fail(130, ["interrupted"]) from None
+    except Exception as exc:
+        if verbose:
+            import traceback
+
+            traceback.print_exc()
+        text = str(exc).splitlines()[0] if str(exc) else ""
+        raise _fail(EXIT_RUN_FAILED, [f"internal error: {type(exc).__name__}: {text}"]) from None
+
+
+def _load(case: Path, overrides: list[str] | None) -> Any:
+    from tensim.case.load import load_case
+
+    return load_case(case, overrides or [])
+
+
+@app.command()
+def run(
+    case: CaseArg,
+    out: OutOpt = None,
+    overrides: SetOpt = None,
+    quiet: QuietOpt = False,
+    verbose: VerboseOpt = False,
+) -> None:
+    """Run a case; write <out>/<case>.h5 and <out>/summary.csv."""
+    _setup_logging(quiet, verbose)
+
+    def action() -> None:
+        from tensim.api import run_and_write
+
+        validated = _load(case, overrides)
+        result, paths = run_and_write(validated, out)
+        assert result is not None
+        if not quiet:
+            s = result.summary
+            typer.echo(
+                f"{validated.name}: tension {s['tension_min'] / 1e6:.4f}-"
+                f"{s['tension_max'] / 1e6:.4f} MN, stroke {s['stroke_min']:.3f} to "
+                f"{s['stroke_max']:.3f} m, {s['realtime_factor']:.0f}x real time"
+                if s.get("tension_min") == s.get("tension_min")
+                else f"{validated.name}: done, {s.get('realtime_factor', 0):.0f}x real time"
+            )
+            for path in paths:
+                typer.echo(f"wrote {path}")
+
+    guarded(action, verbose)
+
+
+@app.command()
+def validate(case: CaseArg, overrides: SetOpt = None) -> None:
+    """Check a case without running it."""
+    _setup_logging(quiet=True)
+
+    def action() -> None:
+        from tensim.solver.checks import check_case
+
+        validated = _load(case, overrides)
+        check_case(validated, str(case))
+        typer.echo(f"{case}: ok ({validated.kind} case '{validated.name}')")
+
+    guarded(action)
+
+
+@app.command()
+def schema() -> None:
+    """Print the JSON schema of case files."""
+    from tensim.case.schema import Case
+
+    typer.echo(json.dumps(Case.model_json_schema(), indent=2))
+
+
+class PlotKind(str, Enum):
+    hysteresis = "hysteresis"
+    timeseries = "timeseries"
+    spectrum = "spectrum"
+    friction = "friction"
+    sweep = "sweep"
+
+
+class PlotFormat(str, Enum):
+    png = "png"
+    svg = "svg"
+    pdf = "pdf"
+
+
+@app.command()
+def plot(
+    result: Annotated[Path, typer.Argument(help="Result HDF5 file (or summary CSV for sweep).")],
+    kind: Annotated[PlotKind, typer.Option("--kind")] = PlotKind.hysteresis,
+    channels: Annotated[list[str] | None, typer.Option("--channels")] = None,
+    compare: Annotated[Path | None, typer.Option("--compare", help="Overlay a result.")] = None,
+    x: Annotated[str | None, typer.Option("--x", help="Sweep plot x column.")] = None,
+    y: Annotated[str | None, typer.Option("--y", help="Sweep plot y column.")] = None,
+    fmt: Annotated[PlotFormat, typer.Option("--format")] = PlotFormat.png,
+    out: Annotated[Path | None, typer.Option("--out", help="Output file.")] = None,
+) -> None:
+    """Draw hysteresis loops, time series, spectra, friction curves or sweep results."""
+    _setup_logging(quiet=True)
+
+    def action() -> None:
+        from tensim.plots import make_plot
+
+        path = make_plot(result, kind.value, channels or [], compare, x, y, fmt.value, out)
+        typer.echo(f"wrote {path}")
+
+    guarded(action)
+
+
+@app.command()
+def hydro(case: CaseArg, overrides: SetOpt = None, verbose: VerboseOpt = False) -> None:
+    """Compute the BEM hydrodynamic database (Capytaine) of the case's hull."""
+    _setup_logging(verbose=verbose)
+
+    def action() -> None:
+        from tensim.commands.hydro import run_hydro
+
+        path = run_hydro(case, overrides or [])
+        typer.echo(f"wrote {path}")
+
+    guarded(action, verbose)
+
+
+@app.command()
+def mooring(case: CaseArg, out: OutOpt = None, overrides: SetOpt = None) -> None:
+    """Mooring restoring curve: mooring_curve.csv and a plot."""
+    _setup_logging()
+
+    def action() -> None:
+        from tensim.commands.mooring import write_mooring_curve
+
+        for path in write_mooring_curve(case, out, overrides or []):
+            typer.echo(f"wrote {path}")
+
+    guarded(action)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,107 @@
+"""Result HDF5 files (SPEC Sec. 9): one group per run, datasets with ``units``/``long_name``.
+
+Layout::
+
+    /                 attrs: tensim_version, case_yaml, seed, wall_time, complete
+    /<run name>/      attrs: summary_json, metadata_json
+        time          (n,)        units "s"
+        <channel>     (n, ...)    units, long_name from tensim.channels
+        static/<name> time-independent arrays (riser_node_z)
+
+Readable with h5py or xarray without tensim. Written atomically.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from tensim import __version__
+from tensim.channels import describe
+from tensim.io.atomic import atomic_path
+from tensim.result import Result
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return str(value)
+    return value
+
+
+def _unjson(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _unjson(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_unjson(v) for v in value]
+    if value in ("nan", "inf", "-inf"):
+        return float(value)
+    return value
+
+
+def write_result(result: Result, path: Path) -> Path:
+    """Write ``result`` to ``path`` atomically; returns the path."""
+    meta = result.metadata
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["tensim_version"] = __version__
+            f.attrs["case_yaml"] = str(meta.get("case_yaml", ""))
+            f.attrs["seed"] = int(meta.get("seed", -1))
+            f.attrs["wall_time"] = float(meta.get("wall_time", math.nan))
+            f.attrs["complete"] = bool(meta.get("complete", False))
+            group = f.create_group(result.name)
+            group.attrs["summary_json"] = json.dumps(_jsonable(result.summary))
+            rest = {k: v for k, v in meta.items() if k != "case_yaml"}
+            group.attrs["metadata_json"] = json.dumps(_jsonable(rest))
+            ds = group.create_dataset("time", data=result.time)
+            ds.attrs["units"], ds.attrs["long_name"] = describe("time")
+            for name, data in result.channels.items():
+                ds = group.create_dataset(name, data=data, compression="gzip", compression_opts=1)
+                ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+            if result.static:
+                static = group.create_group("static")
+                for name, data in result.static.items():
+                    ds = static.create_dataset(name, data=data)
+                    ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+    return path
+
+
+def read_result(path: str | Path) -> Result:
+    """Read the first run group of a tensim HDF5 file into a :class:`Result`."""
+    path = Path(path)
+    with h5py.File(path, "r") as f:
+        names = [k for k in f.keys() if isinstance(f[k], h5py.Group)]
+        if not names:
+            raise ValueError(f"{path}: no run group in this file")
+        group = f[names[0]]
+        metadata = _unjson(json.loads(group.attrs.get("metadata_json", "{}")))
+        metadata["complete"] = bool(f.attrs.get("complete", False))
+        metadata["case_yaml"] = str(f.attrs.get("case_yaml", ""))
+        metadata["tensim_version"] = str(f.attrs.get("tensim_version", ""))
+        summary = _unjson(json.loads(group.attrs.get("summary_json", "{}")))
+        channels = {
+            k: np.asarray(group[k])
+            for k in group.keys()
+            if k not in ("time", "static") and isinstance(group[k], h5py.Dataset)
+        }
+        static = {k: np.asarray(v) for k, v in group["static"].items()} if "static" in group else {}
+        return Result(names[0], np.asarray(group["time"]), channels, summary, metadata, static)
+
+
+def is_complete(path: Path) -> bool:
+    """True when ``path`` is a readable tensim file whose ``complete`` flag is set."""
+    try:
+        with h5py.File(path, "r") as f:
+            return bool(f.attrs.get("complete", False))
+    except (OSError, KeyError):
+        return False

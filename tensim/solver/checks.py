@@ -1,0 +1,33 @@
+"""Checks of a validated case that need physics (operating point, time step), run before
+any time stepping, so ``tensim validate`` and ``tensim run`` refuse the same cases (exit 1).
+"""
+
+from __future__ import annotations
+
+import logging
+
+from tensim.case.schema import Case
+from tensim.errors import CaseError
+
+LOG = logging.getLogger(__name__)
+
+
+def check_case(case: Case, source: str) -> None:
+    """Raise :class:`CaseError` for a case that validates but cannot be run."""
+    if case.kind == "none":
+        raise CaseError(
+            f"{source}: nothing to run: give 'tensioner' + 'stroke' (prescribed stroke), "
+            "'platform' (+ 'waves'), or 'platform' + 'tensioner' + 'riser' (coupled)"
+        )
+    if case.tensioner is not None:
+        from tensim.solver.operating_point import tensioner_from_section
+
+        tensioner_from_section(case.tensioner, source)
+    if case.stroke is not None:
+        from tensim.solver.prescribed import output_stride
+        from tensim.errors import RunError
+
+        try:
+            output_stride(case.solver.dt, case.output.dt)
+        except RunError as exc:
+            raise CaseError(f"{source}: output.dt: {exc}") from None
