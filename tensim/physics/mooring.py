@@ -1,0 +1,486 @@
+"""Quasi-static spread mooring of the platform: 6-DOF force from tabulated lines (SPEC Sec. 6).
+
+Each line's fairlead force ``(H, V)`` comes from its line type's
+:class:`~tensim.physics.mooring_table.FairleadForceTable` (MoorPy solutions, bicubic
+spline) at the line's actual horizontal span ``X`` and fairlead height above the anchor
+``Z``. For the platform displacement ``x = [surge, sway, heave, roll, pitch, yaw]`` (m,
+rad), the fairlead of line ``i`` is at ``p_i = x[:3] + R r_i`` with ``r_i`` its body-frame
+position and ``R = Rz(yaw) Ry(pitch) Rx(roll)`` (the exact rotation; Euler angles applied
+roll first, about the fixed axes x, y, z in that order, as in most seakeeping codes). With
+``d_i = a_i - p_i`` towards the anchor ``a_i``::
+
+    X_i = |d_i,xy|,   Z_i = p_i,z - a_i,z,   u_i = d_i,xy / X_i
+    F_i = (H_i u_i, -V_i),           F = sum F_i,   M = sum (R r_i) x F_i
+
+(force in the global frame, moment about the body origin, N and N m). Heave, roll and pitch
+therefore change the spans and heights and the lines' vertical stiffness is included.
+
+The same equations compiled with numba (:func:`mooring_force_kernel`) take the plain
+arrays of :meth:`MooringSystem.kernel_arrays`, for the coupled solver's time loop.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numba import njit
+
+from tensim.errors import CaseError, RunError
+from tensim.physics.mooring_line import (
+    LineSegment,
+    LineType,
+    anchor_uplift,
+    segment_top_tensions,
+    span_for_tension,
+)
+from tensim.physics.mooring_table import (
+    FairleadForceTable,
+    bicubic,
+    cached_arrays,
+    load_or_tabulate,
+)
+
+if TYPE_CHECKING:
+    from tensim.case.mooring_schema import MooringSection
+
+LOG = logging.getLogger(__name__)
+
+#: Finite-difference steps of :meth:`MooringSystem.stiffness`: 1 cm and 1e-4 rad, small
+#: against the 1-2 m grid spacing and large against round-off (forces ~1e6 N, eps 1e-16).
+STIFFNESS_STEP_TRANSLATION = 0.01
+STIFFNESS_STEP_ROTATION = 1.0e-4
+
+
+def rotation_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """``R = Rz(yaw) Ry(pitch) Rx(roll)`` [-]: body-frame vectors to the global frame."""
+    cr, sr = math.cos(roll), math.sin(roll)
+    cp, sp = math.cos(pitch), math.sin(pitch)
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+
+
+def _format_offset(x: np.ndarray) -> str:
+    return (
+        f"surge {x[0]:.3f} m, sway {x[1]:.3f} m, heave {x[2]:.3f} m, roll "
+        f"{math.degrees(x[3]):.3f} deg, pitch {math.degrees(x[4]):.3f} deg, yaw "
+        f"{math.degrees(x[5]):.3f} deg"
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class MooringSystem:
+    """Spread mooring built once per case; a :class:`~tensim.physics.base.BodyForce`.
+
+    Attributes:
+        fairleads_body: ``(n_lines, 3)`` fairlead positions [m], body frame (origin: the
+            waterplane centre at the mean surface).
+        anchors: ``(n_lines, 3)`` anchor positions [m], global frame, on the seabed.
+        type_index: ``(n_lines,)`` index of each line's type in ``tables``.
+        tables: one fairlead-force table per line type.
+    """
+
+    fairleads_body: np.ndarray
+    anchors: np.ndarray
+    type_index: np.ndarray
+    tables: tuple[FairleadForceTable, ...]
+
+    @property
+    def n_lines(self) -> int:
+        """Number of lines."""
+        return int(self.fairleads_body.shape[0])
+
+    @property
+    def line_types(self) -> tuple[LineType, ...]:
+        """The line type of each line."""
+        return tuple(self.tables[k].line_type for k in self.type_index)
+
+    def geometry(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(spans (n,), heights (n,), unit vectors to the anchors (n, 2), arms (n, 3))``.
+
+        ``arms`` are the fairleads relative to the body origin in the global frame, ``R r_i``.
+        """
+        x = np.asarray(x, dtype=float)
+        arms = self.fairleads_body @ rotation_matrix(x[3], x[4], x[5]).T
+        fairleads = x[:3] + arms
+        towards = self.anchors[:, :2] - fairleads[:, :2]
+        spans = np.hypot(towards[:, 0], towards[:, 1])
+        heights = fairleads[:, 2] - self.anchors[:, 2]
+        return spans, heights, towards / spans[:, None], arms
+
+    def line_forces(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Horizontal and vertical fairlead forces ``(H, V)`` [N], each ``(n_lines,)``.
+
+        Raises RunError naming the line, its span and height and the platform offset when
+        a fairlead leaves its table (no extrapolation).
+        """
+        spans, heights, _, _ = self.geometry(x)
+        return self._interpolate(spans, heights, np.asarray(x, dtype=float))
+
+    def _interpolate(
+        self, spans: np.ndarray, heights: np.ndarray, x: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        horizontal = np.empty(self.n_lines)
+        vertical = np.empty(self.n_lines)
+        for k, table in enumerate(self.tables):
+            lines = np.flatnonzero(self.type_index == k)
+            inside = table.contains(spans[lines], heights[lines])
+            if not inside.all():
+                i = int(lines[np.flatnonzero(~inside)[0]])
+                (x0, x1), (z0, z1) = table.span_range, table.height_range
+                raise RunError(
+                    f"mooring line {i + 1}: span {spans[i]:.2f} m, fairlead height "
+                    f"{heights[i]:.2f} m outside its table (span {x0:.2f}-{x1:.2f} m, height "
+                    f"{z0:.2f}-{z1:.2f} m) at platform offset {_format_offset(x)}; widen "
+                    "mooring.table.horizontal_margin or vertical_margin",
+                    state=_format_offset(x),
+                )
+            horizontal[lines], vertical[lines] = table.evaluate(spans[lines], heights[lines])
+        return horizontal, vertical
+
+    def force(self, t: float, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Mooring force and moment on the platform ``[Fx, Fy, Fz, Mx, My, Mz]`` [N, N m].
+
+        Global frame, moment about the body origin; quasi-static (``t`` and ``v`` unused).
+        """
+        return self.static_force(x)
+
+    def static_force(self, x: np.ndarray | None = None) -> np.ndarray:
+        """Quasi-static mooring load at displacement ``x`` (default: zero offset) [N, N m].
+
+        At zero offset ``static_force()[2]`` is the lines' total downward pull, which the
+        platform's mass balance must include.
+        """
+        x = np.zeros(6) if x is None else np.asarray(x, dtype=float)
+        spans, heights, units, arms = self.geometry(x)
+        horizontal, vertical = self._interpolate(spans, heights, x)
+        forces = np.column_stack([horizontal[:, None] * units, -vertical])
+        result = np.empty(6)
+        result[:3] = forces.sum(axis=0)
+        result[3:] = np.cross(arms, forces).sum(axis=0)
+        return result
+
+    def fairlead_tensions(self, x: np.ndarray) -> np.ndarray:
+        """Fairlead tension of each line ``sqrt(H^2 + V^2)`` [N], ``(n_lines,)``."""
+        horizontal, vertical = self.line_forces(x)
+        return np.hypot(horizontal, vertical)
+
+    def anchor_uplift(self, x: np.ndarray) -> np.ndarray:
+        """Vertical load on each anchor [N] (0 when the line lies on the seabed there)."""
+        _, vertical = self.line_forces(x)
+        return np.array(
+            [anchor_uplift(lt, v) for lt, v in zip(self.line_types, vertical, strict=True)]
+        )
+
+    def utilisation(self, x: np.ndarray) -> np.ndarray:
+        """Largest ``tension / MBL`` over each line's segments [-], ``(n_lines,)``."""
+        horizontal, vertical = self.line_forces(x)
+        result = np.empty(self.n_lines)
+        for i, line_type in enumerate(self.line_types):
+            tensions = segment_top_tensions(line_type, horizontal[i], vertical[i])
+            mbl = np.array([s.mbl for s in line_type.segments])
+            result[i] = float(np.max(tensions / mbl))
+        return result
+
+    def stiffness(self, x: np.ndarray | None = None) -> np.ndarray:
+        """Restoring stiffness ``K = -dF/dx`` (6, 6) [N/m, N/rad, N m/m, N m/rad].
+
+        Central differences of :meth:`static_force` (steps
+        :data:`STIFFNESS_STEP_TRANSLATION`, :data:`STIFFNESS_STEP_ROTATION`); column ``j`` is
+        the load change per unit of DOF ``j`` (Euler-angle rates for the rotations).
+        """
+        x = np.zeros(6) if x is None else np.asarray(x, dtype=float)
+        result = np.empty((6, 6))
+        for j in range(6):
+            step = STIFFNESS_STEP_TRANSLATION if j < 3 else STIFFNESS_STEP_ROTATION
+            dx = np.zeros(6)
+            dx[j] = step
+            result[:, j] = -(self.static_force(x + dx) - self.static_force(x - dx)) / (2 * step)
+        return result
+
+    def kernel_arrays(
+        self,
+    ) -> tuple[
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+        np.ndarray,
+    ]:
+        """Plain arrays for :func:`mooring_force_kernel`, in its argument order.
+
+        ``(fairleads_body (n, 3), anchors (n, 3), type_index (n,) int64, knots_x (k, nx),
+        knots_z (k, nz), coefficients_h (k, nc), coefficients_v (k, nc), bounds (k, 4))``;
+        ``k`` line types, all tables of one system sharing the grid size; ``bounds`` rows are
+        ``[span_min, span_max, height_min, height_max]`` [m].
+        """
+        parts = [table.spline_arrays() for table in self.tables]
+        bounds = np.array([[*t.span_range, *t.height_range] for t in self.tables])
+        stacked = [np.ascontiguousarray(np.stack([p[m] for p in parts])) for m in range(4)]
+        return (
+            np.ascontiguousarray(self.fairleads_body, dtype=np.float64),
+            np.ascontiguousarray(self.anchors, dtype=np.float64),
+            np.ascontiguousarray(self.type_index, dtype=np.int64),
+            stacked[0],
+            stacked[1],
+            stacked[2],
+            stacked[3],
+            bounds,
+        )
+
+    def check_kernel_status(self, status: int, x: np.ndarray) -> None:
+        """Raise the :class:`RunError` of :meth:`line_forces` for a kernel status >= 0."""
+        if status >= 0:
+            self.line_forces(x)
+            raise RunError(f"mooring line {status + 1} left its table at {_format_offset(x)}")
+
+
+@njit(cache=True)
+def mooring_force_kernel(
+    x: np.ndarray,
+    fairleads_body: np.ndarray,
+    anchors: np.ndarray,
+    type_index: np.ndarray,
+    knots_x: np.ndarray,
+    knots_z: np.ndarray,
+    coefficients_h: np.ndarray,
+    coefficients_v: np.ndarray,
+    bounds: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, int]:
+    """Compiled :meth:`MooringSystem.static_force`: ``(force (6,), tensions (n,), status)``.
+
+    ``status`` is -1, or the 0-based index of the first line whose fairlead left its table
+    (the force is then incomplete: call :meth:`MooringSystem.check_kernel_status`).
+    """
+    cr, sr = math.cos(x[3]), math.sin(x[3])
+    cp, sp = math.cos(x[4]), math.sin(x[4])
+    cy, sy = math.cos(x[5]), math.sin(x[5])
+    rot = np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+    n = fairleads_body.shape[0]
+    force = np.zeros(6)
+    tensions = np.zeros(n)
+    status = -1
+    for i in range(n):
+        k = type_index[i]
+        arm = rot @ fairleads_body[i]
+        dx = anchors[i, 0] - (x[0] + arm[0])
+        dy = anchors[i, 1] - (x[1] + arm[1])
+        span = math.sqrt(dx * dx + dy * dy)
+        height = x[2] + arm[2] - anchors[i, 2]
+        if not (bounds[k, 0] <= span <= bounds[k, 1] and bounds[k, 2] <= height <= bounds[k, 3]):
+            if status < 0:
+                status = i
+            continue
+        horizontal = bicubic(knots_x[k], knots_z[k], coefficients_h[k], span, height)[0]
+        vertical = bicubic(knots_x[k], knots_z[k], coefficients_v[k], span, height)[0]
+        fx = horizontal * dx / span
+        fy = horizontal * dy / span
+        fz = -vertical
+        force[0] += fx
+        force[1] += fy
+        force[2] += fz
+        force[3] += arm[1] * fz - arm[2] * fy
+        force[4] += arm[2] * fx - arm[0] * fz
+        force[5] += arm[0] * fy - arm[1] * fx
+        tensions[i] = math.sqrt(horizontal * horizontal + vertical * vertical)
+    return force, tensions, status
+
+
+def line_type_from_spec(name: str, spec: object, water_density: float, gravity: float) -> LineType:
+    """A :class:`LineType` from a ``LineTypeSpec``; CaseError for a segment that floats."""
+    segments = []
+    for j, seg in enumerate(spec.segments):  # type: ignore[attr-defined]
+        if seg.submerged_weight is not None:
+            weight = seg.submerged_weight
+        else:
+            if seg.material_density <= water_density:
+                raise CaseError(
+                    f"mooring.line_types.{name}.segments.{j}.material_density: must exceed the "
+                    f"water density {water_density} kg/m3; buoyant segments are not supported "
+                    f"(got {seg.material_density} kg/m3)"
+                )
+            weight = seg.mass_per_length * gravity * (1.0 - water_density / seg.material_density)
+        if weight >= seg.mass_per_length * gravity:
+            raise CaseError(
+                f"mooring.line_types.{name}.segments.{j}.submerged_weight: must be below the "
+                f"weight in air {seg.mass_per_length * gravity:.6g} N/m (got {weight} N/m)"
+            )
+        segments.append(
+            LineSegment(
+                name=seg.name,
+                length=seg.length,
+                mass_per_length=seg.mass_per_length,
+                submerged_weight=weight,
+                axial_stiffness=seg.axial_stiffness,
+                mbl=seg.mbl,
+                diameter=seg.diameter,
+                hydrodynamic_diameter=seg.hydrodynamic_diameter or seg.diameter,
+            )
+        )
+    return LineType(name=name, segments=tuple(segments))
+
+
+def _fairleads(section: MooringSection) -> np.ndarray:
+    rows = []
+    for line in section.lines:
+        if line.fairlead is not None:
+            rows.append(line.fairlead)
+        else:
+            azimuth = math.radians(line.azimuth_deg)
+            radius = float(section.fairlead_radius)  # type: ignore[arg-type]
+            rows.append(
+                (radius * math.cos(azimuth), radius * math.sin(azimuth), section.fairlead_z)
+            )
+    return np.array(rows, dtype=float)
+
+
+def _pretension_span(
+    line_type: LineType,
+    height: float,
+    pretension: float,
+    water_density: float,
+    gravity: float,
+    cache_dir: Path | None,
+) -> float:
+    payload = {
+        "kind": "pretension_span",
+        "line_type": line_type,
+        "height": float(height),
+        "pretension": float(pretension),
+        "water_density": float(water_density),
+        "gravity": float(gravity),
+    }
+
+    def compute() -> dict[str, np.ndarray]:
+        try:
+            span = span_for_tension(line_type, height, pretension, water_density, gravity)
+        except ValueError as exc:
+            raise CaseError(f"mooring.pretension: {exc}") from None
+        return {"span": np.array([span])}
+
+    return float(cached_arrays(cache_dir, "mooring-span", payload, compute)["span"][0])
+
+
+def _anchors(
+    section: MooringSection,
+    fairleads: np.ndarray,
+    line_types: dict[str, LineType],
+    water_depth: float,
+    water_density: float,
+    gravity: float,
+    cache_dir: Path | None,
+) -> np.ndarray:
+    anchors = np.empty((len(section.lines), 3))
+    anchors[:, 2] = -water_depth
+    spans: dict[tuple[str, float], float] = {}
+    for i, line in enumerate(section.lines):
+        direction = np.array(
+            [math.cos(math.radians(line.azimuth_deg)), math.sin(math.radians(line.azimuth_deg))]
+        )
+        if line.anchor is not None:
+            anchors[i, :2] = line.anchor
+        elif section.anchor_radius is not None:
+            anchors[i, :2] = section.anchor_radius * direction
+        else:
+            height = float(fairleads[i, 2] + water_depth)
+            key = (line.line_type, height)
+            if key not in spans:
+                spans[key] = _pretension_span(
+                    line_types[line.line_type],
+                    height,
+                    float(section.pretension),  # type: ignore[arg-type]
+                    water_density,
+                    gravity,
+                    cache_dir,
+                )
+            anchors[i, :2] = fairleads[i, :2] + spans[key] * direction
+        if np.hypot(*(anchors[i, :2] - fairleads[i, :2])) <= 0.0:
+            raise CaseError(f"mooring.lines.{i}.anchor: anchor directly below its fairlead")
+    return anchors
+
+
+def build_mooring(
+    section: MooringSection,
+    water_depth: float,
+    water_density: float,
+    gravity: float,
+    cache_dir: Path | None,
+) -> MooringSystem:
+    """The mooring system of a case: fairleads, anchors and one table per line type.
+
+    Args:
+        section: the validated ``mooring`` case section (SI).
+        water_depth: [m]; the anchors lie on the seabed at ``z = -water_depth``.
+        water_density: [kg/m3]; gravity: [m/s2].
+        cache_dir: folder of the table cache (None: no cache, everything is recomputed).
+
+    Raises CaseError for input that only the environment shows to be wrong (a fairlead
+    below the seabed, a segment that floats, an unreachable pretension).
+    """
+    line_types = {
+        name: line_type_from_spec(name, spec, water_density, gravity)
+        for name, spec in section.line_types.items()
+    }
+    fairleads = _fairleads(section)
+    for i, z in enumerate(fairleads[:, 2]):
+        if not -water_depth < z < 0.0:
+            raise CaseError(
+                f"mooring.lines.{i}.fairlead: z must lie between the seabed "
+                f"(-{water_depth} m) and the surface (got {z} m)"
+            )
+    anchors = _anchors(
+        section, fairleads, line_types, water_depth, water_density, gravity, cache_dir
+    )
+    used = sorted({line.line_type for line in section.lines})
+    type_index = np.array([used.index(line.line_type) for line in section.lines], dtype=np.int64)
+    spans = np.hypot(*(anchors[:, :2] - fairleads[:, :2]).T)
+    heights = fairleads[:, 2] - anchors[:, 2]
+    grid = section.table
+    tables = []
+    for k, name in enumerate(used):
+        mine = type_index == k
+        span_grid = np.linspace(
+            max(spans[mine].min() - grid.horizontal_margin, 1.0),
+            spans[mine].max() + grid.horizontal_margin,
+            grid.span_points,
+        )
+        height_grid = np.linspace(
+            max(heights[mine].min() - grid.vertical_margin, 1.0),
+            heights[mine].max() + grid.vertical_margin,
+            grid.height_points,
+        )
+        tables.append(
+            load_or_tabulate(
+                line_types[name], span_grid, height_grid, water_density, gravity, cache_dir
+            )
+        )
+    system = MooringSystem(fairleads, anchors, type_index, tuple(tables))
+    LOG.info(
+        "mooring: %d lines, spans %.2f-%.2f m, fairlead tensions at zero offset %.4g-%.4g N",
+        system.n_lines,
+        spans.min(),
+        spans.max(),
+        system.fairlead_tensions(np.zeros(6)).min(),
+        system.fairlead_tensions(np.zeros(6)).max(),
+    )
+    return system

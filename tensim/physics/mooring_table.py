@@ -1,0 +1,306 @@
+"""Tabulated fairlead force of a line type, interpolated by bicubic splines (SPEC Sec. 6).
+
+For one :class:`~tensim.physics.mooring_line.LineType` the horizontal force ``H`` and the
+vertical force ``V`` [N] at the fairlead are solved with MoorPy on a rectangular grid of
+horizontal span ``X`` [m] and fairlead height above the anchor ``Z`` [m], then interpolated
+by interpolating tensor-product cubic B-splines (scipy ``RectBivariateSpline``, kx = ky = 3,
+s = 0): value, first and second derivatives are continuous, so the restoring stiffness is
+continuous too. Outside the grid nothing is extrapolated: :meth:`FairleadForceTable.contains`
+tells the caller, which raises an error naming the platform offset.
+
+For the compiled time loop the spline is available as plain arrays (knots, coefficients)
+and :func:`bicubic` evaluates it with its first derivatives under ``numba.njit`` (de Boor's
+recursion, Piegl & Tiller, *The NURBS Book*, algorithms A2.1-A2.3).
+
+Tables are cached on disk (``.npz``), keyed by a SHA-256 hash of everything that determines
+them (line type, grids, water density, gravity, MoorPy version, table format).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import logging
+import os
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+from scipy.interpolate import RectBivariateSpline
+
+from tensim.physics.mooring_line import LineType, MoorPyLine
+
+LOG = logging.getLogger(__name__)
+
+#: Bumped whenever the table contents or the cache layout change.
+TABLE_FORMAT = 1
+_DEGREE = 3
+
+
+@dataclass(frozen=True, eq=False)
+class FairleadForceTable:
+    """Fairlead forces of one line type on a (span, height) grid, with their splines.
+
+    Attributes:
+        line_type: the line design tabulated.
+        spans: horizontal spans ``X`` [m], increasing, shape ``(n_x,)``.
+        heights: fairlead heights above the anchor ``Z`` [m], increasing, ``(n_z,)``.
+        horizontal: ``H(X, Z)`` [N], shape ``(n_x, n_z)``.
+        vertical: ``V(X, Z)`` [N] (downward on the fairlead), shape ``(n_x, n_z)``.
+    """
+
+    line_type: LineType
+    spans: np.ndarray
+    heights: np.ndarray
+    horizontal: np.ndarray
+    vertical: np.ndarray
+    _splines: tuple[RectBivariateSpline, RectBivariateSpline] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        splines = tuple(
+            RectBivariateSpline(self.spans, self.heights, values, kx=_DEGREE, ky=_DEGREE, s=0)
+            for values in (self.horizontal, self.vertical)
+        )
+        object.__setattr__(self, "_splines", splines)
+
+    @property
+    def span_range(self) -> tuple[float, float]:
+        """Tabulated span interval [m]."""
+        return float(self.spans[0]), float(self.spans[-1])
+
+    @property
+    def height_range(self) -> tuple[float, float]:
+        """Tabulated height interval [m]."""
+        return float(self.heights[0]), float(self.heights[-1])
+
+    def contains(self, span: np.ndarray, height: np.ndarray) -> np.ndarray:
+        """Boolean mask: the points lie inside the tabulated rectangle."""
+        x0, x1 = self.span_range
+        z0, z1 = self.height_range
+        return (span >= x0) & (span <= x1) & (height >= z0) & (height <= z1)
+
+    def evaluate(self, span: np.ndarray, height: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Interpolated ``(H, V)`` [N] at points inside the table (not checked here)."""
+        span = np.asarray(span, dtype=float)
+        height = np.asarray(height, dtype=float)
+        h_spline, v_spline = self._splines
+        return h_spline.ev(span, height), v_spline.ev(span, height)
+
+    def derivatives(
+        self, span: np.ndarray, height: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(dH/dX, dH/dZ, dV/dX, dV/dZ)`` [N/m] from the splines."""
+        h_spline, v_spline = self._splines
+        return (
+            h_spline.ev(span, height, dx=1),
+            h_spline.ev(span, height, dy=1),
+            v_spline.ev(span, height, dx=1),
+            v_spline.ev(span, height, dy=1),
+        )
+
+    def spline_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(knots_x, knots_z, coefficients_H, coefficients_V)`` for :func:`bicubic`.
+
+        Coefficients are flattened FITPACK order: index ``i * (len(knots_z) - 4) + j``.
+        """
+        h_spline, v_spline = self._splines
+        tx, tz = h_spline.get_knots()
+        return (
+            np.ascontiguousarray(tx, dtype=np.float64),
+            np.ascontiguousarray(tz, dtype=np.float64),
+            np.ascontiguousarray(h_spline.get_coeffs(), dtype=np.float64),
+            np.ascontiguousarray(v_spline.get_coeffs(), dtype=np.float64),
+        )
+
+
+def tabulate(
+    line_type: LineType,
+    spans: np.ndarray,
+    heights: np.ndarray,
+    water_density: float,
+    gravity: float,
+) -> FairleadForceTable:
+    """Solve the line with MoorPy at every grid point (sweeping spans with warm starts)."""
+    spans = np.asarray(spans, dtype=float)
+    heights = np.asarray(heights, dtype=float)
+    solver = MoorPyLine(line_type, water_density, gravity, float(heights[-1]))
+    horizontal = np.empty((spans.size, heights.size))
+    vertical = np.empty_like(horizontal)
+    for j, height in enumerate(heights):
+        for i, span in enumerate(spans):
+            result = solver.solve(float(span), float(height), warm_start=i > 0)
+            horizontal[i, j] = result.horizontal
+            vertical[i, j] = result.vertical
+    LOG.info(
+        "line type %s: tabulated %d x %d MoorPy solutions (span %.1f-%.1f m, height %.1f-%.1f m)",
+        line_type.name,
+        spans.size,
+        heights.size,
+        spans[0],
+        spans[-1],
+        heights[0],
+        heights[-1],
+    )
+    return FairleadForceTable(line_type, spans, heights, horizontal, vertical)
+
+
+def cache_key(payload: dict[str, object]) -> str:
+    """SHA-256 of a JSON payload, with the table format and the MoorPy version included."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        moorpy_version = version("moorpy")
+    except PackageNotFoundError:  # pragma: no cover - MoorPy is a dependency
+        moorpy_version = "unknown"
+    data = {"format": TABLE_FORMAT, "moorpy": moorpy_version, **payload}
+    text = json.dumps(data, sort_keys=True, default=_jsonable)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def _jsonable(value: object) -> object:
+    if isinstance(value, np.ndarray):
+        return [float(v).hex() for v in value.ravel()]
+    if isinstance(value, float):
+        return value.hex()
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return dataclasses.asdict(value)
+    raise TypeError(f"not serialisable in a cache key: {type(value).__name__}")
+
+
+def cached_arrays(
+    cache_dir: Path | None,
+    prefix: str,
+    payload: dict[str, object],
+    compute: Callable[[], dict[str, np.ndarray]],
+) -> dict[str, np.ndarray]:
+    """Arrays from ``<cache_dir>/<prefix>-<hash>.npz``, computed and stored when absent.
+
+    ``cache_dir`` None disables the cache. The file is written atomically (temporary file,
+    then rename); an unreadable file is recomputed.
+    """
+    if cache_dir is None:
+        return compute()
+    path = cache_dir / f"{prefix}-{cache_key(payload)[:20]}.npz"
+    if path.is_file():
+        try:
+            with np.load(path, allow_pickle=False) as stored:
+                return {name: stored[name] for name in stored.files}
+        except (OSError, ValueError) as exc:
+            LOG.warning("mooring cache %s unreadable (%s): recomputing", path, exc)
+    arrays = compute()
+    try:
+        cache_dir.mkdir(parents=True, exist_ok=True)
+        handle, temp = tempfile.mkstemp(dir=cache_dir, prefix=path.name, suffix=".tmp")
+        with os.fdopen(handle, "wb") as stream:
+            np.savez(stream, **arrays)
+        os.replace(temp, path)
+    except OSError as exc:
+        LOG.warning("mooring cache %s not written (%s)", path, exc)
+    return arrays
+
+
+def load_or_tabulate(
+    line_type: LineType,
+    spans: np.ndarray,
+    heights: np.ndarray,
+    water_density: float,
+    gravity: float,
+    cache_dir: Path | None,
+) -> FairleadForceTable:
+    """:func:`tabulate`, through the on-disk cache of ``cache_dir`` (None: no cache)."""
+    payload = {
+        "kind": "fairlead_force_table",
+        "line_type": line_type,
+        "spans": np.asarray(spans, dtype=float),
+        "heights": np.asarray(heights, dtype=float),
+        "water_density": float(water_density),
+        "gravity": float(gravity),
+    }
+
+    def compute() -> dict[str, np.ndarray]:
+        table = tabulate(line_type, spans, heights, water_density, gravity)
+        return {"horizontal": table.horizontal, "vertical": table.vertical}
+
+    name = "".join(c if c.isalnum() or c in "-_" else "_" for c in line_type.name)
+    arrays = cached_arrays(cache_dir, f"mooring-table-{name}", payload, compute)
+    return FairleadForceTable(
+        line_type,
+        np.asarray(spans, dtype=float),
+        np.asarray(heights, dtype=float),
+        arrays["horizontal"],
+        arrays["vertical"],
+    )
+
+
+@njit(cache=True)
+def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarray]:
+    """Knot span ``l`` and the 4 non-zero cubic B-splines ``N_{l-3..l}`` and derivatives at x.
+
+    ``knots[l] <= x < knots[l+1]`` (the last span is closed on the right).
+    """
+    n_coef = knots.size - _DEGREE - 1
+    if x >= knots[n_coef]:
+        span = n_coef - 1
+    else:
+        low = _DEGREE
+        high = n_coef
+        while high - low > 1:
+            mid = (low + high) // 2
+            if x < knots[mid]:
+                high = mid
+            else:
+                low = mid
+        span = low
+    ndu = np.empty((_DEGREE + 1, _DEGREE + 1))
+    left = np.empty(_DEGREE + 1)
+    right = np.empty(_DEGREE + 1)
+    ndu[0, 0] = 1.0
+    for j in range(1, _DEGREE + 1):
+        left[j] = x - knots[span + 1 - j]
+        right[j] = knots[span + j] - x
+        saved = 0.0
+        for r in range(j):
+            ndu[j, r] = right[r + 1] + left[j - r]
+            temp = ndu[r, j - 1] / ndu[j, r]
+            ndu[r, j] = saved + right[r + 1] * temp
+            saved = left[j - r] * temp
+        ndu[j, j] = saved
+    values = np.empty(_DEGREE + 1)
+    slopes = np.empty(_DEGREE + 1)
+    for r in range(_DEGREE + 1):
+        values[r] = ndu[r, _DEGREE]
+        slope = 0.0
+        if r >= 1:
+            slope += ndu[r - 1, _DEGREE - 1] / ndu[_DEGREE, r - 1]
+        if r <= _DEGREE - 1:
+            slope -= ndu[r, _DEGREE - 1] / ndu[_DEGREE, r]
+        slopes[r] = _DEGREE * slope
+    return span, values, slopes
+
+
+@njit(cache=True)
+def bicubic(
+    knots_x: np.ndarray, knots_z: np.ndarray, coefficients: np.ndarray, x: float, z: float
+) -> tuple[float, float, float]:
+    """Tensor-product cubic B-spline ``f(x, z)`` and ``(df/dx, df/dz)`` (FITPACK layout).
+
+    ``f = sum_a sum_b c[(lx-3+a) * n_z + (lz-3+b)] N_a(x) M_b(z)``, ``n_z = len(knots_z) - 4``.
+    """
+    n_z = knots_z.size - _DEGREE - 1
+    span_x, nx, dnx = _cubic_basis(knots_x, x)
+    span_z, nz, dnz = _cubic_basis(knots_z, z)
+    value = 0.0
+    d_x = 0.0
+    d_z = 0.0
+    for a in range(_DEGREE + 1):
+        row = (span_x - _DEGREE + a) * n_z + span_z - _DEGREE
+        for b in range(_DEGREE + 1):
+            c = coefficients[row + b]
+            value += c * nx[a] * nz[b]
+            d_x += c * dnx[a] * nz[b]
+            d_z += c * nx[a] * dnz[b]
+    return value, d_x, d_z
