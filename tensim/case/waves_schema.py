@@ -1,28 +1,152 @@
-"""Case section ``waves`` (SPEC Secs 3 and 8). Owned by the waves module."""
+"""Case section ``waves`` (SPEC Secs 3 and 8). Owned by the waves module.
+
+``kind``: ``airy`` | ``stokes2`` (regular: ``amplitude`` a [m] is the first-order amplitude,
+H = 2a; ``period`` [s]; ``phase_deg``: ``eta = a cos(omega t - k x + phase)``), ``pm`` |
+``jonswap`` (irregular: ``hs`` [m] and exactly one of ``tp``, ``tz``, ``t1`` [s] of the
+untruncated spectrum; ``gamma`` for JONSWAP, the DNV-RP-C205 rule when absent; band
+``f_min``-``f_max`` [Hz]; ``random_amplitudes``, ``seed``), ``none`` (calm; other keys are
+ignored, so ``--set waves.kind=none`` switches waves off). ``heading_deg``: direction the
+waves travel towards, 0 = +x. Keys of the other family (``hs`` on a regular wave, ``amplitude``
+on an irregular sea) are errors.
+"""
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator, model_validator
 
-from tensim.case.types import Frequency, Length, NonNegative, Positive, StrictModel, Time
+from tensim.case.types import Frequency, Length, StrictModel, Time
+from tensim.physics.spectra import GAMMA_MAX, GAMMA_MIN
+from tensim.physics.waves import BREAKING_STEEPNESS, STANDARD_GRAVITY, breaking_limit, wavelength
+
+REGULAR_KINDS = ("airy", "stokes2")
+IRREGULAR_KINDS = ("pm", "jonswap")
+#: Highest band edge accepted [Hz] (a 0.64 m wavelength; far beyond any sea state of a rig).
+F_MAX_LIMIT = 2.0
+_REGULAR_KEYS = ("amplitude", "period", "phase_deg")
+_IRREGULAR_KEYS = ("hs", "tp", "tz", "t1", "gamma", "random_amplitudes", "seed", "f_min", "f_max")
 
 
 class WavesSection(StrictModel):
     """Regular (airy, stokes2) or irregular (pm, jonswap) waves; ``none`` for calm water."""
 
     kind: Literal["airy", "stokes2", "pm", "jonswap", "none"] = "none"
-    amplitude: NonNegative[Length] | None = None
-    period: Positive[Time] | None = None
+    amplitude: Length | None = None
+    period: Time | None = None
     heading_deg: float = Field(0.0, ge=-360.0, le=360.0)
     phase_deg: float = Field(0.0, ge=-360.0, le=360.0)
-    hs: NonNegative[Length] | None = None
-    tp: Positive[Time] | None = None
-    tz: Positive[Time] | None = None
-    t1: Positive[Time] | None = None
+    hs: Length | None = None
+    tp: Time | None = None
+    tz: Time | None = None
+    t1: Time | None = None
     gamma: float | None = None
-    f_min: Positive[Frequency] = 0.02
-    f_max: Positive[Frequency] = 0.5
+    f_min: Frequency = 0.02
+    f_max: Frequency = 0.5
     random_amplitudes: bool = True
     seed: int = 1
+
+    @field_validator("amplitude", "hs")
+    @classmethod
+    def _height(cls, value: float | None) -> float | None:
+        if value is not None and value < 0.0:
+            raise ValueError(f"must be >= 0 m (got {value} m)")
+        return value
+
+    @field_validator("period", "tp", "tz", "t1")
+    @classmethod
+    def _period(cls, value: float | None) -> float | None:
+        if value is not None and not value > 0.0:
+            raise ValueError(f"must be > 0 s (got {value} s)")
+        return value
+
+    @field_validator("gamma")
+    @classmethod
+    def _gamma(cls, value: float | None) -> float | None:
+        if value is not None and not (GAMMA_MIN <= value <= GAMMA_MAX and math.isfinite(value)):
+            raise ValueError(f"must be in [{GAMMA_MIN:g}, {GAMMA_MAX:g}] (got {value})")
+        return value
+
+    @field_validator("f_min", "f_max")
+    @classmethod
+    def _frequency(cls, value: float) -> float:
+        if not 0.0 < value <= F_MAX_LIMIT:
+            raise ValueError(f"must be in (0, {F_MAX_LIMIT:g}] Hz (got {value} Hz)")
+        return value
+
+    @field_validator("seed")
+    @classmethod
+    def _seed(cls, value: int) -> int:
+        if value < 0:
+            raise ValueError(f"must be >= 0 (got {value})")
+        return value
+
+    @model_validator(mode="after")
+    def _consistent(self) -> WavesSection:
+        if self.kind in REGULAR_KINDS:
+            self._check_regular()
+        elif self.kind in IRREGULAR_KINDS:
+            self._check_irregular()
+        return self
+
+    def _foreign_keys(self, keys: tuple[str, ...], family: str) -> None:
+        given = sorted(
+            k for k in keys if k in self.model_fields_set and getattr(self, k) is not None
+        )
+        if given:
+            raise ValueError(
+                f"{', '.join(given)} apply to {family}, not to kind {self.kind!r} (remove them)"
+            )
+
+    def _check_regular(self) -> None:
+        self._foreign_keys(_IRREGULAR_KEYS, "irregular seas (pm, jonswap)")
+        missing = [k for k in ("amplitude", "period") if getattr(self, k) is None]
+        if missing:
+            raise ValueError(
+                f"a regular wave (kind {self.kind!r}) needs {' and '.join(missing)} "
+                "(amplitude a [m], first-order, H = 2a; period [s])"
+            )
+        problem = steepness_problem(self, math.inf, STANDARD_GRAVITY)
+        if problem:
+            raise ValueError(problem)
+
+    def _check_irregular(self) -> None:
+        self._foreign_keys(_REGULAR_KEYS, "regular waves (airy, stokes2)")
+        if self.hs is None:
+            raise ValueError(f"an irregular sea (kind {self.kind!r}) needs hs [m]")
+        periods = [k for k in ("tp", "tz", "t1") if getattr(self, k) is not None]
+        if len(periods) != 1:
+            got = ", ".join(f"{k} = {getattr(self, k)} s" for k in periods) or "none"
+            raise ValueError(f"give exactly one of tp, tz, t1 (got {got})")
+        if self.kind == "pm" and self.gamma is not None:
+            raise ValueError(
+                f"gamma applies to kind 'jonswap' only; pm is gamma = 1 (got {self.gamma})"
+            )
+        if not self.f_min < self.f_max:
+            raise ValueError(
+                f"f_min must be < f_max (got f_min = {self.f_min} Hz, f_max = {self.f_max} Hz)"
+            )
+
+
+def steepness_problem(waves: WavesSection, water_depth: float, gravity: float) -> str | None:
+    """Why a regular wave is steeper than Miche's breaking limit, or None if it is not.
+
+    ``H/L <= 0.142 tanh(kh)`` with H = 2 a and L the finite-depth wavelength (0.142 in deep
+    water). The section validator checks it in deep water (L is largest there, so this is
+    a necessary condition); the case validator should call it with the case's water depth.
+    """
+    if waves.kind not in REGULAR_KINDS or waves.amplitude is None or waves.period is None:
+        return None
+    length = wavelength(waves.period, water_depth, gravity)
+    steepness = 2.0 * waves.amplitude / length
+    limit = breaking_limit(waves.period, water_depth, gravity)
+    if steepness <= limit:
+        return None
+    where = "deep water" if math.isinf(water_depth) else f"depth {water_depth:g} m"
+    rule = f"{BREAKING_STEEPNESS}" + ("" if math.isinf(water_depth) else " tanh(kh)")
+    return (
+        f"regular wave too steep: H/L = {steepness:.4f} (H = 2 amplitude = "
+        f"{2 * waves.amplitude:g} m, L = {length:.2f} m, {where}) exceeds the breaking limit "
+        f"H/L <= {rule} = {limit:.4f}"
+    )
