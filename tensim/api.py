@@ -46,6 +46,9 @@ def _solver_for(case: Case) -> Any:
 
 def run_case(case: Case) -> Result:
     """Run a validated case. Raises :class:`RunError` (with ``partial``) when it fails."""
+    from tensim.solver.checks import check_case
+
+    check_case(case, case.source)
     solver = _solver_for(case)
     started = wallclock.perf_counter()
     result: Result = solver(case)

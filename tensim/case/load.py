@@ -159,9 +159,11 @@ def _is_union_tag(part: Any) -> bool:
 def validate(data: Mapping[str, Any], source: str) -> Case:
     """Validate a case dictionary; ``source`` names it in messages."""
     try:
-        return Case.model_validate(dict(data))
+        case = Case.model_validate(dict(data))
     except ValidationError as exc:
         raise CaseError(validation_problems(source, exc)) from None
+    case._source = source
+    return case
 
 
 def case_dict(path: str | Path, overrides: Iterable[str] | None = None) -> dict[str, Any]:

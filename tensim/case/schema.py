@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, PrivateAttr, model_validator
 
 from tensim.case.mooring_schema import MooringSection
 from tensim.case.platform_schema import PlatformSection
@@ -74,6 +74,12 @@ class Case(StrictModel):
     mooring: MooringSection | None = None
     solver: SolverSection = SolverSection()
     output: OutputSection = OutputSection()
+    _source: str = PrivateAttr(default="")
+
+    @property
+    def source(self) -> str:
+        """The case file this case was loaded from (for messages), or its name."""
+        return self._source or self.name
 
     @model_validator(mode="after")
     def _runnable(self) -> Case:

@@ -39,8 +39,8 @@ def lp_pressure_raw(s, ap, vb0, pb0, k):  # type: ignore[no-untyped-def]
 
 
 def hydraulic_force_raw(s, ar, ap, va0, pa0, vb0, pb0, k):  # type: ignore[no-untyped-def]
-    """Gas force of one cylinder [N] (Eq. 7): ``PA Ar - PB Ap``."""
-    return hp_pressure_raw(s, ar, va0, pa0, k) * ar - lp_pressure_raw(s, ap, vb0, pb0, k) * ap
+    """Gas force of one cylinder [N] (Eq. 7): ``PA Ar - PB Ap`` (self-contained for numba)."""
+    return pa0 * (1.0 - ar * s / va0) ** (-k) * ar - pb0 * (1.0 + ap * s / vb0) ** (-k) * ap
 
 
 def hydraulic_stiffness_raw(s, ar, ap, va0, pa0, vb0, pb0, k):  # type: ignore[no-untyped-def]
@@ -73,8 +73,8 @@ def end_stop_raw(s, v, limit, stiffness, damping):  # type: ignore[no-untyped-de
     """
     over = np.maximum(s - limit, 0.0)
     under = np.minimum(s + limit, 0.0)
-    upper = np.where(over > 0.0, np.maximum(stiffness * over + damping * v, 0.0), 0.0)
-    lower = np.where(under < 0.0, np.minimum(stiffness * under + damping * v, 0.0), 0.0)
+    upper = np.maximum(stiffness * over + damping * v, 0.0) * (over > 0.0)
+    lower = np.minimum(stiffness * under + damping * v, 0.0) * (under < 0.0)
     return upper + lower
 
 

@@ -56,14 +56,25 @@ def _channels(tensioner: Tensioner, s: np.ndarray, v: np.ndarray) -> dict[str, n
     }
 
 
-def _check_travel(tensioner: Tensioner, t: np.ndarray, s: np.ndarray) -> None:
+def _check_travel(
+    case: Case, tensioner: Tensioner, t: np.ndarray, channels: dict[str, np.ndarray], stride: int
+) -> None:
+    """A stroke past the end stop's travel fails the run; the record up to it is kept."""
+    s = channels["stroke"]
     beyond = np.flatnonzero(np.abs(s) > tensioner.travel_limit)
     if beyond.size:
         i = int(beyond[0])
+        partial = Result(
+            case.name,
+            t[:i:stride],
+            {name: data[:i:stride] for name, data in channels.items()},
+            metadata={"complete": False, "failed_at": float(t[i])},
+        )
         raise RunError(
             f"stroke past the end stop's travel (+-{tensioner.travel_limit:.3f} m)",
             time=float(t[i]),
-            state=f"stroke {s[i]:.4f} m",
+            state=f"stroke {s[i]:.4f} m, tension {channels['tension'][i] / 1e6:.4f} MN",
+            partial=partial,
         )
 
 
@@ -84,7 +95,7 @@ def loss_ratios(channels: dict[str, np.ndarray]) -> dict[str, float]:
 def run_prescribed_stroke(case: Case) -> Result:
     """Run a ``tensioner`` + ``stroke`` case; returns channels, summary and events."""
     assert case.tensioner is not None and case.stroke is not None
-    tensioner = tensioner_from_section(case.tensioner, case.name)
+    tensioner = tensioner_from_section(case.tensioner, case.source)
     dt, duration = case.solver.dt, case.solver.duration
     stride = output_stride(dt, case.output.dt)
     n_steps = int(round(duration / dt))
@@ -93,8 +104,8 @@ def run_prescribed_stroke(case: Case) -> Result:
     omega = 2.0 * math.pi / case.stroke.period
     s = tensioner.operating_stroke + case.stroke.amplitude * np.sin(omega * t)
     v = case.stroke.amplitude * omega * np.cos(omega * t)
-    _check_travel(tensioner, t, s)
     channels = _channels(tensioner, s, v)
+    _check_travel(case, tensioner, t, channels, stride)
     wall = wallclock.perf_counter() - started
 
     window = t >= case.output.transient - 1e-9 * dt

@@ -1,0 +1,203 @@
+"""Plots drawn from result files only (DESIGN rule 10): ``tensim plot`` (SPEC Sec. 10).
+
+Kinds: ``hysteresis`` (tension vs stroke, paper Fig. 5; vs relative displacement for coupled
+results, Figs 11c/16c), ``friction`` (friction parts vs stroke rate, Fig. 3; Stribeck part
+and stroke rate vs time, Fig. 4; tension-loss ratios vs time, Fig. 7), ``timeseries`` (any
+channels vs time, Fig. 6, 9-16), ``spectrum`` (wave elevation spectrum against the target),
+``sweep`` (summary columns against each other).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tensim.errors import CaseError
+from tensim.result import Result
+
+MN = 1e6
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _label(result: Result) -> str:
+    model = result.summary.get("model", "")
+    return f"{result.name} ({model})" if model else result.name
+
+
+def _need(result: Result, names: list[str], kind: str) -> None:
+    missing = [n for n in names if n not in result]
+    if missing:
+        raise CaseError(
+            f"{result.name}: --kind {kind} needs channel(s) {', '.join(missing)}, which this "
+            f"result does not have (it has: {', '.join(sorted(result.channels))})"
+        )
+
+
+def _hysteresis(plt: Any, results: list[Result]) -> Any:
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for result in results:
+        x_name = "relative_displacement" if "relative_displacement" in result else "stroke"
+        _need(result, [x_name, "tension"], "hysteresis")
+        ax.plot(result[x_name], result["tension"] / MN, lw=1.2, label=_label(result))
+    x_name = "relative_displacement" if "relative_displacement" in results[0] else "stroke"
+    ax.set_xlabel(f"{x_name.replace('_', ' ')} [m]")
+    ax.set_ylabel("tension [MN]")
+    ax.set_title("Tension against " + x_name.replace("_", " "))
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    return fig
+
+
+def _friction(plt: Any, results: list[Result]) -> Any:
+    result = results[0]
+    parts = ["friction_stribeck", "friction_viscous", "friction_pressure"]
+    _need(result, ["stroke_rate", "tension", *parts], "friction")
+    fig, axes = plt.subplots(3, 1, figsize=(8, 10))
+    v = result["stroke_rate"]
+    order = np.argsort(v)
+    for name in parts:
+        axes[0].plot(v[order], result[name][order] / 1e3, label=name.replace("friction_", ""))
+    total = sum(result[n] for n in parts)
+    axes[0].plot(v[order], total[order] / 1e3, "k", lw=1.5, label="total")
+    axes[0].set_xlabel("stroke rate [m/s]")
+    axes[0].set_ylabel("friction [kN]")
+    axes[0].set_title("Friction parts against stroke rate (paper Fig. 3)")
+    t = result.time
+    axes[1].plot(t, result["friction_stribeck"] / 1e3, label="Stribeck friction [kN]")
+    twin = axes[1].twinx()
+    twin.plot(t, v, "C1", lw=0.8, label="stroke rate [m/s]")
+    axes[1].set_xlabel("time [s]")
+    axes[1].set_ylabel("Stribeck friction [kN]")
+    twin.set_ylabel("stroke rate [m/s]")
+    axes[1].set_title("Stribeck friction and stroke rate (paper Fig. 4)")
+    tension = np.where(result["tension"] != 0, result["tension"], np.nan)
+    for name in parts:
+        axes[2].plot(t, 100 * np.abs(result[name]) / tension, label=name.replace("friction_", ""))
+    axes[2].plot(t, 100 * np.abs(total) / tension, "k", lw=1.2, label="total")
+    axes[2].set_xlabel("time [s]")
+    axes[2].set_ylabel("|friction| / tension [%]")
+    axes[2].set_title("Tension-loss ratios (paper Fig. 7)")
+    axes[0].legend(loc="upper left", fontsize=8)
+    axes[2].legend(loc="upper right", fontsize=8, framealpha=0.9, ncol=4)
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def _timeseries(plt: Any, results: list[Result], channels: list[str]) -> Any:
+    names = channels or ["tension", "stroke"]
+    for result in results:
+        _need(result, names, "timeseries")
+    fig, axes = plt.subplots(len(names), 1, figsize=(9, 2.6 * len(names)), sharex=True)
+    axes = np.atleast_1d(axes)
+    for ax, name in zip(axes, names, strict=True):
+        for result in results:
+            data = result[name]
+            scale, unit = (MN, "MN") if result.units(name) == "N" else (1.0, result.units(name))
+            ax.plot(result.time, data / scale, lw=0.9, label=_label(result))
+        ax.set_ylabel(f"{name.replace('_', ' ')} [{unit}]")
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("time [s]")
+    if len(results) > 1:
+        axes[0].legend()
+    fig.tight_layout()
+    return fig
+
+
+def _spectrum(plt: Any, results: list[Result]) -> Any:
+    result = results[0]
+    _need(result, ["wave_elevation"], "spectrum")
+    from tensim.post.spectrum import spectrum_plot_data
+
+    f_est, s_est, f_target, s_target = spectrum_plot_data(result)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    ax.plot(f_est, s_est, lw=1.0, label="estimated from wave_elevation (Welch)")
+    if f_target is not None:
+        ax.plot(f_target, s_target, "k--", lw=1.2, label="target spectrum")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("spectral density [m2/Hz]")
+    ax.set_xlim(0, 0.5)
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    return fig
+
+
+def _sweep(plt: Any, summary: Path, x: str | None, y: str | None) -> Any:
+    from tensim.io.summary import read_summary
+
+    if not x or not y:
+        raise CaseError("--kind sweep needs --x COLUMN and --y COLUMN")
+    rows = [r for r in read_summary(summary) if r.get("status", "ok") == "ok"]
+    if not rows:
+        raise CaseError(f"{summary}: no successful rows to plot")
+    for col in (x, y):
+        if col not in rows[0]:
+            raise CaseError(f"{summary}: no column {col!r} (columns: {', '.join(rows[0])})")
+    xs = np.array([float(r[x]) for r in rows])
+    ys = np.array([float(r[y]) for r in rows])
+    order = np.argsort(xs)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    ax.plot(xs[order], ys[order], "o-")
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    ax.grid(True, alpha=0.3)
+    return fig
+
+
+def _read(path: Path) -> Result:
+    from tensim.io.hdf5 import read_result
+
+    if not path.is_file():
+        raise CaseError(f"{path}: file not found")
+    try:
+        return read_result(path)
+    except (OSError, ValueError) as exc:
+        raise CaseError(f"{path}: not a tensim result file ({exc})") from None
+
+
+def make_plot(
+    source: Path,
+    kind: str,
+    channels: list[str],
+    compare: Path | None,
+    x: str | None,
+    y: str | None,
+    fmt: str,
+    out: Path | None,
+) -> Path:
+    """Draw one figure from result file(s) and save it; returns the file written."""
+    plt = _pyplot()
+    if kind == "sweep":
+        if not source.is_file():
+            raise CaseError(f"{source}: file not found")
+        fig = _sweep(plt, source, x, y)
+    else:
+        results = [_read(source)] + ([_read(compare)] if compare is not None else [])
+        if kind == "hysteresis":
+            fig = _hysteresis(plt, results)
+        elif kind == "friction":
+            fig = _friction(plt, results)
+        elif kind == "timeseries":
+            fig = _timeseries(plt, results, channels)
+        elif kind == "spectrum":
+            fig = _spectrum(plt, results)
+        else:
+            raise CaseError(f"--kind {kind}: unknown plot kind")
+    target = out if out is not None else source.with_name(f"{source.stem}_{kind}.{fmt}")
+    if target.suffix.lstrip(".") != fmt and out is None:
+        target = target.with_suffix(f".{fmt}")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(target, format=fmt, dpi=120)
+    plt.close(fig)
+    return target
