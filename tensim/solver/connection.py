@@ -1,0 +1,370 @@
+"""Implicit tensioner connection: a Moreau-type stick-slip step on the stroke (SPEC Sec. 2).
+
+At each stroke reversal the riser (axial EA/L about 2.9 MN/m) is far stiffer than the gas
+(about 0.2 MN/m for 3 cylinders), so the stroke *sticks* while the platform turns and the
+friction swings from ``+2 Fs`` to ``-2 Fs`` per cylinder. An explicit smooth sign would be a
+damper of slope ``2 n Fs / v_eps``: unstable at any practical dt. Here the friction is the
+unknown of a velocity-level step instead.
+
+**The step.** Let ``v`` [m/s] be the stroke rate at the end of the step, ``m_eff`` [kg] the
+effective mass of the stroke degree of freedom (the riser-top node's mass when the platform
+motion is given; ``1 / (1/m_riser + 1/m_platform)`` for two free bodies) and ``v_free`` the
+stroke rate at the end of the step with every force but friction applied explicitly. The
+friction ``F`` (all cylinders, positive adds tension) changes the stroke rate by
+``-dt F / m_eff``::
+
+    v = v_free - dt F / m_eff
+    stick:  F* = m_eff v_free / dt  (keeps v = 0);  stuck if |F*| <= B = n (Fs + Fs)
+    slip:   m_eff v / dt + n F_fr(v) = F*,  sgn v = sgn F*          (scalar, implicit)
+
+``B`` counts only the rest parts switched on (Stribeck ``Fs`` and pressure-dependent ``Fs``).
+For ``v > 0`` the left side ``h(v)`` rises from ``h(0+) = B < F*`` to ``h(F* dt/m_eff) > F*``,
+so the root is bracketed on ``(0, F* dt / m_eff]``. ``h`` is monotone (one root) when
+``m_eff / dt > n ((Fs - Fc) / vl - kv)`` (the steepest negative slope of the Stribeck part,
+at ``v = 0+``, partly offset by the viscous slope for ``av = 1``); with 30 t and dt = 1 ms
+the left side is 3e7 N s/m against 1.0e6 N s/m. :func:`connection_is_monotone` checks it.
+The root is found by Newton's method safeguarded by bisection on the bracket.
+
+**Stick onsets and the tension extremes.** In continuous time the tension peaks at the
+instant the stroke sticks: as ``v -> 0`` on the slip branch the friction tends to
+``+-B`` and the tension to ``n F_hyd(s_ext) +- B`` (``n [F_hyd +- 2 Fs]``); at the onset the
+constraint force jumps inside the bound (the riser top stops decelerating relative to
+the platform), so the peak is a spike a few ms wide and the tension of the first stuck
+step under-reads it by an amount that depends on dt (about 0.5 % of the range at 2 ms).
+:func:`stick_onset_tension` gives the exact one-sided limit at the onset; the solver's
+statistics include it as an event value, which removes the dt dependence of the range.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numba import njit
+
+from tensim.physics.tensioner import Tensioner, hydraulic_force_raw, hydraulic_stiffness_raw
+
+_MAX_ITERATIONS = 100
+
+
+@njit(cache=True)
+def slip_friction_raw(
+    v: float, n: float, fs: float, fc: float, vl: float, kv: float, av: float,
+    stribeck: bool, viscous: bool, pressure: bool,
+) -> tuple[float, float]:
+    """Friction of ``n`` cylinders [N] on the slip branch at stroke rate v != 0 [m/s].
+
+    ``n [(Fc + (Fs - Fc) exp(-|v|/vl)) + kv |v|^av + Fs] sgn v`` (paper Eq. 5), each part
+    switched by its flag. Returns (force [N], d force / d|v| [N s/m]).
+    """
+    speed = abs(v)
+    force = 0.0
+    slope = 0.0
+    if stribeck:
+        decay = math.exp(-speed / vl)
+        force += fc + (fs - fc) * decay
+        slope -= (fs - fc) / vl * decay
+    if viscous:
+        force += kv * speed**av
+        if speed > 0.0:
+            slope += kv * av * speed ** (av - 1.0)
+        elif av == 1.0:
+            slope += kv
+    if pressure:
+        force += fs
+    return n * math.copysign(force, v), n * slope
+
+
+@njit(cache=True)
+def static_friction_bound_raw(n: float, fs: float, stribeck: bool, pressure: bool) -> float:
+    """Largest friction of ``n`` cylinders at rest [N]: ``n (Fs [Stribeck] + Fs [pressure])``."""
+    total = 0.0
+    if stribeck:
+        total += fs
+    if pressure:
+        total += fs
+    return n * total
+
+
+@njit(cache=True)
+def friction_step(
+    v_free: float, effective_mass: float, dt: float, n: float, fs: float, fc: float,
+    vl: float, kv: float, av: float, stribeck: bool, viscous: bool, pressure: bool,
+) -> tuple[float, float, bool]:
+    """Moreau step of the stroke degree of freedom (module docstring).
+
+    v_free [m/s]: stroke rate at the end of the step without friction; effective_mass
+    [kg]; dt [s]; n active cylinders; fs, fc [N], vl [m/s], kv [N s/m], av [-] and the three
+    part switches of one cylinder. Returns (friction of all cylinders [N], stroke rate at
+    the end of the step [m/s], stuck flag). With no rest friction (``B = 0``: gas-only
+    model, or viscous only) the step never sticks and reduces to the explicit update.
+    """
+    rate = effective_mass / dt
+    f_stick = rate * v_free
+    bound = static_friction_bound_raw(n, fs, stribeck, pressure)
+    if bound > 0.0 and abs(f_stick) <= bound:
+        return f_stick, 0.0, True
+    target = abs(f_stick)
+    if target == 0.0:
+        return 0.0, 0.0, False
+    low = 0.0
+    high = target / rate
+    v = high
+    for _ in range(_MAX_ITERATIONS):
+        force, slope = slip_friction_raw(v, n, fs, fc, vl, kv, av, stribeck, viscous, pressure)
+        residual = rate * v + force - target
+        if residual > 0.0:
+            high = v
+        else:
+            low = v
+        step = residual / (rate + slope)
+        candidate = v - step
+        if not (low < candidate < high):
+            candidate = 0.5 * (low + high)
+        if abs(candidate - v) <= 1e-15 + 1e-13 * v or high - low <= 1e-15 + 1e-13 * v:
+            v = candidate
+            break
+        v = candidate
+    v = math.copysign(v, f_stick)
+    force, _ = slip_friction_raw(v, n, fs, fc, vl, kv, av, stribeck, viscous, pressure)
+    return force, v, False
+
+
+@njit(cache=True)
+def riser_top_step(
+    mass: float, dt: float, riser_velocity: float, platform_velocity: float,
+    other_force: float, hydraulic_force: float, n: float, fs: float, fc: float, vl: float,
+    kv: float, av: float, stribeck: bool, viscous: bool, pressure: bool,
+) -> tuple[float, float, bool, float]:
+    """Symplectic-Euler velocity update of the riser-top node with the implicit friction.
+
+    mass [kg] of the top node; riser_velocity [m/s] (vertical, up) at the start of the step;
+    platform_velocity [m/s]: the connection point's vertical velocity over the step (its
+    displacement increment / dt); other_force [N]: riser top element, weight, buoyancy,
+    damping (explicit, up positive); hydraulic_force [N]: ``n F_hyd(s)`` plus end stop, all
+    cylinders. The stroke rate is ``v = platform_velocity - riser_velocity``.
+    Returns (friction [N], stroke rate [m/s], stuck flag, riser velocity at the end [m/s]).
+    """
+    free_velocity = riser_velocity + dt * (other_force + hydraulic_force) / mass
+    friction, v, stuck = friction_step(
+        platform_velocity - free_velocity, mass, dt, n, fs, fc, vl, kv, av,
+        stribeck, viscous, pressure,
+    )
+    return friction, v, stuck, platform_velocity - v
+
+
+@njit(cache=True)
+def stick_onset_tension(
+    hydraulic_force: float, approach_stroke_rate: float, bound: float
+) -> float:
+    """Continuous-time tension extreme at a slip-to-stick transition [N].
+
+    ``n F_hyd(s_ext) + B sgn(v_approach)``: the one-sided limit of the slip friction as the
+    stroke rate tends to zero from the side it approached on (``B = n (Fs + Fs)``).
+    """
+    return hydraulic_force + math.copysign(bound, approach_stroke_rate)
+
+
+def connection_is_monotone(tensioner: Tensioner, effective_mass: float, dt: float) -> bool:
+    """Whether the slip equation has a unique root: ``m_eff/dt > n ((Fs - Fc)/vl - kv)``.
+
+    Conservative: the viscous slope counts only for ``av >= 1`` (for ``av < 1`` it is
+    infinite at rest and the condition holds anyway near ``v = 0``).
+    """
+    if tensioner.model != "hysteretic" or not tensioner.stribeck:
+        return True
+    fs, fc = tensioner.static_friction, tensioner.coulomb_friction
+    viscous = tensioner.viscous_coefficient if tensioner.viscous else 0.0
+    steepest = tensioner.n_active * ((fs - fc) / tensioner.stribeck_velocity - viscous)
+    return effective_mass / dt > steepest
+
+
+def friction_arguments(tensioner: Tensioner) -> tuple[Any, ...]:
+    """``(n, fs, fc, vl, kv, av, stribeck, viscous, pressure)`` for the njit kernels.
+
+    All switches are off outside the hysteretic model (gas only).
+    """
+    on = tensioner.model == "hysteretic"
+    return (
+        float(tensioner.n_active),
+        tensioner.static_friction,
+        tensioner.coulomb_friction,
+        tensioner.stribeck_velocity,
+        tensioner.viscous_coefficient,
+        tensioner.viscous_exponent,
+        on and tensioner.stribeck,
+        on and tensioner.viscous,
+        on and tensioner.pressure,
+    )
+
+
+def gas_arguments(tensioner: Tensioner) -> tuple[float, ...]:
+    """``(Ar, Ap, VA0, PA0, VB0, PB0, k)`` for :func:`hydraulic_force_raw` in a kernel."""
+    return (
+        tensioner.rod_annulus_area,
+        tensioner.piston_area,
+        tensioner.hp_volume,
+        tensioner.hp_pressure,
+        tensioner.lp_volume,
+        tensioner.lp_pressure,
+        tensioner.gas_exponent,
+    )
+
+
+_hydraulic_force = njit(cache=True)(hydraulic_force_raw)
+_hydraulic_stiffness = njit(cache=True)(hydraulic_stiffness_raw)
+
+
+# --- one-degree-of-freedom reference (SPEC Sec. 2) ---------------------------------------
+
+
+@njit(cache=True)
+def _end_stop(s: float, v: float, limit: float, stiffness: float, damping: float) -> float:
+    """Scalar end-stop force of one cylinder [N] (same law as ``tensioner.end_stop_raw``)."""
+    if s > limit:
+        return max(stiffness * (s - limit) + damping * v, 0.0)
+    if s < -limit:
+        return min(stiffness * (s + limit) + damping * v, 0.0)
+    return 0.0
+
+
+@njit(cache=True)
+def _platform_heave(t: float, amplitude: float, omega: float, ramp_time: float) -> float:
+    """Prescribed heave at the connection [m]: ``r(t) A sin(w t)``, half-cosine ramp r."""
+    ramp = 1.0
+    if t < ramp_time:
+        ramp = 0.5 * (1.0 - math.cos(math.pi * t / ramp_time))
+    return ramp * amplitude * math.sin(omega * t)
+
+
+@njit(cache=True)
+def _one_dof_kernel(  # type: ignore[no-untyped-def]
+    amplitude, period, ramp_time, spring, mass, damping, dt, n_steps, s0, linear, gas, stop,
+    friction_args,
+):
+    """Time loop of the 1-DOF reference; arrays per step, stick-onset and breakaway events."""
+    ar, ap, va0, pa0, vb0, pb0, k = gas
+    n, fs, fc, vl, kv, av, stribeck, viscous, pressure = friction_args
+    limit, stop_stiffness, stop_damping = stop
+    bound = static_friction_bound_raw(n, fs, stribeck, pressure)
+    f0 = _hydraulic_force(s0, ar, ap, va0, pa0, vb0, pb0, k)
+    k0 = _hydraulic_stiffness(s0, ar, ap, va0, pa0, vb0, pb0, k)
+    preload = n * f0  # static tension = spring preload + weight
+    omega = 2.0 * math.pi / period
+    tension = np.empty(n_steps)
+    hydraulic = np.empty(n_steps)
+    stroke = np.empty(n_steps)
+    rate = np.empty(n_steps)
+    riser = np.empty(n_steps)
+    platform = np.empty(n_steps)
+    stuck = np.zeros(n_steps, dtype=np.bool_)
+    onset_step = np.empty(n_steps // 2 + 1, dtype=np.int64)
+    onset_tension = np.empty(n_steps // 2 + 1)
+    breakaway_step = np.empty(n_steps // 2 + 1, dtype=np.int64)
+    n_onsets = 0
+    n_breakaways = 0
+    s, v, u, z = s0, 0.0, 0.0, 0.0
+    zp_old = 0.0
+    was_stuck = False
+    for i in range(n_steps):
+        t_new = (i + 1) * dt
+        zp = _platform_heave(t_new, amplitude, omega, ramp_time)
+        up = (zp - zp_old) / dt
+        if linear:
+            gas_force = n * (f0 + k0 * (s - s0))
+        else:
+            gas_force = n * _hydraulic_force(s, ar, ap, va0, pa0, vb0, pb0, k)
+        gas_force += n * _end_stop(s, v, limit, stop_stiffness, stop_damping)
+        other = -preload - spring * z - damping * u
+        friction, v_new, now_stuck, u = riser_top_step(
+            mass, dt, u, up, other, gas_force, n, fs, fc, vl, kv, av, stribeck, viscous, pressure
+        )
+        if now_stuck and not was_stuck and v != 0.0:
+            onset_step[n_onsets] = i
+            onset_tension[n_onsets] = stick_onset_tension(gas_force, v, bound)
+            n_onsets += 1
+        if was_stuck and not now_stuck:
+            breakaway_step[n_breakaways] = i - 1
+            n_breakaways += 1
+        v = v_new
+        s += dt * v
+        z += dt * u
+        zp_old = zp
+        was_stuck = now_stuck
+        tension[i] = gas_force + friction
+        hydraulic[i] = gas_force
+        stroke[i] = s
+        rate[i] = v
+        riser[i] = z
+        platform[i] = zp
+        stuck[i] = now_stuck
+    return (
+        tension, hydraulic, stroke, rate, riser, platform, stuck,
+        onset_step[:n_onsets], onset_tension[:n_onsets], breakaway_step[:n_breakaways],
+    )
+
+
+def run_one_dof_reference(
+    tensioner: Tensioner,
+    amplitude: float,
+    period: float,
+    spring: float,
+    mass: float,
+    damping_ratio: float,
+    dt: float,
+    duration: float,
+    ramp_periods: float = 3.0,
+    window_periods: int = 2,
+) -> dict[str, Any]:
+    """The one-degree-of-freedom stick-slip reference of SPEC Sec. 2.
+
+    The connection point heaves ``A sin(2 pi t / T)`` (half-cosine ramp over
+    ``ramp_periods``); the riser top is a mass ``mass`` [kg] on an axial spring ``spring``
+    [N/m] to the wellhead with ``damping_ratio`` of critical damping, pulled up by the
+    tensioner at its operating stroke ``s0`` (static: spring preload + weight =
+    ``n F_hyd(s0)``). Stroke ``s = s0 + z_platform - z_riser``. Integrated with the implicit
+    connection (:func:`riser_top_step`) at fixed ``dt`` [s] for ``duration`` [s].
+
+    Returns a dict of every-step arrays (``time``, ``tension`` [N], ``hydraulic_force``,
+    ``stroke`` [m], ``stroke_rate`` [m/s], ``riser_z``, ``platform_z`` [m], ``stuck``),
+    events (``onset_time``, ``onset_tension``, ``breakaway_time``, ``breakaway_tension``)
+    and statistics over the last ``window_periods`` periods: ``tension_min``/``max`` (every
+    step and the stick-onset event values), ``step_tension_min``/``max`` (steps only),
+    ``stroke_min``/``max``, ``stuck_fraction``.
+    """
+    n_steps = round(duration / dt)
+    critical = 2.0 * math.sqrt(spring * mass)
+    stop = (tensioner.stroke_limit, tensioner.end_stop_stiffness, tensioner.end_stop_damping)
+    out = _one_dof_kernel(
+        float(amplitude), float(period), ramp_periods * period, float(spring), float(mass),
+        damping_ratio * critical, float(dt), n_steps, tensioner.operating_stroke,
+        tensioner.model == "linear", gas_arguments(tensioner), stop, friction_arguments(tensioner),
+    )
+    tension, hydraulic, stroke, rate, riser, platform, stuck, i_on, t_on, i_off = out
+    time = dt * np.arange(1, n_steps + 1)
+    window = time > time[-1] - window_periods * period + 1e-9 * period
+    on_window = window[i_on]
+    extremes = np.concatenate([tension[window], t_on[on_window]])
+    return {
+        "time": time,
+        "tension": tension,
+        "hydraulic_force": hydraulic,
+        "stroke": stroke,
+        "stroke_rate": rate,
+        "riser_z": riser,
+        "platform_z": platform,
+        "stuck": stuck,
+        "onset_time": time[i_on],
+        "onset_tension": t_on,
+        "onset_hydraulic_force": hydraulic[i_on],
+        "breakaway_time": time[i_off],
+        "breakaway_tension": tension[i_off],
+        "tension_min": float(extremes.min()),
+        "tension_max": float(extremes.max()),
+        "step_tension_min": float(tension[window].min()),
+        "step_tension_max": float(tension[window].max()),
+        "stroke_min": float(stroke[window].min()),
+        "stroke_max": float(stroke[window].max()),
+        "stuck_fraction": float(np.mean(stuck[window])),
+    }
