@@ -48,18 +48,18 @@ def morison_force(
     along = np.sum(relative * unit, axis=1)
     normal = relative - along.reshape((m, 1)) * unit
     normal_speed = np.sqrt(np.sum(normal * normal, axis=1))
-    fluid_normal = fluid_acceleration - np.sum(fluid_acceleration * unit, axis=1).reshape(
-        (m, 1)
-    ) * unit
-    member_normal = member_acceleration - np.sum(member_acceleration * unit, axis=1).reshape(
-        (m, 1)
-    ) * unit
+    fluid_normal = (
+        fluid_acceleration - np.sum(fluid_acceleration * unit, axis=1).reshape((m, 1)) * unit
+    )
+    member_normal = (
+        member_acceleration - np.sum(member_acceleration * unit, axis=1).reshape((m, 1)) * unit
+    )
     ones = np.ones(m)
     drag = (0.5 * rho * cd_normal * diameter * length * normal_speed * ones).reshape((m, 1))
     volume = 0.25 * np.pi * diameter * diameter * length * ones
     froude_krylov = (rho * (1.0 + ca) * volume).reshape((m, 1))
     added = (rho * ca * volume).reshape((m, 1))
-    skin = (0.5 * rho * cd_axial * np.pi * diameter * length * np.abs(along) * along * ones)
+    skin = 0.5 * rho * cd_axial * np.pi * diameter * length * np.abs(along) * along * ones
     return (
         drag * normal
         + froude_krylov * fluid_normal

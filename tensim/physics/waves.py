@@ -311,9 +311,7 @@ class WaveField:
     gravity: float = STANDARD_GRAVITY
     water_density: float = SEAWATER_DENSITY
 
-    def elevation(
-        self, t0: float, dt: float, n: int, x: np.ndarray, y: np.ndarray
-    ) -> np.ndarray:
+    def elevation(self, t0: float, dt: float, n: int, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Full elevation [m] (with the Stokes-2 harmonic): (n, m) at points x, y (m,) [m]."""
         c = self.components
         phase = c.phase_factor(x, y)
@@ -324,9 +322,7 @@ class WaveField:
             eta += synthesis.harmonic_sum(2.0 * c.omega, coefficients, t0, dt, n)
         return eta
 
-    def _linear_coefficients(
-        self, z: np.ndarray, phase: np.ndarray, pressure: bool
-    ) -> np.ndarray:
+    def _linear_coefficients(self, z: np.ndarray, phase: np.ndarray, pressure: bool) -> np.ndarray:
         """(n_c, m, q) coefficients at heights z (m,): q = 6 (velocity, acceleration) or 1."""
         c = self.components
         horizontal, vertical, pressure_profile = depth_profiles(c.k[:, None], z[None, :], c.depth)
@@ -341,7 +337,13 @@ class WaveField:
         return np.concatenate([velocity, 1j * c.omega[:, None, None] * velocity], axis=-1)
 
     def _second_order_series(
-        self, z: np.ndarray, x: np.ndarray, y: np.ndarray, t0: float, dt: float, n: int,
+        self,
+        z: np.ndarray,
+        x: np.ndarray,
+        y: np.ndarray,
+        t0: float,
+        dt: float,
+        n: int,
         pressure: bool,
     ) -> np.ndarray:
         """Stokes-2 velocity+acceleration (n, m, 6) or pressure (n, m, 1) at fixed points."""
@@ -360,9 +362,7 @@ class WaveField:
         velocity = np.concatenate(
             [(wa * g_c)[..., None] * direction, (1j * wa * g_s)[..., None]], axis=-1
         )
-        coefficients = np.concatenate(
-            [velocity, 2j * c.omega[:, None, None] * velocity], axis=-1
-        )
+        coefficients = np.concatenate([velocity, 2j * c.omega[:, None, None] * velocity], axis=-1)
         return synthesis.harmonic_sum(2 * c.omega, coefficients, t0, dt, n)
 
     def _evaluate(
@@ -387,8 +387,15 @@ class WaveField:
         return out, eta
 
     def _stretched(
-        self, t0: float, dt: float, n: int, x: np.ndarray, y: np.ndarray, z: np.ndarray,
-        eta: np.ndarray, pressure: bool,
+        self,
+        t0: float,
+        dt: float,
+        n: int,
+        x: np.ndarray,
+        y: np.ndarray,
+        z: np.ndarray,
+        eta: np.ndarray,
+        pressure: bool,
     ) -> np.ndarray:
         c = self.components
         h = c.depth
@@ -449,8 +456,14 @@ def spectrum_of(waves: WavesSection) -> WaveSpectrum:
     if waves.kind not in ("pm", "jonswap") or waves.hs is None:
         raise ValueError(f"waves of kind {waves.kind!r} have no spectrum (need pm or jonswap)")
     return make_spectrum(
-        waves.kind, waves.hs, tp=waves.tp, tz=waves.tz, t1=waves.t1, gamma=waves.gamma,
-        f_min=waves.f_min, f_max=waves.f_max,
+        waves.kind,
+        waves.hs,
+        tp=waves.tp,
+        tz=waves.tz,
+        t1=waves.t1,
+        gamma=waves.gamma,
+        f_min=waves.f_min,
+        f_max=waves.f_max,
     )
 
 
@@ -469,21 +482,40 @@ def build_wave_field(
     """
     ramp_duration = default_ramp(waves) if ramp is None else float(ramp)
     if waves is None or waves.kind == "none":
-        return WaveField(calm_components(water_depth), ramp_duration, gravity=gravity,
-                         water_density=water_density)
+        return WaveField(
+            calm_components(water_depth),
+            ramp_duration,
+            gravity=gravity,
+            water_density=water_density,
+        )
     heading = math.radians(waves.heading_deg)
     if waves.kind in ("airy", "stokes2"):
         if waves.amplitude is None or waves.period is None:
             raise ValueError("a regular wave needs amplitude and period")
         components = regular_components(
-            waves.amplitude, waves.period, heading, math.radians(waves.phase_deg),
-            water_depth, gravity,
+            waves.amplitude,
+            waves.period,
+            heading,
+            math.radians(waves.phase_deg),
+            water_depth,
+            gravity,
         )
-        return WaveField(components, ramp_duration, second_order=waves.kind == "stokes2",
-                         gravity=gravity, water_density=water_density)
+        return WaveField(
+            components,
+            ramp_duration,
+            second_order=waves.kind == "stokes2",
+            gravity=gravity,
+            water_density=water_density,
+        )
     components = irregular_components(
-        spectrum_of(waves), heading, water_depth, duration, waves.seed,
-        waves.random_amplitudes, gravity,
+        spectrum_of(waves),
+        heading,
+        water_depth,
+        duration,
+        waves.seed,
+        waves.random_amplitudes,
+        gravity,
     )
-    return WaveField(components, ramp_duration, stretching=True, gravity=gravity,
-                     water_density=water_density)
+    return WaveField(
+        components, ramp_duration, stretching=True, gravity=gravity, water_density=water_density
+    )

@@ -66,9 +66,7 @@ def harmonic_sum(
     return out.reshape((n, *tail))
 
 
-def _direct_sum(
-    omega: np.ndarray, flat: np.ndarray, t0: float, dt: float, n: int
-) -> np.ndarray:
+def _direct_sum(omega: np.ndarray, flat: np.ndarray, t0: float, dt: float, n: int) -> np.ndarray:
     out = np.empty((n, flat.shape[1]))
     block = max(1, _DIRECT_BLOCK // omega.size)
     for start in range(0, n, block):
@@ -77,9 +75,7 @@ def _direct_sum(
     return out
 
 
-def _chirp_sum(
-    omega: np.ndarray, flat: np.ndarray, t0: float, dt: float, n: int
-) -> np.ndarray:
+def _chirp_sum(omega: np.ndarray, flat: np.ndarray, t0: float, dt: float, n: int) -> np.ndarray:
     n_c = omega.size
     d_omega = (omega[-1] - omega[0]) / (n_c - 1)
     block = min(n, max(8192, 4 * n_c))

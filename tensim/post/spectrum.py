@@ -59,6 +59,11 @@ def welch_spectrum(
         raise ValueError(f"dt must be > 0 s (got {dt} s)")
     per_segment = min(record.size, max(8, int(math.floor(segment_duration / dt))))
     return sps.welch(
-        record, fs=1.0 / dt, window="hann", nperseg=per_segment, noverlap=per_segment // 2,
-        detrend="constant", scaling="density",
+        record,
+        fs=1.0 / dt,
+        window="hann",
+        nperseg=per_segment,
+        noverlap=per_segment // 2,
+        detrend="constant",
+        scaling="density",
     )
