@@ -71,7 +71,8 @@ def _direct_sum(omega: np.ndarray, flat: np.ndarray, t0: float, dt: float, n: in
     block = max(1, _DIRECT_BLOCK // omega.size)
     for start in range(0, n, block):
         t = t0 + dt * np.arange(start, min(n, start + block))
-        out[start : start + t.size] = (np.exp(1j * np.outer(t, omega)) @ flat).real
+        angle = np.outer(t, omega)
+        out[start : start + t.size] = np.cos(angle) @ flat.real - np.sin(angle) @ flat.imag
     return out
 
 
