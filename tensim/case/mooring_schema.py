@@ -113,7 +113,7 @@ class MooringSection(StrictModel):
     anchor_radius: Positive[Length] | None = None
     fairlead_radius: NonNegative[Length] | None = None
     fairlead_z: Length | None = None
-    table: TableSpec = TableSpec()
+    table: TableSpec = TableSpec.model_validate({})
 
     @model_validator(mode="after")
     def _consistent(self) -> MooringSection:

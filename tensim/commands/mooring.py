@@ -146,7 +146,7 @@ def write_mooring_curve(case_path: Path, out_dir: Path | None, overrides: list[s
         raise RunError("mooring: the restoring curve has non-finite forces")
     folder = Path(out_dir) if out_dir is not None else Path("results") / case.name
     header = ["surge", "force_x", *[f"tension_{i + 1}" for i in range(system.n_lines)]]
-    rows = [
+    rows: list[list[object]] = [
         [f"{s:.6g}", f"{f:.8g}", *[f"{t:.8g}" for t in tensions]]
         for s, f, tensions in zip(curve["surge"], curve["force_x"], curve["tensions"], strict=True)
     ]

@@ -208,19 +208,7 @@ class MooringSystem:
             result[:, j] = -(self.static_force(x + dx) - self.static_force(x - dx)) / (2 * step)
         return result
 
-    def kernel_arrays(
-        self,
-    ) -> tuple[
-        np.ndarray,
-        np.ndarray,
-        np.ndarray,
-        np.ndarray,
-        np.ndarray,
-        np.ndarray,
-        np.ndarray,
-        np.ndarray,
-        np.ndarray,
-    ]:
+    def kernel_arrays(self) -> tuple[np.ndarray, ...]:
         """Plain arrays for :func:`mooring_force_kernel`, in its argument order.
 
         ``(fairleads_body (n, 3), anchors (n, 3), type_index (n,) int64, knots_x (k, nx),

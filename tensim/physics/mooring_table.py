@@ -196,7 +196,7 @@ def cached_arrays(
         cache_dir.mkdir(parents=True, exist_ok=True)
         handle, temp = tempfile.mkstemp(dir=cache_dir, prefix=path.name, suffix=".tmp")
         with os.fdopen(handle, "wb") as stream:
-            np.savez(stream, **arrays)
+            np.savez(stream, **arrays)  # type: ignore[arg-type]
         os.replace(temp, path)
     except OSError as exc:
         LOG.warning("mooring cache %s not written (%s)", path, exc)
