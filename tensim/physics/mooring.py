@@ -95,6 +95,10 @@ class MooringSystem:
     type_index: np.ndarray
     tables: tuple[FairleadForceTable, ...]
 
+    def __post_init__(self) -> None:
+        for array in (self.fairleads_body, self.anchors, self.type_index):
+            array.flags.writeable = False  # parameters are immutable (DESIGN rule 3)
+
     @property
     def n_lines(self) -> int:
         """Number of lines."""

@@ -61,6 +61,8 @@ class FairleadForceTable:
     _splines: tuple[RectBivariateSpline, RectBivariateSpline] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        for array in (self.spans, self.heights, self.horizontal, self.vertical):
+            array.flags.writeable = False  # parameters are immutable (DESIGN rule 3)
         splines = tuple(
             RectBivariateSpline(self.spans, self.heights, values, kx=_DEGREE, ky=_DEGREE, s=0)
             for values in (self.horizontal, self.vertical)
@@ -125,8 +127,8 @@ def tabulate(
     gravity: float,
 ) -> FairleadForceTable:
     """Solve the line with MoorPy at every grid point (sweeping spans with warm starts)."""
-    spans = np.asarray(spans, dtype=float)
-    heights = np.asarray(heights, dtype=float)
+    spans = np.array(spans, dtype=float)  # copies: the table freezes its arrays
+    heights = np.array(heights, dtype=float)
     solver = MoorPyLine(line_type, water_density, gravity, float(heights[-1]))
     horizontal = np.empty((spans.size, heights.size))
     vertical = np.empty_like(horizontal)
@@ -229,10 +231,10 @@ def load_or_tabulate(
     arrays = cached_arrays(cache_dir, f"mooring-table-{name}", payload, compute)
     return FairleadForceTable(
         line_type,
-        np.asarray(spans, dtype=float),
-        np.asarray(heights, dtype=float),
-        arrays["horizontal"],
-        arrays["vertical"],
+        np.array(spans, dtype=float),  # copies: the table freezes its arrays
+        np.array(heights, dtype=float),
+        np.array(arrays["horizontal"], dtype=float),
+        np.array(arrays["vertical"], dtype=float),
     )
 
 
