@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import logging
+import sys
 from collections.abc import Callable
 from enum import Enum
 from pathlib import Path
@@ -198,6 +199,110 @@ def mooring(case: CaseArg, out: OutOpt = None, overrides: SetOpt = None) -> None
             typer.echo(f"wrote {path}")
 
     guarded(action)
+
+
+@app.command()
+def sweep(
+    case: CaseArg,
+    param: Annotated[
+        list[str] | None, typer.Option("--param", help="Key path to sweep (repeatable).")
+    ] = None,
+    values: Annotated[
+        list[str] | None,
+        typer.Option("--values", help="start:stop:step (inclusive) or a comma list, per --param."),
+    ] = None,
+    zipped: Annotated[bool, typer.Option("--zip", help="Pair the lists instead of crossing.")] = False,
+    points: Annotated[
+        Path | None, typer.Option("--points", help="CSV: a column per key path, optional weight.")
+    ] = None,
+    overrides: SetOpt = None,
+    workers: Annotated[int | None, typer.Option("--workers", min=1)] = None,
+    scheduler: Annotated[
+        str | None, typer.Option("--scheduler", help="Dask scheduler address, tcp://HOST:PORT.")
+    ] = None,
+    local_cluster: Annotated[
+        bool, typer.Option("--local-cluster", help="Run on a Dask LocalCluster.")
+    ] = False,
+    force: Annotated[bool, typer.Option("--force", help="Re-run points that exist.")] = False,
+    out: OutOpt = None,
+    quiet: QuietOpt = False,
+    verbose: VerboseOpt = False,
+) -> None:
+    """Run a case over a list or range of any parameters, in parallel; resumable."""
+    _setup_logging(quiet, verbose)
+
+    def action() -> int:
+        from tensim import sweep as sweeping
+
+        base = _load(case, overrides)
+        params = list(param or [])
+        specs = list(values or [])
+        if points is not None:
+            if params:
+                raise CaseError("sweep: give either --points or --param/--values, not both")
+            point_list = sweeping.csv_points(base.name, points)
+        else:
+            if len(params) != len(specs):
+                raise CaseError(
+                    f"sweep: each --param needs one --values (got {len(params)} --param, "
+                    f"{len(specs)} --values)"
+                )
+            point_list = sweeping.grid_points(base.name, list(zip(params, specs, strict=True)),
+                                              zipped)
+        out_dir = out if out is not None else Path("results") / f"{base.name}_sweep"
+        report = sweeping.run_sweep(
+            case, point_list, out_dir, list(overrides or []), workers, scheduler,
+            local_cluster, force, None if quiet else _progress_bar(),
+        )
+        if not quiet:
+            typer.echo(_final_table(report.rows))
+            typer.echo(
+                f"{len(report.rows)} points: {report.ran} run, {report.skipped} skipped "
+                f"(complete), {report.failed} failed; wrote {out_dir / 'summary.csv'}"
+            )
+        return EXIT_RUN_FAILED if report.failed else 0
+
+    code = guarded(action, verbose)
+    if code:
+        raise typer.Exit(code)
+
+
+def _progress_bar() -> Callable[[int, int, int], None] | None:
+    if not sys.stderr.isatty():
+        return None
+    import time
+
+    started = time.monotonic()
+
+    def show(done: int, failed: int, total: int) -> None:
+        elapsed = time.monotonic() - started
+        left = elapsed / max(done, 1) * (total - done)
+        bar = "#" * int(30 * done / total)
+        sys.stderr.write(
+            f"\r[{bar:<30}] {done}/{total} done, {failed} failed, {left:5.0f} s left"
+        )
+        if done == total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    return show
+
+
+def _final_table(rows: list[dict[str, Any]]) -> str:
+    width = max([5, *(len(str(row.get("case", ""))) for row in rows)])
+    lines = [f"{'point':<{width}} {'status':<7} {'tension range [MN]':>19} {'stroke range [m]':>17}"]
+    for row in rows:
+        def number(key: str, scale: float = 1.0) -> str:
+            try:
+                return f"{float(row.get(key, 'nan')) / scale:.4f}"
+            except (TypeError, ValueError):
+                return "-"
+
+        lines.append(
+            f"{str(row.get('case', '')):<{width}} {str(row.get('status', '')):<7} "
+            f"{number('tension_range', 1e6):>19} {number('stroke_range'):>17}"
+        )
+    return "\n".join(lines)
 
 
 def main() -> None:

@@ -115,16 +115,36 @@ def _timeseries(plt: Any, results: list[Result], channels: list[str]) -> Any:
     return fig
 
 
+def _case_waves(result: Result) -> Any:
+    """The waves section of the case stored with a result (None if absent)."""
+    import yaml
+
+    from tensim.case.load import validate
+
+    text = result.metadata.get("case_yaml", "")
+    if not text:
+        return None
+    return validate(yaml.safe_load(text), result.name).waves
+
+
 def _spectrum(plt: Any, results: list[Result]) -> Any:
     result = results[0]
     _need(result, ["wave_elevation"], "spectrum")
-    from tensim.post.spectrum import spectrum_plot_data
+    from tensim.post.spectrum import has_spectrum, regular_line, target_spectrum, welch_spectrum
 
-    f_est, s_est, f_target, s_target = spectrum_plot_data(result)
+    transient = float(result.summary.get("transient", 0.0) or 0.0)
+    keep = result.time >= transient
+    dt = float(result.time[1] - result.time[0])
+    f_est, s_est = welch_spectrum(result["wave_elevation"][keep], dt)
     fig, ax = plt.subplots(figsize=(7, 5))
     ax.plot(f_est, s_est, lw=1.0, label="estimated from wave_elevation (Welch)")
-    if f_target is not None:
-        ax.plot(f_target, s_target, "k--", lw=1.2, label="target spectrum")
+    waves = _case_waves(result)
+    if has_spectrum(waves):
+        f = np.linspace(0.005, 0.6, 600)
+        ax.plot(f, target_spectrum(waves, f), "k--", lw=1.2, label="target spectrum (truncated)")
+    elif waves is not None and waves.kind in ("airy", "stokes2"):
+        f_line, variance = regular_line(waves)
+        ax.axvline(f_line, color="k", ls="--", lw=1.0, label=f"regular wave, a^2/2 = {variance:.2f} m2")
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("spectral density [m2/Hz]")
     ax.set_xlim(0, 0.5)

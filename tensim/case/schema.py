@@ -24,7 +24,7 @@ from tensim.case.types import (
     Time,
     Velocity,
 )
-from tensim.case.waves_schema import WavesSection
+from tensim.case.waves_schema import WavesSection, steepness_problem
 
 
 class Current(StrictModel):
@@ -63,7 +63,7 @@ class OutputSection(StrictModel):
 class Case(StrictModel):
     """A complete tensim case, every value in SI."""
 
-    name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.\-]+$")
+    name: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.=\-]+$")
     description: str = ""
     environment: EnvironmentSection = EnvironmentSection()
     waves: WavesSection | None = None
@@ -85,6 +85,11 @@ class Case(StrictModel):
     def _runnable(self) -> Case:
         if self.stroke is not None and self.tensioner is None:
             raise ValueError("a prescribed 'stroke' needs a 'tensioner' section")
+        if self.waves is not None:
+            env = self.environment
+            problem = steepness_problem(self.waves, env.water_depth, env.gravity)
+            if problem:
+                raise ValueError(f"waves: {problem}")
         if self.output.transient >= self.solver.duration:
             raise ValueError(
                 f"output.transient must be < solver.duration (got {self.output.transient} s "

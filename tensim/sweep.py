@@ -1,0 +1,319 @@
+"""Parametric and sea-state sweeps (SPEC Secs 10, 13): local process pool or Dask.
+
+A sweep is a list of *points*, each a set of ``key.path=value`` overrides of one case.
+Every point is validated before any run; the same function :func:`run_point` runs in a
+local process pool or on Dask workers, returns its result to the client, and the client
+writes every file (one HDF5 per point, one ``summary.csv`` rewritten atomically after each
+point). Re-running skips points whose complete outputs exist; a point that fails at run
+time is recorded as ``failed`` and the others go on.
+"""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import logging
+import math
+import os
+import re
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from tensim.errors import CaseError, RunError
+
+LOG = logging.getLogger(__name__)
+
+#: Environment that pins numba and BLAS to one thread per worker (SPEC Sec. 12).
+SINGLE_THREAD_ENV = {
+    "NUMBA_NUM_THREADS": "1",
+    "OMP_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+    "MKL_NUM_THREADS": "1",
+}
+
+
+@dataclass(frozen=True)
+class Point:
+    """One sweep point: its name (file stem), swept values and extra summary columns."""
+
+    name: str
+    values: dict[str, Any]
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def overrides(self) -> list[str]:
+        """``--set`` strings of the swept values (YAML flow, so types survive)."""
+        return [f"{key}={_yaml_scalar(value)}" for key, value in self.values.items()]
+
+
+def _yaml_scalar(value: Any) -> str:
+    return yaml.safe_dump(value, default_flow_style=True).strip().removesuffix("...").strip()
+
+
+def parse_values(spec: str, key: str) -> list[Any]:
+    """``start:stop:step`` (inclusive, floats) or a comma list (each item YAML-parsed)."""
+    text = spec.strip()
+    if not text:
+        raise CaseError(f"--param {key}: empty value list")
+    if ":" in text and "," not in text:
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise CaseError(f"--values {spec!r} for {key}: expected start:stop:step")
+        try:
+            start, stop, step = (float(p) for p in parts)
+        except ValueError:
+            raise CaseError(f"--values {spec!r} for {key}: start:stop:step must be numbers") from None
+        if step <= 0 or stop < start or not all(map(math.isfinite, (start, stop, step))):
+            raise CaseError(
+                f"--values {spec!r} for {key}: need step > 0 and stop >= start "
+                f"(got start {start}, stop {stop}, step {step})"
+            )
+        count = int(math.floor((stop - start) / step + 1e-9)) + 1
+        return [_tidy(start + i * step) for i in range(count)]
+    items = [item.strip() for item in text.split(",")]
+    if any(not item for item in items):
+        raise CaseError(f"--values {spec!r} for {key}: empty item in the list")
+    try:
+        return [yaml.safe_load(item) for item in items]
+    except yaml.YAMLError:
+        raise CaseError(f"--values {spec!r} for {key}: an item is not valid YAML") from None
+
+
+def _tidy(value: float) -> float | int:
+    rounded = round(value, 10)
+    return int(rounded) if rounded.is_integer() else rounded
+
+
+def _point_name(case_name: str, values: dict[str, Any]) -> str:
+    parts = [case_name]
+    for key, value in values.items():
+        parts.append(f"{key}={value}")
+    name = "__".join(parts)
+    return re.sub(r"[^A-Za-z0-9_.=\-]+", "-", name)
+
+
+def grid_points(
+    case_name: str, params: Sequence[tuple[str, str]], zipped: bool = False
+) -> list[Point]:
+    """Points of ``--param KEY --values SPEC`` pairs: their product, or zipped."""
+    if not params:
+        raise CaseError("sweep: give at least one --param KEY --values SPEC (or --points FILE)")
+    keys = [key for key, _ in params]
+    if len(set(keys)) != len(keys):
+        raise CaseError(f"sweep: a key path is given twice ({', '.join(keys)})")
+    lists = [parse_values(spec, key) for key, spec in params]
+    if zipped:
+        lengths = {len(values) for values in lists}
+        if len(lengths) != 1:
+            raise CaseError(
+                f"--zip needs value lists of equal length (got {', '.join(map(str, map(len, lists)))})"
+            )
+        combos: Iterator[tuple[Any, ...]] = zip(*lists, strict=True)
+    else:
+        combos = itertools.product(*lists)
+    points = []
+    for combo in combos:
+        values = dict(zip(keys, combo, strict=True))
+        points.append(Point(_point_name(case_name, values), values))
+    return points
+
+
+def csv_points(case_name: str, path: Path) -> list[Point]:
+    """Points of a ``--points`` CSV: one column per key path, optional ``weight`` column."""
+    if not path.is_file():
+        raise CaseError(f"--points {path}: file not found")
+    with path.open(newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise CaseError(f"--points {path}: no rows")
+    points = []
+    for i, row in enumerate(rows, start=2):
+        extra: dict[str, Any] = {}
+        values: dict[str, Any] = {}
+        for key, text in row.items():
+            if key is None or text is None or text.strip() == "":
+                raise CaseError(f"--points {path}: line {i}: missing value (column {key!r})")
+            value = yaml.safe_load(text)
+            if key == "weight":
+                extra["weight"] = float(value)
+            else:
+                values[key] = value
+        points.append(Point(_point_name(case_name, values), values, extra))
+    return points
+
+
+def validate_points(case_path: Path, points: list[Point], overrides: list[str]) -> list[dict]:
+    """Validate every point before any run; returns each point's case dictionary.
+
+    Raises one :class:`CaseError` listing every invalid point (exit 1, nothing run).
+    """
+    from tensim.case.load import case_dict, validate
+    from tensim.solver.checks import check_case
+
+    if not points:
+        raise CaseError("sweep: no points")
+    names = [p.name for p in points]
+    if len(set(names)) != len(names):
+        raise CaseError("sweep: two points have the same values (duplicate points)")
+    problems: list[str] = []
+    dicts = []
+    for point in points:
+        try:
+            data = case_dict(case_path, [*overrides, *point.overrides(), f"name={point.name}"])
+            case = validate(data, f"{case_path} [{', '.join(point.overrides())}]")
+            check_case(case, case.source)
+            dicts.append(case.model_dump(mode="json"))
+        except CaseError as exc:
+            problems.extend(exc.problems)
+    if problems:
+        raise CaseError(problems)
+    return dicts
+
+
+def run_point(case_data: dict[str, Any]) -> tuple[dict[str, Any], Any]:
+    """Run one validated point (in a worker). Returns (summary row, Result or partial)."""
+    from tensim.api import failed_summary, run_case
+    from tensim.case.load import validate
+
+    case = validate(case_data, str(case_data.get("name", "point")))
+    try:
+        result = run_case(case)
+    except RunError as error:
+        return failed_summary(case, error), error.partial
+    return dict(result.summary), result
+
+
+def _pin_threads() -> None:
+    """Worker set-up: one numba/BLAS thread, warnings-only logging."""
+    os.environ.update(SINGLE_THREAD_ENV)
+    logging.getLogger("tensim").setLevel(logging.WARNING)
+
+
+@dataclass
+class SweepReport:
+    """What a sweep did: rows in point order, and counts."""
+
+    rows: list[dict[str, Any]]
+    ran: int
+    skipped: int
+    failed: int
+
+
+Submit = Callable[[list[dict[str, Any]]], Iterator[tuple[int, tuple[dict[str, Any], Any]]]]
+
+
+def _process_pool(workers: int) -> Submit:
+    def submit(payloads: list[dict[str, Any]]) -> Iterator[tuple[int, tuple[dict, Any]]]:
+        _pin_threads()
+        import multiprocessing
+
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                                 initializer=_pin_threads) as pool:
+            futures: dict[Future, int] = {
+                pool.submit(run_point, payload): i for i, payload in enumerate(payloads)
+            }
+            for future in as_completed(futures):
+                yield futures[future], future.result()
+
+    return submit
+
+
+def _dask(scheduler: str | None, workers: int) -> Submit:
+    def submit(payloads: list[dict[str, Any]]) -> Iterator[tuple[int, tuple[dict, Any]]]:
+        from dask.distributed import Client, LocalCluster
+        from dask.distributed import as_completed as dask_completed
+
+        _pin_threads()
+        cluster = None
+        if scheduler is None:
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   host="127.0.0.1", dashboard_address=None)
+        client = Client(cluster if cluster is not None else scheduler)
+        try:
+            client.run(_pin_threads)
+            futures = [client.submit(run_point, p, pure=False) for p in payloads]
+            index = {f.key: i for i, f in enumerate(futures)}
+            for future in dask_completed(futures):
+                yield index[future.key], future.result()
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+
+    return submit
+
+
+def executor(workers: int, scheduler: str | None, local_cluster: bool) -> Submit:
+    """The point runner: process pool (default), a Dask scheduler, or a Dask LocalCluster."""
+    if scheduler is not None or local_cluster:
+        return _dask(scheduler, workers)
+    return _process_pool(workers)
+
+
+def _existing_rows(summary: Path) -> dict[str, dict[str, Any]]:
+    if not summary.is_file():
+        return {}
+    from tensim.io.summary import read_summary
+
+    return {row["case"]: dict(row) for row in read_summary(summary)}
+
+
+def run_sweep(
+    case_path: Path,
+    points: list[Point],
+    out_dir: Path,
+    overrides: list[str] | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    local_cluster: bool = False,
+    force: bool = False,
+    progress: Callable[[int, int, int], None] | None = None,
+) -> SweepReport:
+    """Validate all points, run those without complete outputs, write files as they finish."""
+    from tensim.io.hdf5 import is_complete, write_result
+    from tensim.io.summary import write_summary
+
+    payloads = validate_points(case_path, points, overrides or [])
+    out_dir.mkdir(parents=True, exist_ok=True)
+    summary_path = out_dir / "summary.csv"
+    previous = {} if force else _existing_rows(summary_path)
+    rows: list[dict[str, Any] | None] = [None] * len(points)
+    todo = []
+    for i, point in enumerate(points):
+        h5 = out_dir / f"{point.name}.h5"
+        old = previous.get(point.name)
+        if old is not None and old.get("status") == "ok" and is_complete(h5):
+            rows[i] = old
+        else:
+            todo.append(i)
+    skipped = len(points) - len(todo)
+    failed = 0
+    done = 0
+
+    def flush() -> None:
+        write_summary([r for r in rows if r is not None], summary_path)
+
+    if todo:
+        submit = executor(workers or os.cpu_count() or 1, scheduler, local_cluster)
+        for j, (row, result) in submit([payloads[i] for i in todo]):
+            i = todo[j]
+            point = points[i]
+            row = {**row, **point.values, **point.extra}
+            if result is not None:
+                write_result(result, out_dir / f"{point.name}.h5")
+            if row.get("status") == "failed":
+                failed += 1
+                LOG.warning("point %s failed: %s", point.name, row.get("error"))
+            rows[i] = row
+            done += 1
+            flush()
+            if progress is not None:
+                progress(done + skipped, failed, len(points))
+    else:
+        flush()
+    return SweepReport([r for r in rows if r is not None], len(todo), skipped, failed)
