@@ -239,7 +239,7 @@ def _platform_heave(t: float, amplitude: float, omega: float, ramp_time: float) 
 
 
 @njit(cache=True)
-def _one_dof_kernel(  # type: ignore[no-untyped-def]
+def _one_dof_kernel(
     amplitude, period, ramp_time, spring, mass, damping, dt, n_steps, s0, linear, gas, stop,
     friction_args,
 ):

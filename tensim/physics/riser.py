@@ -1,0 +1,458 @@
+"""Lumped-mass finite-element model of a top-tensioned riser in the wave plane (SPEC Sec. 5).
+
+Geometry: ``N`` elements, nodes ``0..N`` from the wellhead (node 0, fixed) to the tension
+ring (node N), coordinates ``x`` (horizontal, along the wave heading) and ``z`` (up), SI
+units. Arrays are per node ``(N+1,)`` or per element ``(N,)``; a 3-D version would add a
+``y`` array and a second bending plane.
+
+Internal forces (all in :func:`internal_forces`, compiled with numba):
+
+- **axial**: element ``j`` is a spring on the actual node distance ``l_j`` (large rotations
+  exact) carrying the effective tension ``T_j = EA / l0_j [(l_j - l0_j) + beta dl_j/dt]``
+  (the strain is taken from the effective tension: the pressure-induced strain, about
+  7e-5 at the wellhead, is neglected);
+- **bending**: a rotational spring at each interior node, ``M_i = EI / l*_i theta_i``
+  with ``theta_i = phi_i - phi_{i-1}`` the turning angle between adjacent elements and
+  ``l*_i = (l0_{i-1} + l0_i) / 2`` (curvature ``theta_i / l*_i``; energy
+  ``sum 1/2 (EI/l*) theta^2``); flex joints are the same springs between the end
+  elements and the wellhead / platform axes, stiffness ``k_lower``, ``k_upper``
+  (0: pinned);
+- **structural damping**: Rayleigh, stiffness-proportional on the material stiffness
+  (``C = beta K``, ``beta = 2 zeta / omega_1`` at the first axial mode): a dashpot
+  ``beta EA / l0`` on each element's stretching rate and ``beta EI / l*`` on each turning
+  rate.
+
+External loads: submerged weight per node (pipe + contents + modules in air, minus the
+displaced water of its wetted part), Morison loads (:func:`hydro_loads`, via
+``physics/morison.py``) with the normal added mass kept on the left side
+(:func:`node_mass_matrices`). Masses are lumped: each node carries half of each adjacent
+element (steel + internal fluid, which moves with the pipe, + modules); the top node also
+carries the tension ring ``top_mass``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numba import njit
+
+from tensim.case.riser_schema import RiserSection
+from tensim.physics.morison import morison_force
+
+_morison = njit(cache=True)(morison_force)
+
+GRADING_RATIO = 4.0  # coarsest / finest element of a graded mesh [-]
+TOP_ZONE = 100.0  # [m] refined zone below the tension ring (SPEC Sec. 5)
+BOTTOM_ZONE = 20.0  # [m] refined zone above the lower flex joint
+TRANSITION = 50.0  # [m] e-folding length of the grading outside the refined zones
+
+
+@dataclass(frozen=True)
+class RiserModel:
+    """Parameters of the lumped-mass riser (SI units); arrays per node or per element.
+
+    Node rest positions are along the vertical from the wellhead, unstretched.
+    ``bend_stiffness[i]`` [N m/rad] is the rotational spring at node i (``EI / l*`` inside,
+    the flex joints at 0 and N); ``axial_damping`` [N s/m] per element and
+    ``bend_damping`` [N m s/rad] per node are the Rayleigh dashpots.
+    """
+
+    node_x: np.ndarray  # (N+1,) rest x [m]
+    node_z: np.ndarray  # (N+1,) rest z [m]
+    arc_length: np.ndarray  # (N+1,) unstretched distance from the wellhead [m]
+    rest_length: np.ndarray  # (N,) l0 [m]
+    axial_stiffness: np.ndarray  # (N,) EA [N]
+    bending_stiffness: float  # EI [N m2]
+    bend_stiffness: np.ndarray  # (N+1,) rotational springs [N m/rad]
+    axial_damping: np.ndarray  # (N,) [N s/m]
+    bend_damping: np.ndarray  # (N+1,) [N m s/rad]
+    mass_per_length: np.ndarray  # (N,) steel + contents + modules [kg/m]
+    node_mass: np.ndarray  # (N+1,) lumped structural + contents (+ ring at the top) [kg]
+    added_mass: np.ndarray  # (N+1,) normal added mass, wetted part [kg]
+    hydro_diameter: np.ndarray  # (N+1,) Morison diameter (modules where fitted) [m]
+    hydro_length: np.ndarray  # (N+1,) wetted length lumped at the node [m]
+    node_weight: np.ndarray  # (N+1,) submerged weight, downward positive [N]
+    drag_coefficient: float  # Cd normal [-]
+    added_mass_coefficient: float  # Ca normal [-]
+    axial_drag_coefficient: float  # skin friction on the perimeter [-]
+    flex_lower: float  # [N m/rad]
+    flex_upper: float  # [N m/rad]
+    rayleigh_beta: float  # [s]
+    top_mass: float  # [kg]
+    inner_diameter: float  # [m]
+    outer_diameter: float  # [m]
+    water_density: float  # [kg/m3]
+    internal_fluid_density: float  # [kg/m3]
+    gravity: float  # [m/s2]
+
+    @property
+    def n_elements(self) -> int:
+        return int(self.rest_length.size)
+
+    @property
+    def steel_area(self) -> float:
+        """Wall area ``pi/4 (D^2 - d^2)`` [m2]."""
+        return math.pi / 4.0 * (self.outer_diameter**2 - self.inner_diameter**2)
+
+    @property
+    def total_submerged_weight(self) -> float:
+        """Sum of node weights (ring included) [N]."""
+        return float(self.node_weight.sum())
+
+
+def element_lengths(length: float, n_elements: int, grading: str) -> np.ndarray:
+    """Unstretched element lengths [m] from the wellhead up, summing to ``length``.
+
+    ``uniform``: equal. ``graded``: node density proportional to
+    ``1 + (r - 1) w(s)``, ``w = 1`` in the top ``TOP_ZONE`` and the bottom ``BOTTOM_ZONE``
+    and decaying as ``exp(-d / TRANSITION)`` with the distance ``d`` outside them, so the
+    finest elements (``r = GRADING_RATIO`` times finer than the middle) sit at the top and
+    at the lower flex joint and sizes change smoothly.
+    """
+    if grading == "uniform":
+        return np.full(n_elements, length / n_elements)
+    s = np.linspace(0.0, length, 20001)
+    from_top = np.maximum(length - s - TOP_ZONE, 0.0)
+    from_bottom = np.maximum(s - BOTTOM_ZONE, 0.0)
+    weight = np.maximum(np.exp(-from_top / TRANSITION), np.exp(-from_bottom / TRANSITION))
+    density = 1.0 + (GRADING_RATIO - 1.0) * weight
+    cumulative = np.concatenate(
+        [[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(s))]
+    )
+    targets = np.linspace(0.0, cumulative[-1], n_elements + 1)
+    nodes = np.interp(targets, cumulative, s)
+    nodes[0], nodes[-1] = 0.0, length
+    return np.diff(nodes)
+
+
+def _module_cover(section: RiserSection, arc_mid: np.ndarray) -> np.ndarray:
+    """1 where an element's midpoint lies in the buoyancy-module zone, else 0."""
+    modules = section.buoyancy
+    if modules is None:
+        return np.zeros_like(arc_mid)
+    from_top = section.length - arc_mid
+    start = modules.distance_from_top
+    return ((from_top >= start) & (from_top <= start + modules.covered_length)).astype(float)
+
+
+def _wet_fraction(z_low: np.ndarray, z_high: np.ndarray, water_level: float) -> np.ndarray:
+    """Fraction of each element (straight between its end heights) below ``water_level``."""
+    span = np.maximum(z_high - z_low, 1e-12)
+    return np.clip((water_level - z_low) / span, 0.0, 1.0)
+
+
+def build_riser(
+    section: RiserSection,
+    water_depth: float,
+    water_density: float,
+    gravity: float,
+    top_stiffness: float = 0.0,
+) -> RiserModel:
+    """The riser model of a validated section, vertical and unstretched, at rest.
+
+    water_depth [m], water_density [kg/m3], gravity [m/s2]. ``top_stiffness`` [N/m] (the
+    tensioner's linear stiffness, e.g. ``n gas_stiffness(s0)``) only sets the mode at which
+    the Rayleigh damping is ``damping_ratio``: the first mode of the axial bar
+    (:func:`axial_bar_mode`), ``beta = 2 zeta / (w_1 e_1)`` with ``e_1`` the riser's share
+    of that mode's strain energy (the tensioner spring is undamped). The wetted length is that of the rest
+    position below the mean free surface (:func:`wetted` updates it for another shape).
+    """
+    lengths = element_lengths(section.length, section.n_elements, section.grading)
+    arc = np.concatenate([[0.0], np.cumsum(lengths)])
+    z = -water_depth + section.wellhead_height + arc
+    area_out = math.pi / 4.0 * section.outer_diameter**2
+    area_in = math.pi / 4.0 * section.inner_diameter**2
+    steel = section.density * (area_out - area_in)
+    contents = section.internal_fluid_density * area_in
+    cover = _module_cover(section, 0.5 * (arc[1:] + arc[:-1]))
+    diameter = np.full(lengths.size, section.outer_diameter)
+    module_mass = np.zeros(lengths.size)
+    if section.buoyancy is not None:
+        modules = section.buoyancy
+        module_area = math.pi / 4.0 * (modules.outer_diameter**2 - section.outer_diameter**2)
+        module_mass = cover * modules.density * module_area
+        diameter = np.where(cover > 0.0, modules.outer_diameter, section.outer_diameter)
+    mass_per_length = steel + contents + module_mass
+    ea = np.full(lengths.size, section.youngs_modulus * (area_out - area_in))
+    ei = section.youngs_modulus * math.pi / 64.0 * (
+        section.outer_diameter**4 - section.inner_diameter**4
+    )
+    bend = np.empty(lengths.size + 1)
+    bend[1:-1] = ei / (0.5 * (lengths[1:] + lengths[:-1]))
+    bend[0], bend[-1] = section.flex_joint_stiffness_lower, section.flex_joint_stiffness_upper
+    node_mass = _lump(mass_per_length * lengths)
+    node_mass[-1] += section.top_mass
+    omega_1, share = axial_bar_mode(
+        float(ea[0]), float(mass_per_length.mean()), section.length, section.top_mass,
+        top_stiffness,
+    )
+    beta = 2.0 * section.damping_ratio / (omega_1 * share)
+    model = RiserModel(
+        node_x=np.zeros(arc.size), node_z=z, arc_length=arc, rest_length=lengths,
+        axial_stiffness=ea, bending_stiffness=ei, bend_stiffness=bend,
+        axial_damping=beta * ea / lengths, bend_damping=beta * bend,
+        mass_per_length=mass_per_length, node_mass=node_mass,
+        added_mass=np.zeros(arc.size), hydro_diameter=_lump_mean(diameter, lengths),
+        hydro_length=np.zeros(arc.size), node_weight=np.zeros(arc.size),
+        drag_coefficient=section.drag_coefficient,
+        added_mass_coefficient=section.added_mass_coefficient,
+        axial_drag_coefficient=section.axial_drag_coefficient,
+        flex_lower=section.flex_joint_stiffness_lower,
+        flex_upper=section.flex_joint_stiffness_upper, rayleigh_beta=beta,
+        top_mass=section.top_mass, inner_diameter=section.inner_diameter,
+        outer_diameter=section.outer_diameter, water_density=water_density,
+        internal_fluid_density=section.internal_fluid_density, gravity=gravity,
+    )
+    return wetted(model, z, diameter, 0.0)
+
+
+def wetted(
+    model: RiserModel,
+    z: np.ndarray,
+    element_diameter: np.ndarray | None = None,
+    water_level: float = 0.0,
+) -> RiserModel:
+    """The model with weights, added mass and Morison lengths for node heights ``z`` [m].
+
+    Element ``j`` in air weighs ``m_j g l0_j``; its wetted fraction ``f_j`` (of the straight
+    element below ``water_level``) is buoyed by ``rho_w g pi/4 D_j^2 f_j l0_j`` and carries
+    the added mass ``Ca rho_w pi/4 D_j^2 f_j l0_j``; each node takes half of each adjacent
+    element. The top node also weighs the ring, ``top_mass g``.
+    """
+    lengths = model.rest_length
+    if element_diameter is None:
+        element_diameter = _element_diameter(model)
+    wet = _wet_fraction(np.minimum(z[:-1], z[1:]), np.maximum(z[:-1], z[1:]), water_level)
+    displaced = model.water_density * math.pi / 4.0 * element_diameter**2 * wet * lengths
+    weight = _lump(model.mass_per_length * lengths * model.gravity - displaced * model.gravity)
+    weight[-1] += model.top_mass * model.gravity
+    return replace(
+        model,
+        node_weight=weight,
+        added_mass=_lump(model.added_mass_coefficient * displaced),
+        hydro_length=_lump(wet * lengths),
+    )
+
+
+def _element_diameter(model: RiserModel) -> np.ndarray:
+    """Element Morison diameters recovered from the node values (modules where fitted)."""
+    d = model.hydro_diameter
+    return np.maximum(d[:-1], d[1:]) if d.size > 1 else d
+
+
+def _lump(per_element: np.ndarray) -> np.ndarray:
+    """Half of each element's quantity to each of its two nodes."""
+    out = np.zeros(per_element.size + 1)
+    out[:-1] += 0.5 * per_element
+    out[1:] += 0.5 * per_element
+    return out
+
+
+def _lump_mean(per_element: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """Length-weighted mean of a per-element quantity at the nodes."""
+    return _lump(per_element * lengths) / _lump(lengths)
+
+
+def axial_bar_mode(
+    ea: float, mass_per_length: float, length: float, top_mass: float, top_stiffness: float
+) -> tuple[float, float]:
+    """First axial mode of a bar fixed at the bottom: (w [rad/s], riser energy share [-]).
+
+    Top: a mass ``M`` [kg] on a spring ``k_t`` [N/m] to ground. With ``u = sin(b x)``,
+    ``b = w sqrt(mu / EA)``: ``EA b cos(b L) = (M w^2 - k_t) sin(b L)``; the first root lies
+    in ``b L`` in (0, pi): the first sign change on a grid, then bisection. The share is
+    ``EA int u'^2 / (EA int u'^2 + k_t u(L)^2)``, ``int_0^L u'^2 = b^2 (L/2 + sin(2bL)/(4b))``.
+    """
+    speed = math.sqrt(ea / mass_per_length)
+
+    def residual(bl: float) -> float:
+        omega = bl / length * speed
+        return ea * bl / length * math.cos(bl) - (top_mass * omega**2 - top_stiffness) * math.sin(bl)
+
+    grid = np.linspace(1e-9, math.pi - 1e-9, 2001)
+    values = np.array([residual(bl) for bl in grid])
+    first = int(np.flatnonzero(np.sign(values[1:]) != np.sign(values[:-1]))[0])
+    low, high = float(grid[first]), float(grid[first + 1])
+    for _ in range(100):
+        mid = 0.5 * (low + high)
+        if residual(low) * residual(mid) <= 0.0:
+            high = mid
+        else:
+            low = mid
+    bl = 0.5 * (low + high)
+    b = bl / length
+    bar = ea * b * b * (0.5 * length + math.sin(2.0 * bl) / (4.0 * b))
+    return b * speed, bar / (bar + top_stiffness * math.sin(bl) ** 2)
+
+
+# --- compiled kernels for the time loop ------------------------------------------------
+
+
+@njit(cache=True)
+def _wrap(angle: float) -> float:
+    """Angle wrapped to (-pi, pi] [rad]."""
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@njit(cache=True)
+def turning_angles(x, z, vx, vz, bottom_axis, top_axis):  # type: ignore[no-untyped-def]
+    """Turning angles ``theta_i = phi_i - phi_{i-1}`` [rad] and their rates [rad/s], (N+1,).
+
+    ``phi_j = atan2(dz_j, dx_j)`` is the angle of element j from +x; ``phi_{-1}`` is the
+    wellhead axis ``bottom_axis`` and ``phi_N`` the platform axis ``top_axis`` [rad]
+    (``pi/2``: vertical), so ``theta_0`` and ``theta_N`` are the flex-joint angles.
+    """
+    n = x.size - 1
+    theta = np.empty(n + 1)
+    rate = np.empty(n + 1)
+    previous = bottom_axis
+    previous_rate = 0.0
+    for j in range(n + 1):
+        if j < n:
+            dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+            dvx, dvz = vx[j + 1] - vx[j], vz[j + 1] - vz[j]
+            phi = math.atan2(dz, dx)
+            phi_rate = (dx * dvz - dz * dvx) / (dx * dx + dz * dz)
+        else:
+            phi, phi_rate = top_axis, 0.0
+        theta[j] = _wrap(phi - previous)
+        rate[j] = phi_rate - previous_rate
+        previous, previous_rate = phi, phi_rate
+    return theta, rate
+
+
+@njit(cache=True)
+def internal_forces(x, z, vx, vz, rest_length, ea, axial_damping, bend_stiffness, bend_damping, bottom_axis, top_axis):  # type: ignore[no-untyped-def]  # noqa: E501
+    """Node forces [N] from axial springs, bending springs and structural damping, (N+1,) x 2.
+
+    Axial: ``T_j = EA_j (l_j - l0_j) / l0_j + c_j dl_j/dt`` along the unit vector ``t_j``:
+    ``+T_j t_j`` on node j, ``-T_j t_j`` on node j+1. Bending: moments
+    ``M_i = k_i theta_i + c_i dtheta_i/dt`` (:func:`turning_angles`); with
+    ``Q_j = M_{j+1} - M_j`` the generalised force on element angle ``phi_j``
+    (``-dU/dphi_j``) and ``dphi_j/dr_{j+1} = (-dz_j, dx_j) / l_j^2 = -dphi_j/dr_j``.
+    Positions x, z [m], velocities vx, vz [m/s]; axes [rad] as in :func:`turning_angles`.
+    """
+    n = x.size - 1
+    fx = np.zeros(n + 1)
+    fz = np.zeros(n + 1)
+    theta, theta_rate = turning_angles(x, z, vx, vz, bottom_axis, top_axis)
+    moment = bend_stiffness * theta + bend_damping * theta_rate
+    for j in range(n):
+        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+        l2 = dx * dx + dz * dz
+        length = math.sqrt(l2)
+        tx, tz = dx / length, dz / length
+        stretch_rate = (vx[j + 1] - vx[j]) * tx + (vz[j + 1] - vz[j]) * tz
+        tension = ea[j] * (length - rest_length[j]) / rest_length[j]
+        tension += axial_damping[j] * stretch_rate
+        q = moment[j + 1] - moment[j]
+        gx, gz = -dz / l2 * q, dx / l2 * q
+        fx[j] += tension * tx - gx
+        fz[j] += tension * tz - gz
+        fx[j + 1] += -tension * tx + gx
+        fz[j + 1] += -tension * tz + gz
+    return fx, fz
+
+
+@njit(cache=True)
+def element_tension(x, z, vx, vz, rest_length, ea, axial_damping):  # type: ignore[no-untyped-def]
+    """Effective tension of each element [N], (N,): ``EA (l - l0)/l0 + c dl/dt``."""
+    n = x.size - 1
+    out = np.empty(n)
+    for j in range(n):
+        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+        length = math.sqrt(dx * dx + dz * dz)
+        rate = ((vx[j + 1] - vx[j]) * dx + (vz[j + 1] - vz[j]) * dz) / length
+        out[j] = ea[j] * (length - rest_length[j]) / rest_length[j] + axial_damping[j] * rate
+    return out
+
+
+@njit(cache=True)
+def bending_moment(x, z, bend_stiffness, bottom_axis, top_axis):  # type: ignore[no-untyped-def]
+    """Elastic bending moment at each node [N m], (N+1,): ``k_i theta_i``.
+
+    Inside: ``EI kappa_i`` with the curvature ``kappa_i = theta_i / l*_i``; at the ends, the
+    flex-joint moments (0 when pinned).
+    """
+    zero = np.zeros(x.size)
+    theta, _ = turning_angles(x, z, zero, zero, bottom_axis, top_axis)
+    return bend_stiffness * theta
+
+
+@njit(cache=True)
+def node_tangents(x, z):  # type: ignore[no-untyped-def]
+    """Unit tangent at each node [-], (N+1,) x 2: the mean of the adjacent element directions."""
+    n = x.size - 1
+    tx = np.zeros(n + 1)
+    tz = np.zeros(n + 1)
+    for j in range(n):
+        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+        length = math.sqrt(dx * dx + dz * dz)
+        for i in (j, j + 1):
+            tx[i] += dx / length
+            tz[i] += dz / length
+    norm = np.sqrt(tx * tx + tz * tz)
+    return tx / norm, tz / norm
+
+
+@njit(cache=True)
+def node_mass_matrices(x, z, node_mass, added_mass):  # type: ignore[no-untyped-def]
+    """2x2 mass matrix of each node [kg], (N+1, 2, 2): ``m I + m_a (I - t t^T)``.
+
+    The internal fluid moves with the pipe (in ``m``); the added mass acts normal to the
+    node tangent ``t`` only (Morison's independence principle).
+    """
+    tx, tz = node_tangents(x, z)
+    out = np.empty((x.size, 2, 2))
+    for i in range(x.size):
+        out[i, 0, 0] = node_mass[i] + added_mass[i] * (1.0 - tx[i] * tx[i])
+        out[i, 0, 1] = -added_mass[i] * tx[i] * tz[i]
+        out[i, 1, 0] = out[i, 0, 1]
+        out[i, 1, 1] = node_mass[i] + added_mass[i] * (1.0 - tz[i] * tz[i])
+    return out
+
+
+@njit(cache=True)
+def hydro_loads(x, z, vx, vz, fluid_u, fluid_w, fluid_ax, fluid_az, diameter, wet_length, cd, ca, cd_axial, rho):  # type: ignore[no-untyped-def]  # noqa: E501
+    """Morison loads on the nodes [N], (N+1,) x 2, without the added-mass reaction.
+
+    ``physics/morison.py`` per node with its tangent, diameter and wetted length, fluid
+    velocity (u, w) [m/s] (waves + current) and acceleration (ax, az) [m/s2] at the node:
+    normal drag ``1/2 rho Cd D l |u_n| u_n`` on the relative velocity, Froude-Krylov and
+    added-mass inertia ``rho (1 + Ca) V a_f,n``, axial skin friction
+    ``1/2 rho Cd_ax pi D l |u_t| u_t``. The ``-Ca rho V a_m,n`` reaction is on the left
+    side (:func:`node_mass_matrices`), so the member acceleration passed is zero.
+    """
+    m = x.size
+    tx, tz = node_tangents(x, z)
+    tangent = np.zeros((m, 3))
+    fluid_v = np.zeros((m, 3))
+    fluid_a = np.zeros((m, 3))
+    member_v = np.zeros((m, 3))
+    tangent[:, 0], tangent[:, 2] = tx, tz
+    fluid_v[:, 0], fluid_v[:, 2] = fluid_u, fluid_w
+    fluid_a[:, 0], fluid_a[:, 2] = fluid_ax, fluid_az
+    member_v[:, 0], member_v[:, 2] = vx, vz
+    force = _morison(
+        fluid_v, fluid_a, member_v, np.zeros((m, 3)), tangent, diameter, wet_length, cd, ca,
+        cd_axial, rho,
+    )
+    return force[:, 0].copy(), force[:, 2].copy()
+
+
+def riser_internal_forces(
+    model: RiserModel,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    bottom_axis: float = math.pi / 2,
+    top_axis: float = math.pi / 2,
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`internal_forces` with the model's arrays (axes vertical by default)."""
+    return internal_forces(
+        x, z, vx, vz, model.rest_length, model.axial_stiffness, model.axial_damping,
+        model.bend_stiffness, model.bend_damping, bottom_axis, top_axis,
+    )
