@@ -48,5 +48,5 @@ def describe(name: str) -> tuple[str, str]:
         return CHANNELS[name]
     for prefix, (units, long_name) in PREFIXED.items():
         if name.startswith(prefix) and name[len(prefix) :].isdigit():
-            return units, f"{long_name} {name[len(prefix):]}"
+            return units, f"{long_name} {name[len(prefix) :]}"
     raise KeyError(f"channel {name!r} is not in tensim.channels.CHANNELS")

@@ -10,7 +10,7 @@ import json
 import logging
 import sys
 from collections.abc import Callable
-from enum import Enum
+from enum import StrEnum
 from pathlib import Path
 from typing import Annotated, Any, TypeVar
 
@@ -136,7 +136,7 @@ def schema() -> None:
     typer.echo(json.dumps(Case.model_json_schema(), indent=2))
 
 
-class PlotKind(str, Enum):
+class PlotKind(StrEnum):
     hysteresis = "hysteresis"
     timeseries = "timeseries"
     spectrum = "spectrum"
@@ -144,7 +144,7 @@ class PlotKind(str, Enum):
     sweep = "sweep"
 
 
-class PlotFormat(str, Enum):
+class PlotFormat(StrEnum):
     png = "png"
     svg = "svg"
     pdf = "pdf"
@@ -211,7 +211,9 @@ def sweep(
         list[str] | None,
         typer.Option("--values", help="start:stop:step (inclusive) or a comma list, per --param."),
     ] = None,
-    zipped: Annotated[bool, typer.Option("--zip", help="Pair the lists instead of crossing.")] = False,
+    zipped: Annotated[
+        bool, typer.Option("--zip", help="Pair the lists instead of crossing.")
+    ] = False,
     points: Annotated[
         Path | None, typer.Option("--points", help="CSV: a column per key path, optional weight.")
     ] = None,
@@ -247,12 +249,20 @@ def sweep(
                     f"sweep: each --param needs one --values (got {len(params)} --param, "
                     f"{len(specs)} --values)"
                 )
-            point_list = sweeping.grid_points(base.name, list(zip(params, specs, strict=True)),
-                                              zipped)
+            point_list = sweeping.grid_points(
+                base.name, list(zip(params, specs, strict=True)), zipped
+            )
         out_dir = out if out is not None else Path("results") / f"{base.name}_sweep"
         report = sweeping.run_sweep(
-            case, point_list, out_dir, list(overrides or []), workers, scheduler,
-            local_cluster, force, None if quiet else _progress_bar(),
+            case,
+            point_list,
+            out_dir,
+            list(overrides or []),
+            workers,
+            scheduler,
+            local_cluster,
+            force,
+            None if quiet else _progress_bar(),
         )
         if not quiet:
             typer.echo(_final_table(report.rows))
@@ -278,9 +288,7 @@ def _progress_bar() -> Callable[[int, int, int], None] | None:
         elapsed = time.monotonic() - started
         left = elapsed / max(done, 1) * (total - done)
         bar = "#" * int(30 * done / total)
-        sys.stderr.write(
-            f"\r[{bar:<30}] {done}/{total} done, {failed} failed, {left:5.0f} s left"
-        )
+        sys.stderr.write(f"\r[{bar:<30}] {done}/{total} done, {failed} failed, {left:5.0f} s left")
         if done == total:
             sys.stderr.write("\n")
         sys.stderr.flush()
@@ -288,19 +296,22 @@ def _progress_bar() -> Callable[[int, int, int], None] | None:
     return show
 
 
+def _number(row: dict[str, Any], key: str, scale: float = 1.0) -> str:
+    try:
+        return f"{float(row.get(key, 'nan')) / scale:.4f}"
+    except (TypeError, ValueError):
+        return "-"
+
+
 def _final_table(rows: list[dict[str, Any]]) -> str:
     width = max([5, *(len(str(row.get("case", ""))) for row in rows)])
-    lines = [f"{'point':<{width}} {'status':<7} {'tension range [MN]':>19} {'stroke range [m]':>17}"]
+    lines = [
+        f"{'point':<{width}} {'status':<7} {'tension range [MN]':>19} {'stroke range [m]':>17}"
+    ]
     for row in rows:
-        def number(key: str, scale: float = 1.0) -> str:
-            try:
-                return f"{float(row.get(key, 'nan')) / scale:.4f}"
-            except (TypeError, ValueError):
-                return "-"
-
         lines.append(
             f"{str(row.get('case', '')):<{width}} {str(row.get('status', '')):<7} "
-            f"{number('tension_range', 1e6):>19} {number('stroke_range'):>17}"
+            f"{_number(row, 'tension_range', 1e6):>19} {_number(row, 'stroke_range'):>17}"
         )
     return "\n".join(lines)
 

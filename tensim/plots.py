@@ -67,7 +67,7 @@ def _friction(plt: Any, results: list[Result]) -> Any:
     order = np.argsort(v)
     for name in parts:
         axes[0].plot(v[order], result[name][order] / 1e3, label=name.replace("friction_", ""))
-    total = sum(result[n] for n in parts)
+    total = result[parts[0]] + result[parts[1]] + result[parts[2]]
     axes[0].plot(v[order], total[order] / 1e3, "k", lw=1.5, label="total")
     axes[0].set_xlabel("stroke rate [m/s]")
     axes[0].set_ylabel("friction [kN]")
@@ -144,7 +144,9 @@ def _spectrum(plt: Any, results: list[Result]) -> Any:
         ax.plot(f, target_spectrum(waves, f), "k--", lw=1.2, label="target spectrum (truncated)")
     elif waves is not None and waves.kind in ("airy", "stokes2"):
         f_line, variance = regular_line(waves)
-        ax.axvline(f_line, color="k", ls="--", lw=1.0, label=f"regular wave, a^2/2 = {variance:.2f} m2")
+        ax.axvline(
+            f_line, color="k", ls="--", lw=1.0, label=f"regular wave, a^2/2 = {variance:.2f} m2"
+        )
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("spectral density [m2/Hz]")
     ax.set_xlim(0, 0.5)

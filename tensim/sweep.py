@@ -66,7 +66,9 @@ def parse_values(spec: str, key: str) -> list[Any]:
         try:
             start, stop, step = (float(p) for p in parts)
         except ValueError:
-            raise CaseError(f"--values {spec!r} for {key}: start:stop:step must be numbers") from None
+            raise CaseError(
+                f"--values {spec!r} for {key}: start:stop:step must be numbers"
+            ) from None
         if step <= 0 or stop < start or not all(map(math.isfinite, (start, stop, step))):
             raise CaseError(
                 f"--values {spec!r} for {key}: need step > 0 and stop >= start "
@@ -109,9 +111,8 @@ def grid_points(
     if zipped:
         lengths = {len(values) for values in lists}
         if len(lengths) != 1:
-            raise CaseError(
-                f"--zip needs value lists of equal length (got {', '.join(map(str, map(len, lists)))})"
-            )
+            sizes = ", ".join(str(len(values)) for values in lists)
+            raise CaseError(f"--zip needs value lists of equal length (got {sizes})")
         combos: Iterator[tuple[Any, ...]] = zip(*lists, strict=True)
     else:
         combos = itertools.product(*lists)
@@ -212,8 +213,9 @@ def _process_pool(workers: int) -> Submit:
         import multiprocessing
 
         context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=context,
-                                 initializer=_pin_threads) as pool:
+        with ProcessPoolExecutor(
+            max_workers=workers, mp_context=context, initializer=_pin_threads
+        ) as pool:
             futures: dict[Future, int] = {
                 pool.submit(run_point, payload): i for i, payload in enumerate(payloads)
             }
@@ -231,8 +233,13 @@ def _dask(scheduler: str | None, workers: int) -> Submit:
         _pin_threads()
         cluster = None
         if scheduler is None:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   host="127.0.0.1", dashboard_address=None)
+            cluster = LocalCluster(
+                n_workers=workers,
+                threads_per_worker=1,
+                processes=True,
+                host="127.0.0.1",
+                dashboard_address=None,
+            )
         client = Client(cluster if cluster is not None else scheduler)
         try:
             client.run(_pin_threads)

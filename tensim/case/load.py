@@ -47,7 +47,9 @@ def read_yaml(path: Path) -> dict[str, Any]:
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise CaseError(f"{path}: a case file must be a mapping of sections (got {type(data).__name__})")
+        raise CaseError(
+            f"{path}: a case file must be a mapping of sections (got {type(data).__name__})"
+        )
     return data
 
 
@@ -64,7 +66,7 @@ def _resolve_paths(data: dict[str, Any], base: Path) -> dict[str, Any]:
 
 
 def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
-    """A new dict: ``override`` merged into ``base`` recursively (mappings merge, others replace)."""
+    """A new dict: ``override`` merged into ``base`` (mappings merge, other values replace)."""
     merged = copy.deepcopy(dict(base))
     for key, value in override.items():
         if isinstance(value, Mapping) and isinstance(merged.get(key), Mapping):

@@ -11,7 +11,6 @@ from tensim.case.types import (
     Force,
     Length,
     NonNegative,
-
     Positive,
     Pressure,
     Stiffness,
@@ -129,5 +128,3 @@ class StrokeSection(StrictModel):
 
     amplitude: NonNegative[Length]
     period: Positive[Time]
-
-

@@ -52,14 +52,19 @@ def save_database(db: HydroDatabase, path: Path) -> Path:
     ds = xr.Dataset(
         data,
         coords={
-            "omega": db.omega, "heading": db.heading, "influenced_dof": dofs,
-            "radiating_dof": dofs, "xyz": ["x", "y", "z"],
+            "omega": db.omega,
+            "heading": db.heading,
+            "influenced_dof": dofs,
+            "radiating_dof": dofs,
+            "xyz": ["x", "y", "z"],
         },
         attrs={
             "tensim_hydro_format": FORMAT_VERSION,
             "convention": "complex amplitudes Re{X exp(+i omega t)}; excitation referred to "
             "the incident wave elevation at the body origin",
-            "volume": db.volume, "rho": db.rho, "g": db.g,
+            "volume": db.volume,
+            "rho": db.rho,
+            "g": db.g,
             "water_depth": db.water_depth if math.isfinite(db.water_depth) else -1.0,
             "source": db.source,
         },
@@ -104,7 +109,8 @@ def load_database(path: Path) -> HydroDatabase:
             hydrostatic_stiffness=ds["hydrostatic_stiffness"].values.astype(float),
             volume=float(ds.attrs["volume"]),
             centre_of_buoyancy=ds["centre_of_buoyancy"].values.astype(float),
-            rho=float(ds.attrs["rho"]), g=float(ds.attrs["g"]),
+            rho=float(ds.attrs["rho"]),
+            g=float(ds.attrs["g"]),
             water_depth=math.inf if depth < 0 else depth,
             source=str(path),
             mass_matrix=ds["mass_matrix"].values.astype(float) if "mass_matrix" in ds else None,

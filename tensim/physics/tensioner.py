@@ -28,44 +28,44 @@ import numpy as np
 Model = Literal["hysteretic", "nonlinear", "linear"]
 
 
-def hp_pressure_raw(s, ar, va0, pa0, k):  # type: ignore[no-untyped-def]
+def hp_pressure_raw(s, ar, va0, pa0, k):
     """High-pressure gas pressure [Pa]: ``PA0 (1 - Ar s / VA0)^-k``."""
     return pa0 * (1.0 - ar * s / va0) ** (-k)
 
 
-def lp_pressure_raw(s, ap, vb0, pb0, k):  # type: ignore[no-untyped-def]
+def lp_pressure_raw(s, ap, vb0, pb0, k):
     """Low-pressure gas pressure [Pa]: ``PB0 (1 + Ap s / VB0)^-k``."""
     return pb0 * (1.0 + ap * s / vb0) ** (-k)
 
 
-def hydraulic_force_raw(s, ar, ap, va0, pa0, vb0, pb0, k):  # type: ignore[no-untyped-def]
+def hydraulic_force_raw(s, ar, ap, va0, pa0, vb0, pb0, k):
     """Gas force of one cylinder [N] (Eq. 7): ``PA Ar - PB Ap`` (self-contained for numba)."""
     return pa0 * (1.0 - ar * s / va0) ** (-k) * ar - pb0 * (1.0 + ap * s / vb0) ** (-k) * ap
 
 
-def hydraulic_stiffness_raw(s, ar, ap, va0, pa0, vb0, pb0, k):  # type: ignore[no-untyped-def]
+def hydraulic_stiffness_raw(s, ar, ap, va0, pa0, vb0, pb0, k):
     """``dF_hyd/ds`` of one cylinder [N/m]."""
     hp = k * pa0 * ar * ar / va0 * (1.0 - ar * s / va0) ** (-k - 1.0)
     lp = k * pb0 * ap * ap / vb0 * (1.0 + ap * s / vb0) ** (-k - 1.0)
     return hp + lp
 
 
-def stribeck_raw(v, fs, fc, vl):  # type: ignore[no-untyped-def]
+def stribeck_raw(v, fs, fc, vl):
     """Stribeck friction [N]: ``(Fc + (Fs - Fc) exp(-|v|/vl)) sgn v``."""
     return (fc + (fs - fc) * np.exp(-np.abs(v) / vl)) * np.sign(v)
 
 
-def viscous_raw(v, kv, av):  # type: ignore[no-untyped-def]
+def viscous_raw(v, kv, av):
     """Viscous friction [N]: ``kv |v|^av sgn v``."""
     return kv * np.abs(v) ** av * np.sign(v)
 
 
-def pressure_friction_raw(v, fs):  # type: ignore[no-untyped-def]
+def pressure_friction_raw(v, fs):
     """Pressure-dependent friction [N]: ``Fs sgn v`` (constant magnitude, paper Fig. 3)."""
     return fs * np.sign(v)
 
 
-def end_stop_raw(s, v, limit, stiffness, damping):  # type: ignore[no-untyped-def]
+def end_stop_raw(s, v, limit, stiffness, damping):
     """End-stop force [N] beyond ``|s| > limit``: spring-damper that only pushes.
 
     Beyond +limit the stop adds tension (``max(0, k d + c v)``), beyond -limit it removes
@@ -141,31 +141,47 @@ class Tensioner:
     def hp_pressure_at(self, s: np.ndarray | float) -> np.ndarray:
         """High-pressure gas pressure [Pa] at stroke s [m]."""
         return np.asarray(
-            hp_pressure_raw(s, self.rod_annulus_area, self.hp_volume, self.hp_pressure,
-                            self.gas_exponent)
+            hp_pressure_raw(
+                s, self.rod_annulus_area, self.hp_volume, self.hp_pressure, self.gas_exponent
+            )
         )
 
     def lp_pressure_at(self, s: np.ndarray | float) -> np.ndarray:
         """Low-pressure gas pressure [Pa] at stroke s [m]."""
         return np.asarray(
-            lp_pressure_raw(s, self.piston_area, self.lp_volume, self.lp_pressure,
-                            self.gas_exponent)
+            lp_pressure_raw(
+                s, self.piston_area, self.lp_volume, self.lp_pressure, self.gas_exponent
+            )
         )
 
     def gas_force(self, s: np.ndarray | float) -> np.ndarray:
         """Nonlinear gas force of one cylinder [N] (Eq. 7)."""
         return np.asarray(
-            hydraulic_force_raw(s, self.rod_annulus_area, self.piston_area, self.hp_volume,
-                                self.hp_pressure, self.lp_volume, self.lp_pressure,
-                                self.gas_exponent)
+            hydraulic_force_raw(
+                s,
+                self.rod_annulus_area,
+                self.piston_area,
+                self.hp_volume,
+                self.hp_pressure,
+                self.lp_volume,
+                self.lp_pressure,
+                self.gas_exponent,
+            )
         )
 
     def gas_stiffness(self, s: np.ndarray | float) -> np.ndarray:
         """dF_hyd/ds of one cylinder [N/m]."""
         return np.asarray(
-            hydraulic_stiffness_raw(s, self.rod_annulus_area, self.piston_area, self.hp_volume,
-                                    self.hp_pressure, self.lp_volume, self.lp_pressure,
-                                    self.gas_exponent)
+            hydraulic_stiffness_raw(
+                s,
+                self.rod_annulus_area,
+                self.piston_area,
+                self.hp_volume,
+                self.hp_pressure,
+                self.lp_volume,
+                self.lp_pressure,
+                self.gas_exponent,
+            )
         )
 
     def hydraulic_force(self, s: np.ndarray | float) -> np.ndarray:
@@ -194,8 +210,13 @@ class Tensioner:
     def end_stop_force(self, s: np.ndarray | float, v: np.ndarray | float) -> np.ndarray:
         """End-stop force of one cylinder [N]."""
         return np.asarray(
-            end_stop_raw(np.asarray(s, dtype=float), np.asarray(v, dtype=float),
-                         self.stroke_limit, self.end_stop_stiffness, self.end_stop_damping)
+            end_stop_raw(
+                np.asarray(s, dtype=float),
+                np.asarray(v, dtype=float),
+                self.stroke_limit,
+                self.end_stop_stiffness,
+                self.end_stop_damping,
+            )
         )
 
     def cylinder_force(self, s: np.ndarray | float, v: np.ndarray | float) -> np.ndarray:

@@ -24,8 +24,8 @@ def check_case(case: Case, source: str) -> None:
 
         tensioner_from_section(case.tensioner, source)
     if case.stroke is not None:
-        from tensim.solver.prescribed import output_stride
         from tensim.errors import RunError
+        from tensim.solver.prescribed import output_stride
 
         try:
             output_stride(case.solver.dt, case.output.dt)

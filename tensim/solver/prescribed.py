@@ -31,9 +31,7 @@ def output_stride(dt: float, output_dt: float) -> int:
     ratio = output_dt / dt
     stride = round(ratio)
     if stride < 1 or abs(ratio - stride) > 1e-6 * ratio:
-        raise RunError(
-            f"output.dt ({output_dt} s) must be a whole multiple of solver.dt ({dt} s)"
-        )
+        raise RunError(f"output.dt ({output_dt} s) must be a whole multiple of solver.dt ({dt} s)")
     return stride
 
 
@@ -130,7 +128,8 @@ def run_prescribed_stroke(case: Case) -> Result:
         "events": [(e.time, e.stroke, e.force) for e in events],
     }
     LOG.info(
-        "prescribed stroke: tension %.6f-%.6f MN", summary["tension_min"] / 1e6,
+        "prescribed stroke: tension %.6f-%.6f MN",
+        summary["tension_min"] / 1e6,
         summary["tension_max"] / 1e6,
     )
     sampled = {name: data[::stride] for name, data in channels.items()}

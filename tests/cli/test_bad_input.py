@@ -29,50 +29,108 @@ output: {dt: 0.1}
 
 # (id, YAML text replacements or full text, extra --set, expected pieces of the message)
 CASES = [
-    ("unknown-key", ("  n_cylinders: 3", "  n_cylinders: 3\n  colour: red"), [],
-     ["tensioner.colour", "unknown key", "red"]),
-    ("missing-section", ("tensioner:\n", "tensioner_off:\n"), [],
-     ["tensioner_off", "unknown key"]),
-    ("stroke-without-tensioner", None, [],
-     ["needs a 'tensioner' section"]),
-    ("wrong-type", ("n_cylinders: 3", "n_cylinders: three"), [],
-     ["tensioner.n_cylinders", "'three'"]),
-    ("negative-volume", ("volume: 9380 L", "volume: -9.38"), [],
-     ["tensioner.hp_gas.volume", "greater than 0", "-9.38"]),
-    ("zero-volume", ("volume: 2250 L", "volume: 0"), [],
-     ["tensioner.lp_gas.volume", "greater than 0", "got 0"]),
-    ("nan-volume", ("volume: 9380 L", "volume: .nan"), [],
-     ["tensioner.hp_gas.volume", "finite", "nan"]),
-    ("infinite-volume", ("volume: 9380 L", "volume: .inf"), [],
-     ["tensioner.hp_gas.volume", "finite", "inf"]),
-    ("rod-not-inside-piston", ("rod_diameter: 230 mm", "rod_diameter: 600 mm"), [],
-     ["tensioner.cylinder", "rod_diameter must be < piston_diameter", "0.6"]),
-    ("stroke-limit-zero", ("stroke_limit: 7.62 m", "stroke_limit: 0"), [],
-     ["tensioner.cylinder.stroke_limit", "greater than 0", "got 0"]),
-    ("initial-stroke-outside", ("{mode: stroke}", "{mode: initial_stroke, initial_stroke: 8.0}"),
-     [], ["tensioner", "initial_stroke must lie inside the stroke limits", "8.0"]),
-    ("nominal-unreachable", ("6.17 MN", "9.5 MN"), [],
-     ["tensioner.nominal_tension", "unreachable", "9.5000 MN"]),
-    ("bad-unit-string", ("9380 L", "9380 blorps"), [],
-     ["tensioner.hp_gas.volume", "9380 blorps"]),
-    ("unit-wrong-kind", ("9380 L", "11.2 MPa"), [],
-     ["tensioner.hp_gas.volume", "wrong kind", "expected volume"]),
-    ("lp-gas-through-zero", ("volume: 2250 L", "volume: 1.5"), [],
-     ["tensioner.lp_gas.volume", "reaches zero", "1.5"]),
-    ("unparsable-yaml", ("solver: {dt: 0.01", "solver: {dt: [0.01"), [],
-     ["invalid YAML", "line"]),
-    ("unsafe-yaml-tag", ("name: bad", "name: !!python/object/apply:os.system ['true']"), [],
-     ["unsafe or unknown YAML tag"]),
-    ("missing-extends", ("name: bad", "name: bad\nextends: nowhere.yaml"), [],
-     ["extends", "nowhere.yaml", "not found"]),
-    ("bad-set-path", None, ["tensioner..model=linear"],
-     ["--set", "tensioner..model=linear", "dotted key path"]),
-    ("set-unknown-field", None, ["tensioner.cylinder.colour=red"],
-     ["tensioner.cylinder.colour", "unknown key"]),
-    ("set-bad-model", None, ["tensioner.model=elastic"],
-     ["tensioner.model", "'elastic'"]),
-    ("failed-all-cylinders", None, ["tensioner.n_failed=3"],
-     ["n_failed must be < n_cylinders"]),
+    (
+        "unknown-key",
+        ("  n_cylinders: 3", "  n_cylinders: 3\n  colour: red"),
+        [],
+        ["tensioner.colour", "unknown key", "red"],
+    ),
+    ("missing-section", ("tensioner:\n", "tensioner_off:\n"), [], ["tensioner_off", "unknown key"]),
+    ("stroke-without-tensioner", None, [], ["needs a 'tensioner' section"]),
+    (
+        "wrong-type",
+        ("n_cylinders: 3", "n_cylinders: three"),
+        [],
+        ["tensioner.n_cylinders", "'three'"],
+    ),
+    (
+        "negative-volume",
+        ("volume: 9380 L", "volume: -9.38"),
+        [],
+        ["tensioner.hp_gas.volume", "greater than 0", "-9.38"],
+    ),
+    (
+        "zero-volume",
+        ("volume: 2250 L", "volume: 0"),
+        [],
+        ["tensioner.lp_gas.volume", "greater than 0", "got 0"],
+    ),
+    (
+        "nan-volume",
+        ("volume: 9380 L", "volume: .nan"),
+        [],
+        ["tensioner.hp_gas.volume", "finite", "nan"],
+    ),
+    (
+        "infinite-volume",
+        ("volume: 9380 L", "volume: .inf"),
+        [],
+        ["tensioner.hp_gas.volume", "finite", "inf"],
+    ),
+    (
+        "rod-not-inside-piston",
+        ("rod_diameter: 230 mm", "rod_diameter: 600 mm"),
+        [],
+        ["tensioner.cylinder", "rod_diameter must be < piston_diameter", "0.6"],
+    ),
+    (
+        "stroke-limit-zero",
+        ("stroke_limit: 7.62 m", "stroke_limit: 0"),
+        [],
+        ["tensioner.cylinder.stroke_limit", "greater than 0", "got 0"],
+    ),
+    (
+        "initial-stroke-outside",
+        ("{mode: stroke}", "{mode: initial_stroke, initial_stroke: 8.0}"),
+        [],
+        ["tensioner", "initial_stroke must lie inside the stroke limits", "8.0"],
+    ),
+    (
+        "nominal-unreachable",
+        ("6.17 MN", "9.5 MN"),
+        [],
+        ["tensioner.nominal_tension", "unreachable", "9.5000 MN"],
+    ),
+    ("bad-unit-string", ("9380 L", "9380 blorps"), [], ["tensioner.hp_gas.volume", "9380 blorps"]),
+    (
+        "unit-wrong-kind",
+        ("9380 L", "11.2 MPa"),
+        [],
+        ["tensioner.hp_gas.volume", "wrong kind", "expected volume"],
+    ),
+    (
+        "lp-gas-through-zero",
+        ("volume: 2250 L", "volume: 1.5"),
+        [],
+        ["tensioner.lp_gas.volume", "reaches zero", "1.5"],
+    ),
+    ("unparsable-yaml", ("solver: {dt: 0.01", "solver: {dt: [0.01"), [], ["invalid YAML", "line"]),
+    (
+        "unsafe-yaml-tag",
+        ("name: bad", "name: !!python/object/apply:os.system ['true']"),
+        [],
+        ["unsafe or unknown YAML tag"],
+    ),
+    (
+        "missing-extends",
+        ("name: bad", "name: bad\nextends: nowhere.yaml"),
+        [],
+        ["extends", "nowhere.yaml", "not found"],
+    ),
+    (
+        "bad-set-path",
+        None,
+        ["tensioner..model=linear"],
+        ["--set", "tensioner..model=linear", "dotted key path"],
+    ),
+    (
+        "set-unknown-field",
+        None,
+        ["tensioner.cylinder.colour=red"],
+        ["tensioner.cylinder.colour", "unknown key"],
+    ),
+    ("set-bad-model", None, ["tensioner.model=elastic"], ["tensioner.model", "'elastic'"]),
+    ("failed-all-cylinders", None, ["tensioner.n_failed=3"], ["n_failed must be < n_cylinders"]),
 ]
 
 
@@ -99,8 +157,11 @@ def test_bad_case_exits_1_with_one_clear_line(tmp_path, command, replacement, ov
         path.write_text("name: bad\nstroke: {amplitude: 1.0, period: 10.0}\n")
     else:
         path = _write(tmp_path, replacement)
-    args = [command, str(path), "--out", str(tmp_path / "out")] if command == "run" else [
-        command, str(path)]
+    args = (
+        [command, str(path), "--out", str(tmp_path / "out")]
+        if command == "run"
+        else [command, str(path)]
+    )
     for item in overrides:
         args += ["--set", item]
     result = CliRunner().invoke(app, args)
@@ -118,7 +179,11 @@ def test_real_process_exit_code_and_no_traceback(tmp_path):
     path = _write(tmp_path, ("volume: 9380 L", "volume: -1"))
     proc = subprocess.run(
         [sys.executable, "-m", "tensim.cli", "run", str(path)],
-        capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL, cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        stdin=subprocess.DEVNULL,
+        cwd=tmp_path,
     )
     assert proc.returncode == 1
     assert proc.stdout == ""

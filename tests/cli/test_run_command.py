@@ -20,8 +20,15 @@ def outputs(tmp_path_factory, cases_dir):
     for model in ("hysteretic", "nonlinear"):
         result = RUNNER.invoke(
             app,
-            ["run", str(cases_dir / "tensioner_cyclic.yaml"), "--out", str(out / model),
-             "--set", f"tensioner.model={model}", "--quiet"],
+            [
+                "run",
+                str(cases_dir / "tensioner_cyclic.yaml"),
+                "--out",
+                str(out / model),
+                "--set",
+                f"tensioner.model={model}",
+                "--quiet",
+            ],
         )
         assert result.exit_code == 0, result.output
     return out
@@ -33,9 +40,18 @@ def test_files_and_channels(outputs):
         assert bool(f.attrs["complete"]) is True
         assert "tensioner_cyclic" in f.attrs["case_yaml"]
         group = f["tensioner_cyclic"]
-        for name in ("time", "stroke", "stroke_rate", "tension", "hydraulic_force",
-                     "friction_stribeck", "friction_viscous", "friction_pressure",
-                     "hp_pressure", "lp_pressure"):
+        for name in (
+            "time",
+            "stroke",
+            "stroke_rate",
+            "tension",
+            "hydraulic_force",
+            "friction_stribeck",
+            "friction_viscous",
+            "friction_pressure",
+            "hp_pressure",
+            "lp_pressure",
+        ):
             assert name in group
             assert group[name].attrs["units"]
             assert group[name].attrs["long_name"]
@@ -49,10 +65,25 @@ def test_summary_columns(outputs):
         rows = list(csv.DictReader(f))
     assert len(rows) == 1
     row = rows[0]
-    for column in ("case", "model", "status", "error", "tension_min", "tension_max",
-                   "tension_mean", "tension_std", "tension_range", "stroke_min", "stroke_max",
-                   "stroke_range", "energy_per_cycle", "stroke_limit_events",
-                   "simulated_time", "wall_time", "realtime_factor"):
+    for column in (
+        "case",
+        "model",
+        "status",
+        "error",
+        "tension_min",
+        "tension_max",
+        "tension_mean",
+        "tension_std",
+        "tension_range",
+        "stroke_min",
+        "stroke_max",
+        "stroke_range",
+        "energy_per_cycle",
+        "stroke_limit_events",
+        "simulated_time",
+        "wall_time",
+        "realtime_factor",
+    ):
         assert column in row
     assert row["model"] == "nonlinear" and row["status"] == "ok"
     assert float(row["tension_min"]) == pytest.approx(1.908945e6, rel=5e-4)
@@ -76,9 +107,18 @@ def test_plots(outputs, tmp_path, kind, fmt):
     target = tmp_path / f"plot.{fmt}"
     result = RUNNER.invoke(
         app,
-        ["plot", str(outputs / "hysteretic" / "tensioner_cyclic.h5"), "--kind", kind,
-         "--compare", str(outputs / "nonlinear" / "tensioner_cyclic.h5"), "--format", fmt,
-         "--out", str(target)],
+        [
+            "plot",
+            str(outputs / "hysteretic" / "tensioner_cyclic.h5"),
+            "--kind",
+            kind,
+            "--compare",
+            str(outputs / "nonlinear" / "tensioner_cyclic.h5"),
+            "--format",
+            fmt,
+            "--out",
+            str(target),
+        ],
     )
     assert result.exit_code == 0, result.output
     assert target.stat().st_size > 5000
@@ -87,8 +127,14 @@ def test_plots(outputs, tmp_path, kind, fmt):
 def test_plot_of_missing_channel_is_bad_input(outputs, tmp_path):
     result = RUNNER.invoke(
         app,
-        ["plot", str(outputs / "hysteretic" / "tensioner_cyclic.h5"), "--kind", "spectrum",
-         "--out", str(tmp_path / "s.png")],
+        [
+            "plot",
+            str(outputs / "hysteretic" / "tensioner_cyclic.h5"),
+            "--kind",
+            "spectrum",
+            "--out",
+            str(tmp_path / "s.png"),
+        ],
     )
     assert result.exit_code == 1
     assert "wave_elevation" in result.output
@@ -97,8 +143,14 @@ def test_plot_of_missing_channel_is_bad_input(outputs, tmp_path):
 def test_stroke_past_end_stop_fails_with_exit_2_and_incomplete_file(tmp_path, cases_dir):
     result = RUNNER.invoke(
         app,
-        ["run", str(cases_dir / "tensioner_cyclic.yaml"), "--out", str(tmp_path),
-         "--set", "stroke.amplitude=9.0"],
+        [
+            "run",
+            str(cases_dir / "tensioner_cyclic.yaml"),
+            "--out",
+            str(tmp_path),
+            "--set",
+            "stroke.amplitude=9.0",
+        ],
     )
     assert result.exit_code == 2
     assert "stroke past the end stop" in result.output and "t = " in result.output

@@ -62,8 +62,19 @@ def test_failed_point_is_recorded_and_others_finish(tmp_path, cases_dir):
     out = tmp_path / "sweep"
     result = CliRunner().invoke(
         app,
-        ["sweep", str(cases_dir / "tensioner_cyclic.yaml"), "--param", "stroke.amplitude",
-         "--values", "1,9,2", "--workers", "2", "--out", str(out), *SHORT],
+        [
+            "sweep",
+            str(cases_dir / "tensioner_cyclic.yaml"),
+            "--param",
+            "stroke.amplitude",
+            "--values",
+            "1,9,2",
+            "--workers",
+            "2",
+            "--out",
+            str(out),
+            *SHORT,
+        ],
     )
     assert result.exit_code == 2, result.output
     rows = _rows(out / "summary.csv")
@@ -79,8 +90,17 @@ def test_points_file_with_weights(tmp_path, cases_dir):
     out = tmp_path / "sweep"
     result = CliRunner().invoke(
         app,
-        ["sweep", str(cases_dir / "tensioner_cyclic.yaml"), "--points", str(points),
-         "--workers", "1", "--out", str(out), *SHORT],
+        [
+            "sweep",
+            str(cases_dir / "tensioner_cyclic.yaml"),
+            "--points",
+            str(points),
+            "--workers",
+            "1",
+            "--out",
+            str(out),
+            *SHORT,
+        ],
     )
     assert result.exit_code == 0, result.output
     rows = _rows(out / "summary.csv")
@@ -90,8 +110,17 @@ def test_points_file_with_weights(tmp_path, cases_dir):
 
 def test_process_pool_and_dask_local_cluster_agree(tmp_path, cases_dir):
     pytest.importorskip("dask.distributed")
-    common = ["sweep", str(cases_dir / "tensioner_cyclic.yaml"), "--param", "stroke.period",
-              "--values", "6:11:1", "--workers", "2", *SHORT]
+    common = [
+        "sweep",
+        str(cases_dir / "tensioner_cyclic.yaml"),
+        "--param",
+        "stroke.period",
+        "--values",
+        "6:11:1",
+        "--workers",
+        "2",
+        *SHORT,
+    ]
     pool = CliRunner().invoke(app, [*common, "--out", str(tmp_path / "pool")])
     assert pool.exit_code == 0, pool.output
     dask = CliRunner().invoke(app, [*common, "--local-cluster", "--out", str(tmp_path / "dask")])
@@ -106,12 +135,33 @@ def test_process_pool_and_dask_local_cluster_agree(tmp_path, cases_dir):
 
 def test_killed_sweep_resumes_without_recomputing(tmp_path, cases_dir):
     out = tmp_path / "sweep"
-    command = [sys.executable, "-m", "tensim.cli", "sweep", str(cases_dir / "tensioner_cyclic.yaml"),
-               "--param", "stroke.period", "--values", "5:16:1", "--workers", "1",
-               "--out", str(out), "--quiet", "--set", "solver.duration=200",
-               "--set", "output.transient=5"]
-    proc = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, start_new_session=True)
+    command = [
+        sys.executable,
+        "-m",
+        "tensim.cli",
+        "sweep",
+        str(cases_dir / "tensioner_cyclic.yaml"),
+        "--param",
+        "stroke.period",
+        "--values",
+        "5:16:1",
+        "--workers",
+        "1",
+        "--out",
+        str(out),
+        "--quiet",
+        "--set",
+        "solver.duration=200",
+        "--set",
+        "output.transient=5",
+    ]
+    proc = subprocess.Popen(
+        command,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
         done = len(_rows(out / "summary.csv")) if (out / "summary.csv").exists() else 0

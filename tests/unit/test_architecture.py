@@ -11,8 +11,17 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parents[2] / "tensim"
-FORBIDDEN_IN_PHYSICS = {"yaml", "h5py", "matplotlib", "typer", "tensim.io", "tensim.cli",
-                        "tensim.plots", "tensim.api", "tensim.solver"}
+FORBIDDEN_IN_PHYSICS = {
+    "yaml",
+    "h5py",
+    "matplotlib",
+    "typer",
+    "tensim.io",
+    "tensim.cli",
+    "tensim.plots",
+    "tensim.api",
+    "tensim.solver",
+}
 
 
 def _imports(path: Path) -> set[str]:
@@ -28,7 +37,8 @@ def _imports(path: Path) -> set[str]:
 @pytest.mark.parametrize("path", sorted((PACKAGE / "physics").glob("*.py")), ids=lambda p: p.name)
 def test_physics_is_pure(path):
     bad = {
-        name for name in _imports(path)
+        name
+        for name in _imports(path)
         if any(name == f or name.startswith(f + ".") for f in FORBIDDEN_IN_PHYSICS)
     }
     assert not bad, f"{path.name} imports {sorted(bad)}"

@@ -75,7 +75,9 @@ def test_safe_yaml_refuses_object_tags(tmp_path):
 
 
 def test_operating_point_key_only_in_its_mode(cases_dir):
-    with pytest.raises(CaseError, match="initial_stroke is only allowed with mode 'initial_stroke'"):
+    with pytest.raises(
+        CaseError, match="initial_stroke is only allowed with mode 'initial_stroke'"
+    ):
         tensim.load_case(
             cases_dir / "tensioner_cyclic.yaml",
             ["tensioner.operating_point.mode=pressure", "tensioner.nominal_tension=2 MN"],
@@ -83,6 +85,8 @@ def test_operating_point_key_only_in_its_mode(cases_dir):
     with pytest.raises(CaseError, match="nominal_tension is required"):
         tensim.load_case(
             cases_dir / "tensioner_cyclic.yaml",
-            ["tensioner.operating_point.mode=stroke",
-             "tensioner.operating_point.initial_stroke=null"],
+            [
+                "tensioner.operating_point.mode=stroke",
+                "tensioner.operating_point.initial_stroke=null",
+            ],
         )

@@ -17,7 +17,9 @@ from tensim.result import Result
 def _result(complete=True):
     t = np.linspace(0, 1, 11)
     return Result(
-        "demo", t, {"tension": 1e6 + t, "stroke": np.sin(t), "cylinder_stroke": np.ones((11, 3))},
+        "demo",
+        t,
+        {"tension": 1e6 + t, "stroke": np.sin(t), "cylinder_stroke": np.ones((11, 3))},
         summary={"case": "demo", "tension_max": 1e6 + 1, "energy_per_cycle": math.nan},
         metadata={"complete": complete, "case_yaml": "name: demo\n", "seed": 7},
     )
@@ -59,8 +61,9 @@ def test_incomplete_flag(tmp_path):
 
 
 def test_summary_csv_keeps_spec_columns_first(tmp_path):
-    path = write_summary([{"case": "a", "waves.period": 10.0}, {"case": "b", "x": 1}],
-                         tmp_path / "summary.csv")
+    path = write_summary(
+        [{"case": "a", "waves.period": 10.0}, {"case": "b", "x": 1}], tmp_path / "summary.csv"
+    )
     rows = read_summary(path)
     assert list(rows[0])[:3] == ["case", "model", "status"]
     assert rows[0]["waves.period"] == "10.0" and rows[1]["x"] == "1"

@@ -11,10 +11,22 @@ from tensim.physics.tensioner import Tensioner, cylinder_areas
 
 AP, AR = cylinder_areas(0.56, 0.23)
 TABLE_1 = Tensioner(
-    piston_area=AP, rod_annulus_area=AR, hp_volume=9.38, hp_pressure=11.2e6, lp_volume=2.25,
-    lp_pressure=0.1e6, gas_exponent=1.4, pressure_drop=2e5, coulomb_ratio=0.5,
-    stribeck_velocity=0.05, viscous_coefficient=65818.0, viscous_exponent=1.0,
-    stroke_limit=7.62, end_stop_stiffness=5e7, end_stop_damping=1e6, end_stop_travel=0.5,
+    piston_area=AP,
+    rod_annulus_area=AR,
+    hp_volume=9.38,
+    hp_pressure=11.2e6,
+    lp_volume=2.25,
+    lp_pressure=0.1e6,
+    gas_exponent=1.4,
+    pressure_drop=2e5,
+    coulomb_ratio=0.5,
+    stribeck_velocity=0.05,
+    viscous_coefficient=65818.0,
+    viscous_exponent=1.0,
+    stroke_limit=7.62,
+    end_stop_stiffness=5e7,
+    end_stop_damping=1e6,
+    end_stop_travel=0.5,
 )
 STROKES = np.linspace(-7.0, 7.0, 57)
 RATES = np.linspace(-3.0, 3.0, 61)

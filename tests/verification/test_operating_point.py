@@ -46,5 +46,8 @@ def test_failed_cylinder_keeps_intact_operating_point(cases_dir):
 
 
 def test_unreachable_nominal_tension_is_a_case_error(cases_dir):
-    with pytest.raises(CaseError, match=r"tensioner_cyclic.yaml: tensioner.nominal_tension: unreachable .*\(got 9.0000 MN\)"):
+    with pytest.raises(
+        CaseError,
+        match=r"tensioner_cyclic.yaml: tensioner.nominal_tension: unreachable .*\(got 9.0000 MN\)",
+    ):
         _tensioner(cases_dir, "stroke", ["tensioner.nominal_tension=9 MN"])
