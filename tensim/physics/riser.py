@@ -156,8 +156,9 @@ def build_riser(
     tensioner's linear stiffness, e.g. ``n gas_stiffness(s0)``) only sets the mode at which
     the Rayleigh damping is ``damping_ratio``: the first mode of the axial bar
     (:func:`axial_bar_mode`), ``beta = 2 zeta / (w_1 e_1)`` with ``e_1`` the riser's share
-    of that mode's strain energy (the tensioner spring is undamped). The wetted length is that of the rest
-    position below the mean free surface (:func:`wetted` updates it for another shape).
+    of that mode's strain energy (the tensioner spring is undamped). The wetted length is
+    that of the rest position below the mean free surface (:func:`wetted` updates it for
+    another shape).
     """
     lengths = element_lengths(section.length, section.n_elements, section.grading)
     arc = np.concatenate([[0.0], np.cumsum(lengths)])
@@ -269,7 +270,8 @@ def axial_bar_mode(
 
     def residual(bl: float) -> float:
         omega = bl / length * speed
-        return ea * bl / length * math.cos(bl) - (top_mass * omega**2 - top_stiffness) * math.sin(bl)
+        spring = top_mass * omega**2 - top_stiffness
+        return ea * bl / length * math.cos(bl) - spring * math.sin(bl)
 
     grid = np.linspace(1e-9, math.pi - 1e-9, 2001)
     values = np.array([residual(bl) for bl in grid])
@@ -297,7 +299,10 @@ def _wrap(angle: float) -> float:
 
 
 @njit(cache=True)
-def turning_angles(x, z, vx, vz, bottom_axis, top_axis):  # type: ignore[no-untyped-def]
+def turning_angles(
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, bottom_axis: float,
+    top_axis: float,
+) -> tuple[np.ndarray, np.ndarray]:
     """Turning angles ``theta_i = phi_i - phi_{i-1}`` [rad] and their rates [rad/s], (N+1,).
 
     ``phi_j = atan2(dz_j, dx_j)`` is the angle of element j from +x; ``phi_{-1}`` is the
@@ -324,7 +329,11 @@ def turning_angles(x, z, vx, vz, bottom_axis, top_axis):  # type: ignore[no-unty
 
 
 @njit(cache=True)
-def internal_forces(x, z, vx, vz, rest_length, ea, axial_damping, bend_stiffness, bend_damping, bottom_axis, top_axis):  # type: ignore[no-untyped-def]  # noqa: E501
+def internal_forces(
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, rest_length: np.ndarray,
+    ea: np.ndarray, axial_damping: np.ndarray, bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray, bottom_axis: float, top_axis: float,
+) -> tuple[np.ndarray, np.ndarray]:
     """Node forces [N] from axial springs, bending springs and structural damping, (N+1,) x 2.
 
     Axial: ``T_j = EA_j (l_j - l0_j) / l0_j + c_j dl_j/dt`` along the unit vector ``t_j``:
@@ -357,7 +366,10 @@ def internal_forces(x, z, vx, vz, rest_length, ea, axial_damping, bend_stiffness
 
 
 @njit(cache=True)
-def element_tension(x, z, vx, vz, rest_length, ea, axial_damping):  # type: ignore[no-untyped-def]
+def element_tension(
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, rest_length: np.ndarray,
+    ea: np.ndarray, axial_damping: np.ndarray,
+) -> np.ndarray:
     """Effective tension of each element [N], (N,): ``EA (l - l0)/l0 + c dl/dt``."""
     n = x.size - 1
     out = np.empty(n)
@@ -370,7 +382,10 @@ def element_tension(x, z, vx, vz, rest_length, ea, axial_damping):  # type: igno
 
 
 @njit(cache=True)
-def bending_moment(x, z, bend_stiffness, bottom_axis, top_axis):  # type: ignore[no-untyped-def]
+def bending_moment(
+    x: np.ndarray, z: np.ndarray, bend_stiffness: np.ndarray, bottom_axis: float,
+    top_axis: float,
+) -> np.ndarray:
     """Elastic bending moment at each node [N m], (N+1,): ``k_i theta_i``.
 
     Inside: ``EI kappa_i`` with the curvature ``kappa_i = theta_i / l*_i``; at the ends, the
@@ -382,7 +397,7 @@ def bending_moment(x, z, bend_stiffness, bottom_axis, top_axis):  # type: ignore
 
 
 @njit(cache=True)
-def node_tangents(x, z):  # type: ignore[no-untyped-def]
+def node_tangents(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unit tangent at each node [-], (N+1,) x 2: the mean of the adjacent element directions."""
     n = x.size - 1
     tx = np.zeros(n + 1)
@@ -398,7 +413,9 @@ def node_tangents(x, z):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
-def node_mass_matrices(x, z, node_mass, added_mass):  # type: ignore[no-untyped-def]
+def node_mass_matrices(
+    x: np.ndarray, z: np.ndarray, node_mass: np.ndarray, added_mass: np.ndarray
+) -> np.ndarray:
     """2x2 mass matrix of each node [kg], (N+1, 2, 2): ``m I + m_a (I - t t^T)``.
 
     The internal fluid moves with the pipe (in ``m``); the added mass acts normal to the
@@ -415,7 +432,11 @@ def node_mass_matrices(x, z, node_mass, added_mass):  # type: ignore[no-untyped-
 
 
 @njit(cache=True)
-def hydro_loads(x, z, vx, vz, fluid_u, fluid_w, fluid_ax, fluid_az, diameter, wet_length, cd, ca, cd_axial, rho):  # type: ignore[no-untyped-def]  # noqa: E501
+def hydro_loads(
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, fluid_u: np.ndarray,
+    fluid_w: np.ndarray, fluid_ax: np.ndarray, fluid_az: np.ndarray, diameter: np.ndarray,
+    wet_length: np.ndarray, cd: float, ca: float, cd_axial: float, rho: float,
+) -> tuple[np.ndarray, np.ndarray]:
     """Morison loads on the nodes [N], (N+1,) x 2, without the added-mass reaction.
 
     ``physics/morison.py`` per node with its tangent, diameter and wetted length, fluid

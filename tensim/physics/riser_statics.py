@@ -62,7 +62,7 @@ def _jacobian(model: RiserModel, q: np.ndarray, v: np.ndarray, wrt_velocity: boo
             else:
                 plus, minus = _forces(model, q + delta, v), _forces(model, q - delta, v)
             change = -(plus - minus) / (2.0 * _FD_STEP)
-            for node in nodes:
+            for node in nodes.tolist():
                 lo, hi = 2 * max(node - 2, 0), 2 * min(node + 3, n_nodes)
                 jac[lo:hi, 2 * node + dof] = change[lo:hi]
     return jac
