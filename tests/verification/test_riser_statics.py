@@ -77,3 +77,30 @@ def test_too_small_top_tension_is_refused() -> None:
     model = build_riser(RiserSection(), DEPTH, RHO, G)
     with pytest.raises(ValueError, match="does not hold the submerged weight"):
         riser_statics(model, 2.0e6)
+
+
+def test_static_state_is_at_rest_in_the_dynamic_forces() -> None:
+    """The dynamic right side (internal forces - weights + top force) vanishes at statics."""
+    from tensim.physics.riser import riser_internal_forces
+
+    model = build_riser(RiserSection(flex_joint_stiffness_lower=5e6), DEPTH, RHO, G)
+    x, z, _ = riser_statics(model, TOP_TENSION, top_x_offset=15.0)
+    zero = np.zeros_like(x)
+    fx, fz = riser_internal_forces(model, x, z, zero, zero)
+    fz = fz - model.node_weight
+    fz[-1] += TOP_TENSION
+    assert np.max(np.abs(fx[1:-1])) < 1e-8 * TOP_TENSION
+    assert np.max(np.abs(fz[1:])) < 1e-8 * TOP_TENSION
+
+
+def test_wall_tension_with_seawater_inside() -> None:
+    """Equal densities inside and out: T_wall = T_eff - rho g depth A_steel (Sparks)."""
+    from tensim.physics.riser import wall_tension
+
+    model = build_riser(RiserSection(), DEPTH, RHO, G)
+    x, z, tension = riser_statics(model, TOP_TENSION)
+    z_mid = 0.5 * (z[1:] + z[:-1])
+    wall = wall_tension(model, z_mid, tension)
+    expected = tension - RHO * G * np.maximum(-z_mid, 0.0) * (AREA_OUT - AREA_IN)
+    assert wall == pytest.approx(expected, rel=1e-12)
+    assert tension[0] - wall[0] == pytest.approx(RHO * G * 1500 * (AREA_OUT - AREA_IN), rel=0.01)
