@@ -1,0 +1,351 @@
+"""The free-floating platform: Cummins equation in the time domain (SPEC Sec. 4).
+
+    (M + A_inf) x'' + mu(t) + C x = F_exc(t) + F_drag(t, x') - B1 x' - B2 |x'| x' - F_load
+
+``mu`` is the radiation memory (:mod:`tensim.physics.radiation`): a state-space model
+``z' = Ar z + Br x'``, ``mu = Cr z`` (default) or the convolution ``int K(t - s) x'(s) ds``;
+``C`` = buoyancy restoring + weight terms; ``F_load`` = the constant ``platform.vertical_load``
+(downward) standing in for the riser tensioner and mooring of a coupled run.
+
+:class:`PlatformModel` holds everything the time loop needs as plain arrays so the coupled
+solver can add its riser, tensioner and mooring forces in its own kernel. Integration: classic
+fixed-step RK4 on ``[x, x', z]``, the excitation and fluid velocities sampled on the half-step
+grid. Two implementations of the same equations: a numba kernel (:mod:`.platform_kernel`) and
+a plain-numpy loop over ``BodyForce`` models (:func:`simulate_numpy`, for tests).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from tensim.case.platform_schema import HullSection, PlatformSection
+from tensim.case.schema import Case
+from tensim.errors import CaseError
+from tensim.physics.excitation import SampledForce, excitation_series
+from tensim.physics.hull import HullGeometry, MassProperties, balanced_mass
+from tensim.physics.hull_drag import DragElements, drag_force, hull_drag_elements
+from tensim.physics.hydro import DOF_NAMES, HydroDatabase
+from tensim.physics.radiation import RadiationStateSpace, fit_state_space, impulse_response
+from tensim.physics.waves import WaveField, build_wave_field, ramp_factor
+from tensim.result import Result
+
+LOG = logging.getLogger(__name__)
+
+#: K(t) for the convolution path is sampled at this fraction of the solver step.
+KERNEL_SAMPLES_PER_STEP = 2
+
+
+def hull_geometry(hull: HullSection) -> HullGeometry:
+    """The :class:`HullGeometry` of a case's ``platform.hull`` section."""
+    length, width, corner = hull.columns.plan()
+    p = hull.pontoons
+    return HullGeometry(
+        draft=hull.draft, pontoon_length=p.length, pontoon_width=p.width,
+        pontoon_height=p.height, pontoon_spacing=p.spacing, pontoon_end_radius=p.end_radius,
+        column_length=length, column_width=width, column_corner_radius=corner,
+        column_spacing_x=hull.columns.spacing_x,
+    )
+
+
+@dataclass(frozen=True)
+class PlatformModel:
+    """Arrays of the platform's equation of motion (module docstring), SI, about the origin.
+
+    ``excitation`` (2n+1, 6) and ``fluid_velocity`` (2n+1, n_drag, 3) are sampled at
+    ``t0 + k dt / 2`` (ramp included) for a run of ``n_steps`` steps of ``dt`` [s].
+    ``kernel`` (nk, 6, 6) is K(t) at ``k dt / 2`` over the radiation memory (convolution).
+    """
+
+    mass_matrix: np.ndarray
+    added_mass_infinite: np.ndarray
+    stiffness: np.ndarray
+    mass: float
+    buoyancy: float
+    static_vertical_load: float
+    radiation: RadiationStateSpace
+    radiation_method: str
+    kernel: np.ndarray
+    linear_damping: np.ndarray
+    quadratic_damping: np.ndarray
+    drag: DragElements
+    dt: float
+    n_steps: int
+    t0: float
+    excitation: np.ndarray
+    fluid_velocity: np.ndarray
+    rho: float
+    initial_offset: np.ndarray
+    database: HydroDatabase = field(repr=False)
+
+    @property
+    def inertia(self) -> np.ndarray:
+        """``M + A_inf`` (6, 6)."""
+        return self.mass_matrix + self.added_mass_infinite
+
+    @property
+    def constant_force(self) -> np.ndarray:
+        """Weight - buoyancy balance plus the static load: (6,), zero for a balanced body."""
+        f = np.zeros(6)
+        f[2] = self.buoyancy - self.mass * self.database.g - self.static_vertical_load
+        return f
+
+
+def load_platform_database(platform: PlatformSection, rho: float, g: float,
+                           water_depth: float) -> HydroDatabase:
+    """The database named by ``platform.hydro_database`` (NetCDF or WAMIT)."""
+    from tensim.io.hydro_db import load_any
+
+    if platform.hydro_database is None:
+        raise CaseError("platform.hydro_database: required for a run (run 'tensim hydro' first)")
+    db = load_any(Path(platform.hydro_database), rho, g, water_depth)
+    if abs(db.rho / rho - 1) > 1e-3 or abs(db.g / g - 1) > 1e-3:
+        LOG.warning(
+            "%s: computed for rho = %g, g = %g; the case has rho = %g, g = %g",
+            db.source, db.rho, db.g, rho, g,
+        )
+    return db
+
+
+def mass_properties(platform: PlatformSection, db: HydroDatabase,
+                    external_vertical_load: float) -> MassProperties:
+    """Mass properties from ``platform.mass`` or the database's mass matrix, balance checked."""
+    buoyancy = db.rho * db.g * db.volume
+    spec = platform.mass
+    if spec is None:
+        if db.mass_matrix is None:
+            raise CaseError(
+                "platform.mass: required (the hydrodynamic database has no mass matrix)"
+            )
+        props = MassProperties.from_matrix(db.mass_matrix, f"{db.source}: mass matrix")
+        balanced_mass(buoyancy, external_vertical_load, db.g, props.mass)
+        return props
+    if spec.matrix is not None:
+        props = MassProperties.from_matrix(np.array(spec.matrix), "platform.mass.matrix")
+        balanced_mass(buoyancy, external_vertical_load, db.g, props.mass)
+        return props
+    assert spec.radii_of_gyration is not None
+    mass = balanced_mass(buoyancy, external_vertical_load, db.g, spec.mass)
+    return MassProperties.from_radii(
+        mass, np.array(spec.centre_of_gravity), np.array(spec.radii_of_gyration)
+    )
+
+
+def build_platform_model(case: Case, external_vertical_load: float | None = None,
+                         database: HydroDatabase | None = None) -> PlatformModel:
+    """All arrays of the platform's equation of motion for ``case`` (see :class:`PlatformModel`).
+
+    ``external_vertical_load`` [N, downward]: static load of riser tensioner and mooring at
+    the operating point (None: ``platform.vertical_load``). ``database``: an already loaded
+    database (otherwise ``platform.hydro_database`` is read).
+    """
+    platform = case.platform
+    if platform is None:
+        raise CaseError("platform: section required")
+    env = case.environment
+    load = platform.vertical_load if external_vertical_load is None else external_vertical_load
+    db = database or load_platform_database(platform, env.water_density, env.gravity,
+                                            env.water_depth)
+    props = mass_properties(platform, db, load)
+    solver = case.solver
+    dt = solver.dt
+    n_steps = int(round(solver.duration / dt))
+    field_ = build_wave_field(case.waves, env.water_depth, env.gravity, solver.duration,
+                              solver.ramp, env.water_density)
+    n_half = 2 * n_steps + 1
+    excitation = excitation_series(db, field_.components, field_.ramp_duration, 0.0, dt / 2,
+                                   n_half)
+    drag = _drag_elements(platform)
+    fluid = _fluid_velocity(field_, drag, dt / 2, n_half)
+    rad = platform.radiation
+    ss = fit_state_space(db, memory=rad.memory, tolerance=rad.fit_tolerance)
+    t_kernel = np.arange(0.0, rad.memory + 1e-9, dt / KERNEL_SAMPLES_PER_STEP)
+    kernel = impulse_response(db, t_kernel) if rad.method == "convolution" else np.zeros((1, 6, 6))
+    return PlatformModel(
+        mass_matrix=props.matrix(), added_mass_infinite=db.added_mass_infinite,
+        stiffness=db.hydrostatic_stiffness + props.weight_stiffness(db.g), mass=props.mass,
+        buoyancy=db.rho * db.g * db.volume, static_vertical_load=load, radiation=ss,
+        radiation_method=rad.method, kernel=kernel,
+        linear_damping=_matrix(platform.drag.linear_damping),
+        quadratic_damping=_matrix(platform.drag.quadratic_damping), drag=drag, dt=dt,
+        n_steps=n_steps, t0=0.0, excitation=excitation, fluid_velocity=fluid,
+        rho=env.water_density, initial_offset=np.array(platform.initial_offset, dtype=float),
+        database=db,
+    )
+
+
+def _matrix(value: object) -> np.ndarray:
+    return np.zeros((6, 6)) if value is None else np.array(value, dtype=float)
+
+
+def _drag_elements(platform: PlatformSection) -> DragElements:
+    d = platform.drag
+    if not d.enabled or platform.hull is None:
+        if d.enabled:
+            LOG.info("platform: no hull section, so no Morison drag members")
+        empty = np.zeros((0, 3))
+        return DragElements(empty, empty, empty, empty)
+    return hull_drag_elements(hull_geometry(platform.hull), d.column_cd, d.pontoon_heave_cd,
+                              d.strip_length)
+
+
+def _fluid_velocity(field_: WaveField, drag: DragElements, dt: float, n: int) -> np.ndarray:
+    if drag.size == 0 or field_.components.size == 0:
+        return np.zeros((n, drag.size, 3))
+    velocity, _ = field_.kinematics(0.0, dt, n, drag.positions)
+    ramp = np.asarray(ramp_factor(dt * np.arange(n), field_.ramp_duration))
+    return velocity * ramp.reshape(n, 1, 1)
+
+
+# ----------------------------------------------------------------------------------------
+# plain-numpy path: force models summed (DESIGN rule 1)
+# ----------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class LinearRestoring:
+    """``-C x`` [N, N m]."""
+
+    stiffness: np.ndarray
+
+    def force(self, t: float, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return -self.stiffness @ x
+
+
+@dataclass(frozen=True)
+class ConstantForce:
+    """A constant generalised force (6,) [N, N m]."""
+
+    value: np.ndarray
+
+    def force(self, t: float, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return self.value
+
+
+@dataclass(frozen=True)
+class DampingMatrices:
+    """``-B1 v - B2 |v| v`` (elementwise |v|) [N, N m]."""
+
+    linear: np.ndarray
+    quadratic: np.ndarray
+
+    def force(self, t: float, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return -self.linear @ v - self.quadratic @ (np.abs(v) * v)
+
+
+@dataclass(frozen=True)
+class HullDrag:
+    """Morison drag on the hull with the fluid velocity sampled at ``t0 + k dt``."""
+
+    elements: DragElements
+    fluid_velocity: np.ndarray
+    t0: float
+    dt: float
+    rho: float
+
+    def force(self, t: float, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        s = (t - self.t0) / self.dt
+        i = int(np.clip(np.floor(s), 0, self.fluid_velocity.shape[0] - 2))
+        f = float(np.clip(s - i, 0.0, 1.0))
+        u = (1 - f) * self.fluid_velocity[i] + f * self.fluid_velocity[i + 1]
+        return drag_force(self.elements, u, v, self.rho)
+
+
+def force_models(model: PlatformModel) -> list:
+    """The platform's loads as ``BodyForce`` models (radiation excepted: it has states)."""
+    half = model.dt / 2
+    models: list = [
+        LinearRestoring(model.stiffness),
+        ConstantForce(model.constant_force),
+        SampledForce(model.t0, half, model.excitation),
+        DampingMatrices(model.linear_damping, model.quadratic_damping),
+    ]
+    if model.drag.size:
+        models.append(HullDrag(model.drag, model.fluid_velocity, model.t0, half, model.rho))
+    return models
+
+
+def simulate_numpy(model: PlatformModel, n_steps: int | None = None) -> np.ndarray:
+    """Displacements (n+1, 6) at every step, state-space radiation, plain numpy RK4."""
+    n = model.n_steps if n_steps is None else n_steps
+    models = force_models(model)
+    inv = np.linalg.inv(model.inertia)
+    ss = model.radiation
+    dt = model.dt
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        x, v, z = y[:6], y[6:12], y[12:]
+        total = sum(m.force(t, x, v) for m in models) - ss.c @ z
+        return np.concatenate([v, inv @ total, ss.a @ z + ss.b @ v])
+
+    y = np.concatenate([model.initial_offset, np.zeros(6), np.zeros(ss.n_states)])
+    out = np.empty((n + 1, 6))
+    out[0] = y[:6]
+    for k in range(n):
+        t = model.t0 + k * dt
+        k1 = rhs(t, y)
+        k2 = rhs(t + dt / 2, y + dt / 2 * k1)
+        k3 = rhs(t + dt / 2, y + dt / 2 * k2)
+        k4 = rhs(t + dt, y + dt * k3)
+        y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        out[k + 1] = y[:6]
+    return out
+
+
+# ----------------------------------------------------------------------------------------
+# run
+# ----------------------------------------------------------------------------------------
+
+
+def simulate(model: PlatformModel, method: str | None = None) -> np.ndarray:
+    """Displacements (n+1, 6) at every step with the compiled kernel of ``method``."""
+    from tensim.solver import platform_kernel as kernel
+
+    method = method or model.radiation_method
+    if method == "state_space":
+        return kernel.simulate_state_space(model)
+    if method == "convolution":
+        return kernel.simulate_convolution(model)
+    raise ValueError(f"unknown radiation method {method!r}")
+
+
+def run_platform(case: Case) -> Result:
+    """Free-floating run of the platform alone (``platform`` + ``waves``): a :class:`Result`.
+
+    Channels ``surge`` ... ``yaw`` and ``wave_elevation`` (at the origin, ramp included) on
+    the ``output.dt`` grid; summary statistics from every solver step after
+    ``output.transient``.
+    """
+    model = build_platform_model(case)
+    start = time.perf_counter()
+    motion = simulate(model)
+    wall = time.perf_counter() - start
+    every = max(1, int(round(case.output.dt / model.dt)))
+    t_all = model.t0 + model.dt * np.arange(model.n_steps + 1)
+    t_out = t_all[::every]
+    field_ = build_wave_field(case.waves, case.environment.water_depth,
+                              case.environment.gravity, case.solver.duration, case.solver.ramp,
+                              case.environment.water_density)
+    eta = field_.elevation(0.0, model.dt * every, t_out.size, np.zeros(1), np.zeros(1))[:, 0]
+    eta = eta * np.asarray(ramp_factor(t_out, field_.ramp_duration))
+    channels = {name: motion[::every, k].copy() for k, name in enumerate(DOF_NAMES)}
+    channels["wave_elevation"] = eta
+    window = t_all >= case.output.transient
+    summary: dict[str, float | str] = {
+        "case": case.name, "status": "ok", "simulated_time": float(case.solver.duration),
+        "wall_time": wall,
+        "realtime_factor": float(case.solver.duration / wall) if wall > 0 else math.inf,
+        "radiation": model.radiation_method,
+    }
+    for k, name in enumerate(DOF_NAMES):
+        summary[f"{name}_min"] = float(motion[window, k].min())
+        summary[f"{name}_max"] = float(motion[window, k].max())
+    return Result(
+        name=case.name, time=t_out, channels=channels, summary=summary,
+        metadata={"complete": True, "wall_time": wall},
+    )

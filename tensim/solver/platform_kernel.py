@@ -1,0 +1,150 @@
+"""Compiled (numba) RK4 kernels of the platform's Cummins equation.
+
+The same equations as :func:`tensim.solver.platform.simulate_numpy` (see that module), with
+the radiation memory either as the state-space model or as the convolution of K(t) sampled
+at half steps: at the stage time ``t_s = t_n + c dt`` (c = 0, 1/2, 1)
+
+    mu(t_s) = dt sum_k w_k K(t_s - t_k) v_k  +  (c dt / 2) [K(c dt) v_n + K(0) v_s]
+
+(trapezoidal rule over the accepted steps ``t_k <= t_n`` within the memory, then over the
+partial step with the stage velocity ``v_s``).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numba
+import numpy as np
+
+if TYPE_CHECKING:
+    from tensim.solver.platform import PlatformModel
+
+
+@numba.njit(cache=True)
+def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho):  # noqa: ANN001, ANN202
+    """Sum of the non-radiation loads (6,) at one instant."""
+    f = fexc + fconst - stiffness @ x - blin @ v - bquad @ (np.abs(v) * v)
+    for e in range(pos.shape[0]):
+        r = pos[e]
+        body = np.empty(3)
+        body[0] = v[0] + v[4] * r[2] - v[5] * r[1]
+        body[1] = v[1] + v[5] * r[0] - v[3] * r[2]
+        body[2] = v[2] + v[3] * r[1] - v[4] * r[0]
+        rel = ufl[e] - body
+        speed = np.sqrt(np.sum(mask[e] * rel * rel))
+        fe = 0.5 * rho * cd[e] * area[e] * speed * rel
+        f[0] += fe[0]
+        f[1] += fe[1]
+        f[2] += fe[2]
+        f[3] += r[1] * fe[2] - r[2] * fe[1]
+        f[4] += r[2] * fe[0] - r[0] * fe[2]
+        f[5] += r[0] * fe[1] - r[1] * fe[0]
+    return f
+
+
+@numba.njit(cache=True)
+def _run_state_space(n, dt, x0, inv, stiffness, fconst, blin, bquad, fexc, ufl, pos, area, cd,  # noqa: ANN001, ANN202
+                     mask, rho, ar, br, cr):
+    nz = ar.shape[0]
+    x = x0.copy()
+    v = np.zeros(6)
+    z = np.zeros(nz)
+    out = np.empty((n + 1, 6))
+    out[0] = x
+    for k in range(n):
+        kx = np.empty((4, 6))
+        kv = np.empty((4, 6))
+        kz = np.empty((4, nz))
+        for s in range(4):
+            c = 0.0 if s == 0 else (0.5 if s < 3 else 1.0)
+            h = 2 * k + (0 if s == 0 else (1 if s < 3 else 2))
+            if s == 0:
+                xs, vs, zs = x, v, z
+            else:
+                xs = x + c * dt * kx[s - 1]
+                vs = v + c * dt * kv[s - 1]
+                zs = z + c * dt * kz[s - 1]
+            f = _loads(xs, vs, fexc[h], ufl[h], stiffness, fconst, blin, bquad, pos, area, cd,
+                       mask, rho) - cr @ zs
+            kx[s] = vs
+            kv[s] = inv @ f
+            kz[s] = ar @ zs + br @ vs
+        x = x + dt / 6.0 * (kx[0] + 2.0 * kx[1] + 2.0 * kx[2] + kx[3])
+        v = v + dt / 6.0 * (kv[0] + 2.0 * kv[1] + 2.0 * kv[2] + kv[3])
+        z = z + dt / 6.0 * (kz[0] + 2.0 * kz[1] + 2.0 * kz[2] + kz[3])
+        out[k + 1] = x
+    return out
+
+
+@numba.njit(cache=True)
+def _memory(kernel, history, n, lag_half, dt):  # noqa: ANN001, ANN202
+    """Trapezoidal sum over accepted steps: dt sum_k w_k K((n-k) dt + lag) v_k."""
+    mu = np.zeros(6)
+    nk = kernel.shape[0]
+    k_min = max(0, n - (nk - 1 - lag_half) // 2)
+    for k in range(k_min, n + 1):
+        w = 0.5 if (k == 0 or k == n) else 1.0
+        mu += w * (kernel[2 * (n - k) + lag_half] @ history[k])
+    return dt * mu
+
+
+@numba.njit(cache=True)
+def _run_convolution(n, dt, x0, inv, stiffness, fconst, blin, bquad, fexc, ufl, pos, area, cd,  # noqa: ANN001, ANN202
+                     mask, rho, kernel):
+    x = x0.copy()
+    v = np.zeros(6)
+    history = np.zeros((n + 1, 6))
+    out = np.empty((n + 1, 6))
+    out[0] = x
+    for k in range(n):
+        kx = np.empty((4, 6))
+        kv = np.empty((4, 6))
+        base_half = _memory(kernel, history, k, 1, dt)
+        base_full = _memory(kernel, history, k, 2, dt)
+        base_zero = _memory(kernel, history, k, 0, dt)
+        for s in range(4):
+            c = 0.0 if s == 0 else (0.5 if s < 3 else 1.0)
+            h = 2 * k + (0 if s == 0 else (1 if s < 3 else 2))
+            if s == 0:
+                xs, vs = x, v
+                mu = base_zero
+            else:
+                xs = x + c * dt * kx[s - 1]
+                vs = v + c * dt * kv[s - 1]
+                lag = 1 if s < 3 else 2
+                base = base_half if s < 3 else base_full
+                mu = base + 0.5 * c * dt * (kernel[lag] @ v + kernel[0] @ vs)
+            f = _loads(xs, vs, fexc[h], ufl[h], stiffness, fconst, blin, bquad, pos, area, cd,
+                       mask, rho) - mu
+            kx[s] = vs
+            kv[s] = inv @ f
+        x = x + dt / 6.0 * (kx[0] + 2.0 * kx[1] + 2.0 * kx[2] + kx[3])
+        v = v + dt / 6.0 * (kv[0] + 2.0 * kv[1] + 2.0 * kv[2] + kv[3])
+        history[k + 1] = v
+        out[k + 1] = x
+    return out
+
+
+def _common(model: PlatformModel) -> tuple:
+    d = model.drag
+    return (
+        model.n_steps, model.dt, model.initial_offset.astype(float),
+        np.linalg.inv(model.inertia), model.stiffness, model.constant_force,
+        model.linear_damping, model.quadratic_damping, np.ascontiguousarray(model.excitation),
+        np.ascontiguousarray(model.fluid_velocity), d.positions.astype(float),
+        d.areas.astype(float), d.cd.astype(float), d.speed_mask.astype(float), model.rho,
+    )
+
+
+def simulate_state_space(model: PlatformModel) -> np.ndarray:
+    """Displacements (n+1, 6), state-space radiation."""
+    ss = model.radiation
+    return _run_state_space(*_common(model), ss.a, ss.b, ss.c)
+
+
+def simulate_convolution(model: PlatformModel) -> np.ndarray:
+    """Displacements (n+1, 6), radiation by convolution of K(t) (half-step samples)."""
+    if model.kernel.shape[0] < 3:
+        raise ValueError("the model was built without K(t) samples (radiation.method)")
+    return _run_convolution(*_common(model), np.ascontiguousarray(model.kernel))
