@@ -118,9 +118,7 @@ def element_lengths(length: float, n_elements: int, grading: str) -> np.ndarray:
     from_bottom = np.maximum(s - BOTTOM_ZONE, 0.0)
     weight = np.maximum(np.exp(-from_top / TRANSITION), np.exp(-from_bottom / TRANSITION))
     density = 1.0 + (GRADING_RATIO - 1.0) * weight
-    cumulative = np.concatenate(
-        [[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(s))]
-    )
+    cumulative = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(s))])
     targets = np.linspace(0.0, cumulative[-1], n_elements + 1)
     nodes = np.interp(targets, cumulative, s)
     nodes[0], nodes[-1] = 0.0, length
@@ -177,8 +175,11 @@ def build_riser(
         diameter = np.where(cover > 0.0, modules.outer_diameter, section.outer_diameter)
     mass_per_length = steel + contents + module_mass
     ea = np.full(lengths.size, section.youngs_modulus * (area_out - area_in))
-    ei = section.youngs_modulus * math.pi / 64.0 * (
-        section.outer_diameter**4 - section.inner_diameter**4
+    ei = (
+        section.youngs_modulus
+        * math.pi
+        / 64.0
+        * (section.outer_diameter**4 - section.inner_diameter**4)
     )
     bend = np.empty(lengths.size + 1)
     bend[1:-1] = ei / (0.5 * (lengths[1:] + lengths[:-1]))
@@ -186,25 +187,41 @@ def build_riser(
     node_mass = _lump(mass_per_length * lengths)
     node_mass[-1] += section.top_mass
     omega_1, share = axial_bar_mode(
-        float(ea[0]), float(mass_per_length.mean()), section.length, section.top_mass,
+        float(ea[0]),
+        float(mass_per_length.mean()),
+        section.length,
+        section.top_mass,
         top_stiffness,
     )
     beta = 2.0 * section.damping_ratio / (omega_1 * share)
     model = RiserModel(
-        node_x=np.zeros(arc.size), node_z=z, arc_length=arc, rest_length=lengths,
-        axial_stiffness=ea, bending_stiffness=ei, bend_stiffness=bend,
-        axial_damping=beta * ea / lengths, bend_damping=beta * bend,
-        mass_per_length=mass_per_length, node_mass=node_mass,
-        added_mass=np.zeros(arc.size), hydro_diameter=_lump_mean(diameter, lengths),
-        hydro_length=np.zeros(arc.size), node_weight=np.zeros(arc.size),
+        node_x=np.zeros(arc.size),
+        node_z=z,
+        arc_length=arc,
+        rest_length=lengths,
+        axial_stiffness=ea,
+        bending_stiffness=ei,
+        bend_stiffness=bend,
+        axial_damping=beta * ea / lengths,
+        bend_damping=beta * bend,
+        mass_per_length=mass_per_length,
+        node_mass=node_mass,
+        added_mass=np.zeros(arc.size),
+        hydro_diameter=_lump_mean(diameter, lengths),
+        hydro_length=np.zeros(arc.size),
+        node_weight=np.zeros(arc.size),
         drag_coefficient=section.drag_coefficient,
         added_mass_coefficient=section.added_mass_coefficient,
         axial_drag_coefficient=section.axial_drag_coefficient,
         flex_lower=section.flex_joint_stiffness_lower,
-        flex_upper=section.flex_joint_stiffness_upper, rayleigh_beta=beta,
-        top_mass=section.top_mass, inner_diameter=section.inner_diameter,
-        outer_diameter=section.outer_diameter, water_density=water_density,
-        internal_fluid_density=section.internal_fluid_density, gravity=gravity,
+        flex_upper=section.flex_joint_stiffness_upper,
+        rayleigh_beta=beta,
+        top_mass=section.top_mass,
+        inner_diameter=section.inner_diameter,
+        outer_diameter=section.outer_diameter,
+        water_density=water_density,
+        internal_fluid_density=section.internal_fluid_density,
+        gravity=gravity,
     )
     return wetted(model, z, diameter, 0.0)
 
@@ -300,7 +317,11 @@ def _wrap(angle: float) -> float:
 
 @njit(cache=True)
 def turning_angles(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, bottom_axis: float,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    bottom_axis: float,
     top_axis: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Turning angles ``theta_i = phi_i - phi_{i-1}`` [rad] and their rates [rad/s], (N+1,).
@@ -330,9 +351,17 @@ def turning_angles(
 
 @njit(cache=True)
 def internal_forces(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, rest_length: np.ndarray,
-    ea: np.ndarray, axial_damping: np.ndarray, bend_stiffness: np.ndarray,
-    bend_damping: np.ndarray, bottom_axis: float, top_axis: float,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    rest_length: np.ndarray,
+    ea: np.ndarray,
+    axial_damping: np.ndarray,
+    bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray,
+    bottom_axis: float,
+    top_axis: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Node forces [N] from axial springs, bending springs and structural damping, (N+1,) x 2.
 
@@ -367,8 +396,13 @@ def internal_forces(
 
 @njit(cache=True)
 def element_tension(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, rest_length: np.ndarray,
-    ea: np.ndarray, axial_damping: np.ndarray,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    rest_length: np.ndarray,
+    ea: np.ndarray,
+    axial_damping: np.ndarray,
 ) -> np.ndarray:
     """Effective tension of each element [N], (N,): ``EA (l - l0)/l0 + c dl/dt``."""
     n = x.size - 1
@@ -383,7 +417,10 @@ def element_tension(
 
 @njit(cache=True)
 def bending_moment(
-    x: np.ndarray, z: np.ndarray, bend_stiffness: np.ndarray, bottom_axis: float,
+    x: np.ndarray,
+    z: np.ndarray,
+    bend_stiffness: np.ndarray,
+    bottom_axis: float,
     top_axis: float,
 ) -> np.ndarray:
     """Elastic bending moment at each node [N m], (N+1,): ``k_i theta_i``.
@@ -433,9 +470,20 @@ def node_mass_matrices(
 
 @njit(cache=True)
 def hydro_loads(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, fluid_u: np.ndarray,
-    fluid_w: np.ndarray, fluid_ax: np.ndarray, fluid_az: np.ndarray, diameter: np.ndarray,
-    wet_length: np.ndarray, cd: float, ca: float, cd_axial: float, rho: float,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    fluid_u: np.ndarray,
+    fluid_w: np.ndarray,
+    fluid_ax: np.ndarray,
+    fluid_az: np.ndarray,
+    diameter: np.ndarray,
+    wet_length: np.ndarray,
+    cd: float,
+    ca: float,
+    cd_axial: float,
+    rho: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Morison loads on the nodes [N], (N+1,) x 2, without the added-mass reaction.
 
@@ -457,8 +505,17 @@ def hydro_loads(
     fluid_a[:, 0], fluid_a[:, 2] = fluid_ax, fluid_az
     member_v[:, 0], member_v[:, 2] = vx, vz
     force = _morison(
-        fluid_v, fluid_a, member_v, np.zeros((m, 3)), tangent, diameter, wet_length, cd, ca,
-        cd_axial, rho,
+        fluid_v,
+        fluid_a,
+        member_v,
+        np.zeros((m, 3)),
+        tangent,
+        diameter,
+        wet_length,
+        cd,
+        ca,
+        cd_axial,
+        rho,
     )
     return force[:, 0].copy(), force[:, 2].copy()
 
@@ -474,8 +531,17 @@ def riser_internal_forces(
 ) -> tuple[np.ndarray, np.ndarray]:
     """:func:`internal_forces` with the model's arrays (axes vertical by default)."""
     return internal_forces(
-        x, z, vx, vz, model.rest_length, model.axial_stiffness, model.axial_damping,
-        model.bend_stiffness, model.bend_damping, bottom_axis, top_axis,
+        x,
+        z,
+        vx,
+        vz,
+        model.rest_length,
+        model.axial_stiffness,
+        model.axial_damping,
+        model.bend_stiffness,
+        model.bend_damping,
+        bottom_axis,
+        top_axis,
     )
 
 

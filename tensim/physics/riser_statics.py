@@ -40,8 +40,17 @@ _FD_STEP = 1e-5  # [m] or [m/s]: central-difference step (forces are smooth on t
 def _forces(model: RiserModel, q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """Interleaved internal forces [N] for interleaved positions and velocities."""
     fx, fz = internal_forces(
-        q[0::2], q[1::2], v[0::2], v[1::2], model.rest_length, model.axial_stiffness,
-        model.axial_damping, model.bend_stiffness, model.bend_damping, VERTICAL, VERTICAL,
+        q[0::2],
+        q[1::2],
+        v[0::2],
+        v[1::2],
+        model.rest_length,
+        model.axial_stiffness,
+        model.axial_damping,
+        model.bend_stiffness,
+        model.bend_damping,
+        VERTICAL,
+        VERTICAL,
     )
     out = np.empty(q.size)
     out[0::2], out[1::2] = fx, fz

@@ -50,8 +50,16 @@ _MAX_ITERATIONS = 100
 
 @njit(cache=True)
 def slip_friction_raw(
-    v: float, n: float, fs: float, fc: float, vl: float, kv: float, av: float,
-    stribeck: bool, viscous: bool, pressure: bool,
+    v: float,
+    n: float,
+    fs: float,
+    fc: float,
+    vl: float,
+    kv: float,
+    av: float,
+    stribeck: bool,
+    viscous: bool,
+    pressure: bool,
 ) -> tuple[float, float]:
     """Friction of ``n`` cylinders [N] on the slip branch at stroke rate v != 0 [m/s].
 
@@ -89,8 +97,18 @@ def static_friction_bound_raw(n: float, fs: float, stribeck: bool, pressure: boo
 
 @njit(cache=True)
 def friction_step(
-    v_free: float, effective_mass: float, dt: float, n: float, fs: float, fc: float,
-    vl: float, kv: float, av: float, stribeck: bool, viscous: bool, pressure: bool,
+    v_free: float,
+    effective_mass: float,
+    dt: float,
+    n: float,
+    fs: float,
+    fc: float,
+    vl: float,
+    kv: float,
+    av: float,
+    stribeck: bool,
+    viscous: bool,
+    pressure: bool,
 ) -> tuple[float, float, bool]:
     """Moreau step of the stroke degree of freedom (module docstring).
 
@@ -133,9 +151,21 @@ def friction_step(
 
 @njit(cache=True)
 def riser_top_step(
-    mass: float, dt: float, riser_velocity: float, platform_velocity: float,
-    other_force: float, hydraulic_force: float, n: float, fs: float, fc: float, vl: float,
-    kv: float, av: float, stribeck: bool, viscous: bool, pressure: bool,
+    mass: float,
+    dt: float,
+    riser_velocity: float,
+    platform_velocity: float,
+    other_force: float,
+    hydraulic_force: float,
+    n: float,
+    fs: float,
+    fc: float,
+    vl: float,
+    kv: float,
+    av: float,
+    stribeck: bool,
+    viscous: bool,
+    pressure: bool,
 ) -> tuple[float, float, bool, float]:
     """Symplectic-Euler velocity update of the riser-top node with the implicit friction.
 
@@ -148,16 +178,24 @@ def riser_top_step(
     """
     free_velocity = riser_velocity + dt * (other_force + hydraulic_force) / mass
     friction, v, stuck = friction_step(
-        platform_velocity - free_velocity, mass, dt, n, fs, fc, vl, kv, av,
-        stribeck, viscous, pressure,
+        platform_velocity - free_velocity,
+        mass,
+        dt,
+        n,
+        fs,
+        fc,
+        vl,
+        kv,
+        av,
+        stribeck,
+        viscous,
+        pressure,
     )
     return friction, v, stuck, platform_velocity - v
 
 
 @njit(cache=True)
-def stick_onset_tension(
-    hydraulic_force: float, approach_stroke_rate: float, bound: float
-) -> float:
+def stick_onset_tension(hydraulic_force: float, approach_stroke_rate: float, bound: float) -> float:
     """Continuous-time tension extreme at a slip-to-stick transition [N].
 
     ``n F_hyd(s_ext) + B sgn(v_approach)``: the one-sided limit of the slip friction as the
@@ -240,7 +278,18 @@ def _platform_heave(t: float, amplitude: float, omega: float, ramp_time: float) 
 
 @njit(cache=True)
 def _one_dof_kernel(
-    amplitude, period, ramp_time, spring, mass, damping, dt, n_steps, s0, linear, gas, stop,
+    amplitude,
+    period,
+    ramp_time,
+    spring,
+    mass,
+    damping,
+    dt,
+    n_steps,
+    s0,
+    linear,
+    gas,
+    stop,
     friction_args,
 ):
     """Time loop of the 1-DOF reference; arrays per step, stick-onset and breakaway events."""
@@ -300,8 +349,16 @@ def _one_dof_kernel(
         platform[i] = zp
         stuck[i] = now_stuck
     return (
-        tension, hydraulic, stroke, rate, riser, platform, stuck,
-        onset_step[:n_onsets], onset_tension[:n_onsets], breakaway_step[:n_breakaways],
+        tension,
+        hydraulic,
+        stroke,
+        rate,
+        riser,
+        platform,
+        stuck,
+        onset_step[:n_onsets],
+        onset_tension[:n_onsets],
+        breakaway_step[:n_breakaways],
     )
 
 
@@ -337,9 +394,19 @@ def run_one_dof_reference(
     critical = 2.0 * math.sqrt(spring * mass)
     stop = (tensioner.stroke_limit, tensioner.end_stop_stiffness, tensioner.end_stop_damping)
     out = _one_dof_kernel(
-        float(amplitude), float(period), ramp_periods * period, float(spring), float(mass),
-        damping_ratio * critical, float(dt), n_steps, tensioner.operating_stroke,
-        tensioner.model == "linear", gas_arguments(tensioner), stop, friction_arguments(tensioner),
+        float(amplitude),
+        float(period),
+        ramp_periods * period,
+        float(spring),
+        float(mass),
+        damping_ratio * critical,
+        float(dt),
+        n_steps,
+        tensioner.operating_stroke,
+        tensioner.model == "linear",
+        gas_arguments(tensioner),
+        stop,
+        friction_arguments(tensioner),
     )
     tension, hydraulic, stroke, rate, riser, platform, stuck, i_on, t_on, i_off = out
     time = dt * np.arange(1, n_steps + 1)

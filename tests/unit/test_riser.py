@@ -32,7 +32,9 @@ def _model(**kw):
 def test_schema_defaults_are_table_4() -> None:
     section = RiserSection()
     assert (section.length, section.outer_diameter, section.inner_diameter) == (
-        1500.0, 0.5334, 0.508,
+        1500.0,
+        0.5334,
+        0.508,
     )
     assert section.density == 7850.0 and section.youngs_modulus == 2.07e11
     assert section.top_mass == 30000.0 and section.damping_ratio == 0.01
@@ -42,10 +44,21 @@ def test_schema_defaults_are_table_4() -> None:
     ("fields", "message"),
     [
         ({"inner_diameter": 0.6}, "inner_diameter must be < outer_diameter"),
-        ({"buoyancy": {"outer_diameter": 0.5, "density": 500, "covered_length": 100}},
-         "buoyancy.outer_diameter must be > outer_diameter"),
-        ({"buoyancy": {"outer_diameter": 1.2, "density": 500, "covered_length": 1450,
-                       "distance_from_top": 100}}, "must lie on the riser"),
+        (
+            {"buoyancy": {"outer_diameter": 0.5, "density": 500, "covered_length": 100}},
+            "buoyancy.outer_diameter must be > outer_diameter",
+        ),
+        (
+            {
+                "buoyancy": {
+                    "outer_diameter": 1.2,
+                    "density": 500,
+                    "covered_length": 1450,
+                    "distance_from_top": 100,
+                }
+            },
+            "must lie on the riser",
+        ),
         ({"n_elemnts": 10}, "Extra inputs are not permitted"),
         ({"grading": "cosine"}, "'graded' or 'uniform'"),
     ],
@@ -93,8 +106,12 @@ def test_mud_and_buoyancy_modules_change_mass_and_weight() -> None:
     mud = _model(internal_fluid_density=1500.0)
     extra = (1500.0 - RHO) * AREA_IN * 1500
     assert mud.node_mass.sum() - base.node_mass.sum() == pytest.approx(extra, rel=1e-10)
-    modules = {"outer_diameter": 1.2, "density": 500.0, "covered_length": 1000.0,
-               "distance_from_top": 200.0}
+    modules = {
+        "outer_diameter": 1.2,
+        "density": 500.0,
+        "covered_length": 1000.0,
+        "distance_from_top": 200.0,
+    }
     buoyed = _model(buoyancy=modules, grading="uniform", n_elements=75)  # 20 m elements
     annulus = math.pi / 4 * (1.2**2 - 0.5334**2)
     lift = (RHO - 500.0) * annulus * G * 1000.0
@@ -117,8 +134,13 @@ def _energy(model, x, z) -> float:
 @pytest.fixture(scope="module")
 def bent():
     """A stiff-flex-joint model in a stretched, curved, random configuration."""
-    model = _model(n_elements=12, grading="uniform", flex_joint_stiffness_lower=1e7,
-                   flex_joint_stiffness_upper=3e6, length=120.0)
+    model = _model(
+        n_elements=12,
+        grading="uniform",
+        flex_joint_stiffness_lower=1e7,
+        flex_joint_stiffness_upper=3e6,
+        length=120.0,
+    )
     rng = np.random.default_rng(3)
     x = model.node_x + 0.5 * np.sin(np.linspace(0, 3, model.node_x.size)) + 0.01 * rng.random(13)
     z = model.node_z * 1.001 + 0.01 * rng.random(13)
@@ -145,8 +167,9 @@ def test_internal_forces_are_minus_the_energy_gradient(bent) -> None:
 def test_internal_forces_balance_with_pinned_ends(bent) -> None:
     """Pinned ends: internal forces sum to zero force and zero moment (Newton's third law)."""
     model, x, z = bent
-    pinned = build_riser(RiserSection(n_elements=12, grading="uniform", length=120.0),
-                         DEPTH, RHO, G)
+    pinned = build_riser(
+        RiserSection(n_elements=12, grading="uniform", length=120.0), DEPTH, RHO, G
+    )
     zero = np.zeros_like(x)
     fx, fz = riser_internal_forces(pinned, x, z, zero, zero)
     scale = np.max(np.abs(fz))
@@ -198,8 +221,9 @@ def test_mass_matrix_is_lumped_plus_normal_added_mass() -> None:
     blocks = node_mass_matrices(model.node_x, model.node_z, model.node_mass, model.added_mass)
     assert blocks[:, 0, 0] == pytest.approx(model.node_mass + model.added_mass, rel=1e-12)
     assert blocks[:, 1, 1] == pytest.approx(model.node_mass, rel=1e-12)  # axial: no added mass
-    tilted = node_mass_matrices(model.arc_length, model.arc_length, model.node_mass,
-                                model.added_mass)
+    tilted = node_mass_matrices(
+        model.arc_length, model.arc_length, model.node_mass, model.added_mass
+    )
     assert np.linalg.eigvalsh(tilted[3]) == pytest.approx(
         [model.node_mass[3], model.node_mass[3] + model.added_mass[3]], rel=1e-12
     )
@@ -215,8 +239,22 @@ def test_drag_in_a_uniform_current() -> None:
     model = wetted(model, z)
     n = z.size
     current, zero = np.full(n, 0.8), np.zeros(n)
-    fx, fz = hydro_loads(model.node_x, z, zero, zero, current, zero, zero, zero,
-                         model.hydro_diameter, model.hydro_length, 1.2, 1.0, 0.008, RHO)
+    fx, fz = hydro_loads(
+        model.node_x,
+        z,
+        zero,
+        zero,
+        current,
+        zero,
+        zero,
+        zero,
+        model.hydro_diameter,
+        model.hydro_length,
+        1.2,
+        1.0,
+        0.008,
+        RHO,
+    )
     expected = 0.5 * RHO * 1.2 * 0.5334 * model.hydro_length * 0.8**2
     assert fx == pytest.approx(expected, rel=1e-12)
     assert np.max(np.abs(fz)) < 1e-9 * fx.max()

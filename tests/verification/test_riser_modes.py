@@ -53,8 +53,13 @@ def _solved(section: RiserSection):
 def solved():
     return {
         key: _solved(RiserSection(grading=key[0], n_elements=key[1], internal_fluid_density=key[2]))
-        for key in [("graded", 60, RHO), ("graded", 120, RHO), ("uniform", 60, RHO),
-                    ("uniform", 120, RHO), ("graded", 60, 1500.0)]
+        for key in [
+            ("graded", 60, RHO),
+            ("graded", 120, RHO),
+            ("uniform", 60, RHO),
+            ("uniform", 120, RHO),
+            ("graded", 60, 1500.0),
+        ]
     }
 
 
@@ -83,8 +88,9 @@ def lateral_reference(bottom: float, top: float, length: float, mass: float) -> 
     band[2, -1] -= EI / h**4
     band[1, 1:] = -t_half[1:-1] / h**2 - 4 * EI / h**4
     band[0, 2:] = EI / h**4
-    eigenvalue = scipy.linalg.eig_banded(band, select="i", select_range=(0, 0),
-                                         eigvals_only=True)[0]
+    eigenvalue = scipy.linalg.eig_banded(band, select="i", select_range=(0, 0), eigvals_only=True)[
+        0
+    ]
     return math.sqrt(eigenvalue / mass) / (2 * math.pi)
 
 
@@ -93,8 +99,7 @@ def test_top_stiffness_is_the_spec_value() -> None:
     assert K_TOP == pytest.approx(3 * 69980.0, rel=1e-3)
 
 
-@pytest.mark.parametrize("key", [("graded", 60, RHO), ("uniform", 60, RHO),
-                                 ("graded", 60, 1500.0)])
+@pytest.mark.parametrize("key", [("graded", 60, RHO), ("uniform", 60, RHO), ("graded", 60, 1500.0)])
 def test_axial_frequency_matches_the_bar(solved, key) -> None:
     _, _, modes = solved[key]
     frequency = modes.omega[modes.first(axial=True)] / (2 * math.pi)

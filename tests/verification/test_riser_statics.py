@@ -37,8 +37,9 @@ def _expected(model, lift_per_length: float = 0.0, zone: tuple[float, float] = (
     return TOP_TENSION - 30000 * G - WEIGHT * (length - s_mid) + lift_per_length * covered
 
 
-@pytest.mark.parametrize(("grading", "n_elements"), [("uniform", 60), ("graded", 60),
-                                                     ("graded", 120)])
+@pytest.mark.parametrize(
+    ("grading", "n_elements"), [("uniform", 60), ("graded", 60), ("graded", 120)]
+)
 def test_effective_tension_is_top_tension_minus_weight_above(grading, n_elements) -> None:
     model = build_riser(RiserSection(grading=grading, n_elements=n_elements), DEPTH, RHO, G)
     x, z, tension = riser_statics(model, TOP_TENSION)
@@ -51,10 +52,15 @@ def test_effective_tension_is_top_tension_minus_weight_above(grading, n_elements
 
 
 def test_effective_tension_with_buoyancy_modules() -> None:
-    modules = {"outer_diameter": 1.0, "density": 480.0, "covered_length": 900.0,
-               "distance_from_top": 300.0}
-    model = build_riser(RiserSection(grading="uniform", n_elements=75, buoyancy=modules),
-                        DEPTH, RHO, G)  # 20 m elements: the zone edges are nodes
+    modules = {
+        "outer_diameter": 1.0,
+        "density": 480.0,
+        "covered_length": 900.0,
+        "distance_from_top": 300.0,
+    }
+    model = build_riser(
+        RiserSection(grading="uniform", n_elements=75, buoyancy=modules), DEPTH, RHO, G
+    )  # 20 m elements: the zone edges are nodes
     x, z, tension = riser_statics(model, TOP_TENSION)
     lift = (RHO - 480.0) * math.pi / 4 * (1.0**2 - 0.5334**2) * G
     assert tension == pytest.approx(_expected(model, lift, (300.0, 1200.0)), rel=1e-9)
