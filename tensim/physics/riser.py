@@ -141,6 +141,23 @@ def _wet_fraction(z_low: np.ndarray, z_high: np.ndarray, water_level: float) -> 
     return np.clip((water_level - z_low) / span, 0.0, 1.0)
 
 
+def _mass_and_diameter(section: RiserSection, arc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per element: mass per length [kg/m] (steel + contents + modules), Morison diameter [m]."""
+    area_out = math.pi / 4.0 * section.outer_diameter**2
+    area_in = math.pi / 4.0 * section.inner_diameter**2
+    mass = section.density * (area_out - area_in) + section.internal_fluid_density * area_in
+    n = arc.size - 1
+    diameter = np.full(n, section.outer_diameter)
+    mass_per_length = np.full(n, mass)
+    modules = section.buoyancy
+    if modules is not None:
+        cover = _module_cover(section, 0.5 * (arc[1:] + arc[:-1]))
+        module_area = math.pi / 4.0 * (modules.outer_diameter**2 - section.outer_diameter**2)
+        mass_per_length += cover * modules.density * module_area
+        diameter = np.where(cover > 0.0, modules.outer_diameter, section.outer_diameter)
+    return mass_per_length, diameter
+
+
 def build_riser(
     section: RiserSection,
     water_depth: float,
@@ -161,19 +178,9 @@ def build_riser(
     lengths = element_lengths(section.length, section.n_elements, section.grading)
     arc = np.concatenate([[0.0], np.cumsum(lengths)])
     z = -water_depth + section.wellhead_height + arc
+    mass_per_length, diameter = _mass_and_diameter(section, arc)
     area_out = math.pi / 4.0 * section.outer_diameter**2
     area_in = math.pi / 4.0 * section.inner_diameter**2
-    steel = section.density * (area_out - area_in)
-    contents = section.internal_fluid_density * area_in
-    cover = _module_cover(section, 0.5 * (arc[1:] + arc[:-1]))
-    diameter = np.full(lengths.size, section.outer_diameter)
-    module_mass = np.zeros(lengths.size)
-    if section.buoyancy is not None:
-        modules = section.buoyancy
-        module_area = math.pi / 4.0 * (modules.outer_diameter**2 - section.outer_diameter**2)
-        module_mass = cover * modules.density * module_area
-        diameter = np.where(cover > 0.0, modules.outer_diameter, section.outer_diameter)
-    mass_per_length = steel + contents + module_mass
     ea = np.full(lengths.size, section.youngs_modulus * (area_out - area_in))
     ei = (
         section.youngs_modulus
