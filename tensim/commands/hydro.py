@@ -41,12 +41,19 @@ def run_hydro(case_path: Path, overrides: list[str]) -> Path:
     settings = BemSettings(
         omega=np.array(hull.bem.omega()),
         heading=np.sort(np.mod(np.radians(hull.bem.headings_deg), 2 * math.pi)),
-        panel_size=hull.mesh.panel_size, lid=hull.mesh.lid, rho=env.water_density,
-        g=env.gravity, water_depth=env.water_depth,
+        panel_size=hull.mesh.panel_size,
+        lid=hull.mesh.lid,
+        rho=env.water_density,
+        g=env.gravity,
+        water_depth=env.water_depth,
     )
     exact = exact_hydrostatics(geom)
-    LOG.info("hull: displacement %.0f m3 (%.0f t), waterplane %.1f m2",
-             exact.volume, exact.volume * env.water_density / 1e3, exact.waterplane_area)
+    LOG.info(
+        "hull: displacement %.0f m3 (%.0f t), waterplane %.1f m2",
+        exact.volume,
+        exact.volume * env.water_density / 1e3,
+        exact.waterplane_area,
+    )
 
     def progress(done: int, total: int) -> None:
         LOG.info("tensim hydro: frequency %d of %d", done, total)

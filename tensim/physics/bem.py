@@ -70,7 +70,8 @@ def bem_depth(settings: BemSettings) -> float:
 
 
 def run_bem(
-    geom: HullGeometry, settings: BemSettings,
+    geom: HullGeometry,
+    settings: BemSettings,
     progress: Callable[[int, int], None] | None = None,
 ) -> HydroDatabase:
     """Radiation and diffraction of the hull for every frequency and heading.
@@ -86,7 +87,10 @@ def run_bem(
     depth = bem_depth(settings)
     LOG.info(
         "BEM: %d hull + %d lid panels per quadrant, %d frequencies, %d headings, depth %s m",
-        quarter.n_panels, len(quarter.lid_faces), settings.omega.size, settings.heading.size,
+        quarter.n_panels,
+        len(quarter.lid_faces),
+        settings.omega.size,
+        settings.heading.size,
         depth,
     )
     solver = cpt.BEMSolver()
@@ -95,18 +99,26 @@ def run_bem(
     start = time.perf_counter()
     parts = []
     for k, w in enumerate(omega):
-        problem = xr.Dataset(coords={
-            "omega": [w], "wave_direction": list(settings.heading),
-            "radiating_dof": list(body.dofs), **coords,
-        })
+        problem = xr.Dataset(
+            coords={
+                "omega": [w],
+                "wave_direction": list(settings.heading),
+                "radiating_dof": list(body.dofs),
+                **coords,
+            }
+        )
         parts.append(solver.fill_dataset(problem, body, hydrostatics=False, progress_bar=False))
         if progress is not None:
             progress(k + 1, omega.size)
         LOG.debug("BEM: period %.2f s done (%.1f s)", 2 * np.pi / w, time.perf_counter() - start)
     ds = xr.concat(parts, dim="omega")
-    inf_problem = xr.Dataset(coords={
-        "omega": [np.inf], "radiating_dof": list(body.dofs), **coords,
-    })
+    inf_problem = xr.Dataset(
+        coords={
+            "omega": [np.inf],
+            "radiating_dof": list(body.dofs),
+            **coords,
+        }
+    )
     ds_inf = solver.fill_dataset(inf_problem, body, hydrostatics=False, progress_bar=False)
     LOG.info("BEM: done in %.1f s", time.perf_counter() - start)
     return _database(ds, ds_inf, quarter, settings, depth)
@@ -115,14 +127,16 @@ def run_bem(
 def _database(ds, ds_inf, quarter, settings: BemSettings, depth: float) -> HydroDatabase:  # type: ignore[no-untyped-def]
     order = {"influenced_dof": list(_CAPYTAINE_DOFS), "radiating_dof": list(_CAPYTAINE_DOFS)}
     added = ds["added_mass"].sel(**order).transpose("omega", "influenced_dof", "radiating_dof")
-    damping = ds["radiation_damping"].sel(**order).transpose(
-        "omega", "influenced_dof", "radiating_dof"
+    damping = (
+        ds["radiation_damping"].sel(**order).transpose("omega", "influenced_dof", "radiating_dof")
     )
-    a_inf = ds_inf["added_mass"].sel(**order).isel(omega=0).transpose(
-        "influenced_dof", "radiating_dof"
+    a_inf = (
+        ds_inf["added_mass"].sel(**order).isel(omega=0).transpose("influenced_dof", "radiating_dof")
     )
-    exc = ds["excitation_force"].sel(influenced_dof=list(_CAPYTAINE_DOFS)).transpose(
-        "omega", "wave_direction", "influenced_dof"
+    exc = (
+        ds["excitation_force"]
+        .sel(influenced_dof=list(_CAPYTAINE_DOFS))
+        .transpose("omega", "wave_direction", "influenced_dof")
     )
     heading = np.asarray(ds["wave_direction"].values, dtype=float)
     vertices, faces = mirror_to_full(quarter.vertices, quarter.faces)
@@ -137,7 +151,9 @@ def _database(ds, ds_inf, quarter, settings: BemSettings, depth: float) -> Hydro
         hydrostatic_stiffness=hydrostatics.stiffness(settings.rho, settings.g),
         volume=hydrostatics.volume,
         centre_of_buoyancy=hydrostatics.centre_of_buoyancy,
-        rho=settings.rho, g=settings.g, water_depth=depth,
+        rho=settings.rho,
+        g=settings.g,
+        water_depth=depth,
         source=f"capytaine {_capytaine_version()}, {quarter.n_panels * 4} panels",
     )
 

@@ -24,7 +24,11 @@ from tensim.physics.waves import WaveComponents, ramp_factor
 
 
 def excitation_series(
-    db: HydroDatabase, components: WaveComponents, ramp_duration: float, t0: float, dt: float,
+    db: HydroDatabase,
+    components: WaveComponents,
+    ramp_duration: float,
+    t0: float,
+    dt: float,
     n: int,
 ) -> np.ndarray:
     """Excitation force (n, 6) [N, N m] on ``t = t0 + dt * arange(n)`` [s], ramp applied."""
@@ -56,8 +60,12 @@ class SampledForce:
 
 
 def response_amplitude(
-    db: HydroDatabase, omega: np.ndarray, heading: float, mass_matrix: np.ndarray,
-    stiffness: np.ndarray, external_damping: np.ndarray | None = None,
+    db: HydroDatabase,
+    omega: np.ndarray,
+    heading: float,
+    mass_matrix: np.ndarray,
+    stiffness: np.ndarray,
+    external_damping: np.ndarray | None = None,
 ) -> np.ndarray:
     """RAO (n, 6) complex [m/m, rad/m] at frequencies ``omega`` [rad/s] (module docstring).
 

@@ -75,7 +75,8 @@ class HullGeometry:
         half_r = 0.5 * min(self.column_length, self.column_width)
         if not 0.0 <= self.column_corner_radius <= half_r + 1e-12:
             out.append(
-                f"column corner_radius must lie in [0, {half_r} m] (got {self.column_corner_radius} m)"
+                f"column corner_radius must lie in [0, {half_r} m] "
+                f"(got {self.column_corner_radius} m)"
             )
         if self.column_width / 2 + MIN_COLLAR_GAP > self.pontoon_width / 2:
             out.append(
@@ -111,7 +112,9 @@ class HullGeometry:
         return self.pontoon_length * self.pontoon_width - (4.0 - math.pi) * re * re
 
 
-def rounded_rectangle_radius(phi: np.ndarray, half_x: float, half_y: float, rc: float) -> np.ndarray:
+def rounded_rectangle_radius(
+    phi: np.ndarray, half_x: float, half_y: float, rc: float
+) -> np.ndarray:
     """Distance from the centre to a rounded rectangle along the ray at angle ``phi`` [m].
 
     Half-sizes ``half_x``, ``half_y`` and corner radius ``rc`` [m]; a circle is
@@ -199,12 +202,16 @@ def _drop_repeated(face: list[int], flat: np.ndarray, base: int) -> list[int]:
     return out
 
 
-def _oriented(face: list[int], flat: np.ndarray, base: int, outward: np.ndarray | None) -> list[int]:
+def _oriented(
+    face: list[int], flat: np.ndarray, base: int, outward: np.ndarray | None
+) -> list[int]:
     if outward is None:
         return face
     p = flat[np.asarray(face) - base]
-    normal = np.cross(p[2] - p[0], p[-1] - p[1]) if len(face) == 4 else np.cross(
-        p[1] - p[0], p[2] - p[0]
+    normal = (
+        np.cross(p[2] - p[0], p[-1] - p[1])
+        if len(face) == 4
+        else np.cross(p[1] - p[0], p[2] - p[0])
     )
     return face if float(normal @ outward) >= 0.0 else face[::-1]
 
@@ -325,8 +332,12 @@ def _pontoon_panels(builder: _MeshBuilder, geom: HullGeometry, panel_size: float
 
 
 def _pontoon_top_panels(
-    builder: _MeshBuilder, geom: HullGeometry, panel_size: float, xs: np.ndarray,
-    ys: np.ndarray, z_top: float,
+    builder: _MeshBuilder,
+    geom: HullGeometry,
+    panel_size: float,
+    xs: np.ndarray,
+    ys: np.ndarray,
+    z_top: float,
 ) -> None:
     """Top of the pontoon around the column: two rectangles and an O-grid collar."""
     xc, yc = geom.column_centre
@@ -364,9 +375,9 @@ def _column_panels(builder: _MeshBuilder, geom: HullGeometry, panel_size: float)
     return outline
 
 
-def _column_lid(geom: HullGeometry, panel_size: float, outline: np.ndarray) -> tuple[
-    np.ndarray, list[list[int]]
-]:
+def _column_lid(
+    geom: HullGeometry, panel_size: float, outline: np.ndarray
+) -> tuple[np.ndarray, list[list[int]]]:
     """Interior waterplane of the column at z = 0: rings of quads and a central fan."""
     xc, yc = geom.column_centre
     n_ring = _divisions(float(np.mean(np.linalg.norm(outline, axis=1))), panel_size, 2)
@@ -403,7 +414,9 @@ def build_quarter_mesh(geom: HullGeometry, panel_size: float, lid: bool = True) 
     return QuarterMesh(vertices, faces, lid_vertices, lid_faces)
 
 
-def mirror_to_full(vertices: np.ndarray, faces: list[list[int]]) -> tuple[np.ndarray, list[list[int]]]:
+def mirror_to_full(
+    vertices: np.ndarray, faces: list[list[int]]
+) -> tuple[np.ndarray, list[list[int]]]:
     """The full mesh from a quadrant mesh: reflections about x = 0 and y = 0 (orientation kept)."""
     all_v, all_f = [vertices], [list(f) for f in faces]
     n = len(vertices)
@@ -480,11 +493,15 @@ def exact_hydrostatics(geom: HullGeometry) -> Hydrostatics:
     iyy_rect = ly * lx**3 / 12
     i_sq = rc**4 / 12
     i_disc = (math.pi / 16 - 4 / (9 * math.pi)) * rc**4
-    i_about_y = iyy_rect - 4 * (i_sq + q_sq * (kx + sq_off) ** 2) + 4 * (
-        i_disc + q_disc * (kx + disc_off) ** 2
+    i_about_y = (
+        iyy_rect
+        - 4 * (i_sq + q_sq * (kx + sq_off) ** 2)
+        + 4 * (i_disc + q_disc * (kx + disc_off) ** 2)
     )
-    i_about_x = ixx_rect - 4 * (i_sq + q_sq * (ky + sq_off) ** 2) + 4 * (
-        i_disc + q_disc * (ky + disc_off) ** 2
+    i_about_x = (
+        ixx_rect
+        - 4 * (i_sq + q_sq * (ky + sq_off) ** 2)
+        + 4 * (i_disc + q_disc * (ky + disc_off) ** 2)
     )
     s11 = 4 * (i_about_y + a_col * xc * xc)
     s22 = 4 * (i_about_x + a_col * yc * yc)
@@ -526,9 +543,9 @@ def mesh_hydrostatics(vertices: np.ndarray, faces: list[list[int]]) -> Hydrostat
     )
 
 
-def panel_geometry(vertices: np.ndarray, faces: list[list[int]]) -> tuple[
-    np.ndarray, np.ndarray, np.ndarray
-]:
+def panel_geometry(
+    vertices: np.ndarray, faces: list[list[int]]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centroids (n, 3), unit normals (n, 3) and areas (n,) of triangles and planar quads."""
     centres = np.empty((len(faces), 3))
     normals = np.empty((len(faces), 3))
@@ -621,7 +638,10 @@ Balance = Literal["computed", "checked"]
 
 
 def balanced_mass(
-    buoyancy_force: float, external_vertical_load: float, g: float, mass: float | None,
+    buoyancy_force: float,
+    external_vertical_load: float,
+    g: float,
+    mass: float | None,
     tolerance: float = 0.005,
 ) -> float:
     """The platform mass [kg]: ``(rho g V - F_down) / g`` when not given, else checked.

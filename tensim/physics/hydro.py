@@ -102,7 +102,8 @@ def _interp_heading(grid: np.ndarray, values: np.ndarray, heading: np.ndarray) -
         if np.any(off > 1e-6):
             raise CaseError(
                 f"waves.heading_deg: the hydrodynamic database has only the heading "
-                f"{math.degrees(grid[0]):.1f} deg (got {np.degrees(heading[off > 1e-6][0]):.1f} deg)"
+                f"{math.degrees(grid[0]):.1f} deg "
+                f"(got {np.degrees(heading[off > 1e-6][0]):.1f} deg)"
             )
         return values[:, 0, :]
     ext_grid = np.concatenate([grid, [grid[0] + 2 * np.pi]])
@@ -142,7 +143,9 @@ def check_database(db: HydroDatabase, where: str | None = None) -> None:
             problems.append(f"{src}: {name} contains NaN or infinite values")
     if nw < 2:
         problems.append(f"{src}: needs at least 2 wave frequencies (got {nw})")
-    elif not (np.all(np.isfinite(db.omega)) and np.all(db.omega > 0) and np.all(np.diff(db.omega) > 0)):
+    elif not (
+        np.all(np.isfinite(db.omega)) and np.all(db.omega > 0) and np.all(np.diff(db.omega) > 0)
+    ):
         problems.append(f"{src}: frequencies must be finite, positive and strictly increasing")
     if nh < 1:
         problems.append(f"{src}: needs at least one wave heading")
@@ -189,9 +192,9 @@ def _read_rows(path: Path, min_cols: int) -> list[list[float]]:
     return rows
 
 
-def read_wamit_1(path: Path, rho: float, ulen: float = 1.0) -> tuple[
-    np.ndarray, np.ndarray, np.ndarray, np.ndarray | None, np.ndarray | None
-]:
+def read_wamit_1(
+    path: Path, rho: float, ulen: float = 1.0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None, np.ndarray | None]:
     """Read a WAMIT ``.1`` file: (omega, A (nw,6,6), B (nw,6,6), A_inf or None, A_0 or None)."""
     rows = _read_rows(path, 4)
     finite: dict[float, tuple[np.ndarray, np.ndarray]] = {}
@@ -217,9 +220,9 @@ def read_wamit_1(path: Path, rho: float, ulen: float = 1.0) -> tuple[
     return omega, added, damping, limits.get(0.0), limits.get(-1.0)
 
 
-def read_wamit_3(path: Path, rho: float, g: float, ulen: float = 1.0) -> tuple[
-    np.ndarray, np.ndarray, np.ndarray
-]:
+def read_wamit_3(
+    path: Path, rho: float, g: float, ulen: float = 1.0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Read a WAMIT ``.3`` file: (omega (nw,), heading (nh,) [rad], X (nw, nh, 6) complex)."""
     rows = _read_rows(path, 7)
     table: dict[tuple[float, float], np.ndarray] = {}
@@ -318,10 +321,19 @@ def read_wamit(
     xb = -c_buoy[3, 5] / (rho * g * volume)
     yb = -c_buoy[4, 5] / (rho * g * volume)
     return HydroDatabase(
-        omega=omega, added_mass=added, radiation_damping=damping, added_mass_infinite=a_inf,
-        heading=heading, excitation=x, hydrostatic_stiffness=c_buoy, volume=volume,
-        centre_of_buoyancy=np.array([xb, yb, 0.0]), rho=rho, g=g,
+        omega=omega,
+        added_mass=added,
+        radiation_damping=damping,
+        added_mass_infinite=a_inf,
+        heading=heading,
+        excitation=x,
+        hydrostatic_stiffness=c_buoy,
+        volume=volume,
+        centre_of_buoyancy=np.array([xb, yb, 0.0]),
+        rho=rho,
+        g=g,
         water_depth=water_depth,
-        source=str(path_1), mass_matrix=mass_matrix, added_mass_zero=a_zero,
+        source=str(path_1),
+        mass_matrix=mass_matrix,
+        added_mass_zero=a_zero,
     )
-

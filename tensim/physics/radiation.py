@@ -73,7 +73,9 @@ def impulse_response(db: HydroDatabase, t: np.ndarray, check: bool = True) -> np
     return k
 
 
-def reconstructed_added_mass(db: HydroDatabase, memory: float = 200.0, dt: float = 0.05) -> np.ndarray:
+def reconstructed_added_mass(
+    db: HydroDatabase, memory: float = 200.0, dt: float = 0.05
+) -> np.ndarray:
     """A(w) (nw, 6, 6) from K(t) over ``[0, memory]`` s by Ogilvie's relation."""
     t = np.arange(0.0, memory + dt, dt)
     k = impulse_response(db, t, check=False)
@@ -101,8 +103,11 @@ def check_grid(db: HydroDatabase) -> float:
         LOG.warning(
             "%s: the frequency grid limits K(t) accuracy: A(w) rebuilt from B(w) misses the "
             "database by %.1f %% of its variation (DOF %d); widest gap %.3g -> %.3g s",
-            db.source or "hydrodynamic database", 100 * worst, worst_dof + 1,
-            periods[j], periods[j + 1],
+            db.source or "hydrodynamic database",
+            100 * worst,
+            worst_dof + 1,
+            periods[j],
+            periods[j + 1],
         )
     return worst
 
@@ -164,7 +169,10 @@ def _era(h: np.ndarray, order: int, ts: float) -> tuple[np.ndarray, np.ndarray, 
 
 
 def fit_state_space(
-    db: HydroDatabase, memory: float = 60.0, ts: float = 0.25, tolerance: float = FIT_TOLERANCE,
+    db: HydroDatabase,
+    memory: float = 60.0,
+    ts: float = 0.25,
+    tolerance: float = FIT_TOLERANCE,
 ) -> RadiationStateSpace:
     """State-space model of the radiation memory (module docstring).
 
@@ -201,9 +209,9 @@ def fit_state_space(
     return RadiationStateSpace(big_a, big_b, big_c, tuple(blocks))
 
 
-def _fit_entry(h: np.ndarray, t: np.ndarray, ts: float, allowed: float) -> tuple[
-    np.ndarray, np.ndarray, np.ndarray
-] | None:
+def _fit_entry(
+    h: np.ndarray, t: np.ndarray, ts: float, allowed: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     best = None
     for order in range(2, MAX_ORDER + 1, 2):
         fit = _era(h, order, ts)

@@ -46,9 +46,15 @@ def hull_geometry(hull: HullSection) -> HullGeometry:
     length, width, corner = hull.columns.plan()
     p = hull.pontoons
     return HullGeometry(
-        draft=hull.draft, pontoon_length=p.length, pontoon_width=p.width,
-        pontoon_height=p.height, pontoon_spacing=p.spacing, pontoon_end_radius=p.end_radius,
-        column_length=length, column_width=width, column_corner_radius=corner,
+        draft=hull.draft,
+        pontoon_length=p.length,
+        pontoon_width=p.width,
+        pontoon_height=p.height,
+        pontoon_spacing=p.spacing,
+        pontoon_end_radius=p.end_radius,
+        column_length=length,
+        column_width=width,
+        column_corner_radius=corner,
         column_spacing_x=hull.columns.spacing_x,
     )
 
@@ -96,8 +102,9 @@ class PlatformModel:
         return f
 
 
-def load_platform_database(platform: PlatformSection, rho: float, g: float,
-                           water_depth: float) -> HydroDatabase:
+def load_platform_database(
+    platform: PlatformSection, rho: float, g: float, water_depth: float
+) -> HydroDatabase:
     """The database named by ``platform.hydro_database`` (NetCDF or WAMIT)."""
     from tensim.io.hydro_db import load_any
 
@@ -107,13 +114,18 @@ def load_platform_database(platform: PlatformSection, rho: float, g: float,
     if abs(db.rho / rho - 1) > 1e-3 or abs(db.g / g - 1) > 1e-3:
         LOG.warning(
             "%s: computed for rho = %g, g = %g; the case has rho = %g, g = %g",
-            db.source, db.rho, db.g, rho, g,
+            db.source,
+            db.rho,
+            db.g,
+            rho,
+            g,
         )
     return db
 
 
-def mass_properties(platform: PlatformSection, db: HydroDatabase,
-                    external_vertical_load: float) -> MassProperties:
+def mass_properties(
+    platform: PlatformSection, db: HydroDatabase, external_vertical_load: float
+) -> MassProperties:
     """Mass properties from ``platform.mass`` or the database's mass matrix, balance checked."""
     buoyancy = db.rho * db.g * db.volume
     spec = platform.mass
@@ -136,8 +148,9 @@ def mass_properties(platform: PlatformSection, db: HydroDatabase,
     )
 
 
-def build_platform_model(case: Case, external_vertical_load: float | None = None,
-                         database: HydroDatabase | None = None) -> PlatformModel:
+def build_platform_model(
+    case: Case, external_vertical_load: float | None = None, database: HydroDatabase | None = None
+) -> PlatformModel:
     """All arrays of the platform's equation of motion for ``case`` (see :class:`PlatformModel`).
 
     ``external_vertical_load`` [N, downward]: static load of riser tensioner and mooring at
@@ -149,17 +162,18 @@ def build_platform_model(case: Case, external_vertical_load: float | None = None
         raise CaseError("platform: section required")
     env = case.environment
     load = platform.vertical_load if external_vertical_load is None else external_vertical_load
-    db = database or load_platform_database(platform, env.water_density, env.gravity,
-                                            env.water_depth)
+    db = database or load_platform_database(
+        platform, env.water_density, env.gravity, env.water_depth
+    )
     props = mass_properties(platform, db, load)
     solver = case.solver
     dt = solver.dt
     n_steps = int(round(solver.duration / dt))
-    field_ = build_wave_field(case.waves, env.water_depth, env.gravity, solver.duration,
-                              solver.ramp, env.water_density)
+    field_ = build_wave_field(
+        case.waves, env.water_depth, env.gravity, solver.duration, solver.ramp, env.water_density
+    )
     n_half = 2 * n_steps + 1
-    excitation = excitation_series(db, field_.components, field_.ramp_duration, 0.0, dt / 2,
-                                   n_half)
+    excitation = excitation_series(db, field_.components, field_.ramp_duration, 0.0, dt / 2, n_half)
     drag = _drag_elements(platform)
     fluid = _fluid_velocity(field_, drag, dt / 2, n_half)
     rad = platform.radiation
@@ -167,14 +181,25 @@ def build_platform_model(case: Case, external_vertical_load: float | None = None
     t_kernel = np.arange(0.0, rad.memory + 1e-9, dt / KERNEL_SAMPLES_PER_STEP)
     kernel = impulse_response(db, t_kernel) if rad.method == "convolution" else np.zeros((1, 6, 6))
     return PlatformModel(
-        mass_matrix=props.matrix(), added_mass_infinite=db.added_mass_infinite,
-        stiffness=db.hydrostatic_stiffness + props.weight_stiffness(db.g), mass=props.mass,
-        buoyancy=db.rho * db.g * db.volume, static_vertical_load=load, radiation=ss,
-        radiation_method=rad.method, kernel=kernel,
+        mass_matrix=props.matrix(),
+        added_mass_infinite=db.added_mass_infinite,
+        stiffness=db.hydrostatic_stiffness + props.weight_stiffness(db.g),
+        mass=props.mass,
+        buoyancy=db.rho * db.g * db.volume,
+        static_vertical_load=load,
+        radiation=ss,
+        radiation_method=rad.method,
+        kernel=kernel,
         linear_damping=_matrix(platform.drag.linear_damping),
-        quadratic_damping=_matrix(platform.drag.quadratic_damping), drag=drag, dt=dt,
-        n_steps=n_steps, t0=0.0, excitation=excitation, fluid_velocity=fluid,
-        rho=env.water_density, initial_offset=np.array(platform.initial_offset, dtype=float),
+        quadratic_damping=_matrix(platform.drag.quadratic_damping),
+        drag=drag,
+        dt=dt,
+        n_steps=n_steps,
+        t0=0.0,
+        excitation=excitation,
+        fluid_velocity=fluid,
+        rho=env.water_density,
+        initial_offset=np.array(platform.initial_offset, dtype=float),
         database=db,
     )
 
@@ -190,8 +215,9 @@ def _drag_elements(platform: PlatformSection) -> DragElements:
             LOG.info("platform: no hull section, so no Morison drag members")
         empty = np.zeros((0, 3))
         return DragElements(empty, empty, empty, empty)
-    return hull_drag_elements(hull_geometry(platform.hull), d.column_cd, d.pontoon_heave_cd,
-                              d.strip_length)
+    return hull_drag_elements(
+        hull_geometry(platform.hull), d.column_cd, d.pontoon_heave_cd, d.strip_length
+    )
 
 
 def _fluid_velocity(field_: WaveField, drag: DragElements, dt: float, n: int) -> np.ndarray:
@@ -328,16 +354,23 @@ def run_platform(case: Case) -> Result:
     every = max(1, int(round(case.output.dt / model.dt)))
     t_all = model.t0 + model.dt * np.arange(model.n_steps + 1)
     t_out = t_all[::every]
-    field_ = build_wave_field(case.waves, case.environment.water_depth,
-                              case.environment.gravity, case.solver.duration, case.solver.ramp,
-                              case.environment.water_density)
+    field_ = build_wave_field(
+        case.waves,
+        case.environment.water_depth,
+        case.environment.gravity,
+        case.solver.duration,
+        case.solver.ramp,
+        case.environment.water_density,
+    )
     eta = field_.elevation(0.0, model.dt * every, t_out.size, np.zeros(1), np.zeros(1))[:, 0]
     eta = eta * np.asarray(ramp_factor(t_out, field_.ramp_duration))
     channels = {name: motion[::every, k].copy() for k, name in enumerate(DOF_NAMES)}
     channels["wave_elevation"] = eta
     window = t_all >= case.output.transient
     summary: dict[str, float | str] = {
-        "case": case.name, "status": "ok", "simulated_time": float(case.solver.duration),
+        "case": case.name,
+        "status": "ok",
+        "simulated_time": float(case.solver.duration),
         "wall_time": wall,
         "realtime_factor": float(case.solver.duration / wall) if wall > 0 else math.inf,
         "radiation": model.radiation_method,
@@ -346,6 +379,9 @@ def run_platform(case: Case) -> Result:
         summary[f"{name}_min"] = float(motion[window, k].min())
         summary[f"{name}_max"] = float(motion[window, k].max())
     return Result(
-        name=case.name, time=t_out, channels=channels, summary=summary,
+        name=case.name,
+        time=t_out,
+        channels=channels,
+        summary=summary,
         metadata={"complete": True, "wall_time": wall},
     )

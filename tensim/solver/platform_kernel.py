@@ -44,8 +44,26 @@ def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask,
 
 
 @numba.njit(cache=True)
-def _run_state_space(n, dt, x0, inv, stiffness, fconst, blin, bquad, fexc, ufl, pos, area, cd,  # noqa: ANN001, ANN202
-                     mask, rho, ar, br, cr):
+def _run_state_space(
+    n,
+    dt,
+    x0,
+    inv,
+    stiffness,
+    fconst,
+    blin,
+    bquad,
+    fexc,
+    ufl,
+    pos,
+    area,
+    cd,  # noqa: ANN001, ANN202
+    mask,
+    rho,
+    ar,
+    br,
+    cr,
+):
     nz = ar.shape[0]
     x = x0.copy()
     v = np.zeros(6)
@@ -65,8 +83,24 @@ def _run_state_space(n, dt, x0, inv, stiffness, fconst, blin, bquad, fexc, ufl, 
                 xs = x + c * dt * kx[s - 1]
                 vs = v + c * dt * kv[s - 1]
                 zs = z + c * dt * kz[s - 1]
-            f = _loads(xs, vs, fexc[h], ufl[h], stiffness, fconst, blin, bquad, pos, area, cd,
-                       mask, rho) - cr @ zs
+            f = (
+                _loads(
+                    xs,
+                    vs,
+                    fexc[h],
+                    ufl[h],
+                    stiffness,
+                    fconst,
+                    blin,
+                    bquad,
+                    pos,
+                    area,
+                    cd,
+                    mask,
+                    rho,
+                )
+                - cr @ zs
+            )
             kx[s] = vs
             kv[s] = inv @ f
             kz[s] = ar @ zs + br @ vs
@@ -90,8 +124,24 @@ def _memory(kernel, history, n, lag_half, dt):  # noqa: ANN001, ANN202
 
 
 @numba.njit(cache=True)
-def _run_convolution(n, dt, x0, inv, stiffness, fconst, blin, bquad, fexc, ufl, pos, area, cd,  # noqa: ANN001, ANN202
-                     mask, rho, kernel):
+def _run_convolution(
+    n,
+    dt,
+    x0,
+    inv,
+    stiffness,
+    fconst,
+    blin,
+    bquad,
+    fexc,
+    ufl,
+    pos,
+    area,
+    cd,  # noqa: ANN001, ANN202
+    mask,
+    rho,
+    kernel,
+):
     x = x0.copy()
     v = np.zeros(6)
     history = np.zeros((n + 1, 6))
@@ -115,8 +165,24 @@ def _run_convolution(n, dt, x0, inv, stiffness, fconst, blin, bquad, fexc, ufl, 
                 lag = 1 if s < 3 else 2
                 base = base_half if s < 3 else base_full
                 mu = base + 0.5 * c * dt * (kernel[lag] @ v + kernel[0] @ vs)
-            f = _loads(xs, vs, fexc[h], ufl[h], stiffness, fconst, blin, bquad, pos, area, cd,
-                       mask, rho) - mu
+            f = (
+                _loads(
+                    xs,
+                    vs,
+                    fexc[h],
+                    ufl[h],
+                    stiffness,
+                    fconst,
+                    blin,
+                    bquad,
+                    pos,
+                    area,
+                    cd,
+                    mask,
+                    rho,
+                )
+                - mu
+            )
             kx[s] = vs
             kv[s] = inv @ f
         x = x + dt / 6.0 * (kx[0] + 2.0 * kx[1] + 2.0 * kx[2] + kx[3])
@@ -129,11 +195,21 @@ def _run_convolution(n, dt, x0, inv, stiffness, fconst, blin, bquad, fexc, ufl, 
 def _common(model: PlatformModel) -> tuple:
     d = model.drag
     return (
-        model.n_steps, model.dt, model.initial_offset.astype(float),
-        np.linalg.inv(model.inertia), model.stiffness, model.constant_force,
-        model.linear_damping, model.quadratic_damping, np.ascontiguousarray(model.excitation),
-        np.ascontiguousarray(model.fluid_velocity), d.positions.astype(float),
-        d.areas.astype(float), d.cd.astype(float), d.speed_mask.astype(float), model.rho,
+        model.n_steps,
+        model.dt,
+        model.initial_offset.astype(float),
+        np.linalg.inv(model.inertia),
+        model.stiffness,
+        model.constant_force,
+        model.linear_damping,
+        model.quadratic_damping,
+        np.ascontiguousarray(model.excitation),
+        np.ascontiguousarray(model.fluid_velocity),
+        d.positions.astype(float),
+        d.areas.astype(float),
+        d.cd.astype(float),
+        d.speed_mask.astype(float),
+        model.rho,
     )
 
 

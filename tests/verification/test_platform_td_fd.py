@@ -45,12 +45,16 @@ def _case(period: float, duration: float, dt: float, method: str, damping=None, 
     if offset is not None:
         platform["initial_offset"] = offset
     waves = None if period <= 0 else {"kind": "airy", "amplitude": AMPLITUDE, "period": period}
-    return Case.model_validate({
-        "name": "td_fd", "environment": {"water_depth": 1.0e4, "gravity": G},
-        "waves": waves, "platform": platform,
-        "solver": {"dt": dt, "duration": duration, "ramp": 2 * max(period, 1.0)},
-        "output": {"dt": dt},
-    })
+    return Case.model_validate(
+        {
+            "name": "td_fd",
+            "environment": {"water_depth": 1.0e4, "gravity": G},
+            "waves": waves,
+            "platform": platform,
+            "solver": {"dt": dt, "duration": duration, "ramp": 2 * max(period, 1.0)},
+            "output": {"dt": dt},
+        }
+    )
 
 
 def _forced_amplitude(t, x, omega, free_guesses):
@@ -80,15 +84,19 @@ def _forced_amplitude(t, x, omega, free_guesses):
 
 def _fd_rao(model, omega, damping=None):
     return np.abs(
-        response_amplitude(model.database, np.array([omega]), 0.0, model.mass_matrix,
-                           model.stiffness, damping)[0]
+        response_amplitude(
+            model.database, np.array([omega]), 0.0, model.mass_matrix, model.stiffness, damping
+        )[0]
     )
 
 
 def _band_max(model):
     periods = np.array([8.0, 10.0, 12.0, 15.0])
-    raos = np.abs(response_amplitude(model.database, 2 * np.pi / periods, 0.0,
-                                     model.mass_matrix, model.stiffness))
+    raos = np.abs(
+        response_amplitude(
+            model.database, 2 * np.pi / periods, 0.0, model.mass_matrix, model.stiffness
+        )
+    )
     return raos.max(axis=0)
 
 
@@ -145,30 +153,6 @@ def test_free_decay_heave(wamit_db):
     interpolants on the database grid (Newton iteration). The frequency dependence matters:
     ``w dA/dw`` near 22 s is 3 % of m + A, so A and B frozen at w_d would miss the
     decrement by that much. Period 2 pi / w_d, decrement 2 pi sigma / w_d.
-    """
-    b33 = 2.0e6  # [N s/m] about 4 % of critical for the MSS semisub's heave
-    damping = np.zeros((6, 6))
-    damping[2, 2] = b33
-    window = 10 * _beat(period, HEAVE_PERIOD)
-    duration = 2 * period + window + 20.0
-    model = build_platform_model(
-        _case(period, duration, 0.1, method, damping.tolist()), database=wamit_db
-    )
-    x = simulate(model)
-    t = model.dt * np.arange(x.shape[0])
-    sel = t >= 2 * period + 10.0
-    omega = 2 * np.pi / period
-    fd = _fd_rao(model, omega, damping) * AMPLITUDE
-    td = _forced_amplitude(t[sel], x[sel, 2], omega, [2 * np.pi / HEAVE_PERIOD])
-    assert abs(td - fd[2]) <= TOLERANCE * fd[2], (td, fd[2])
-
-
-def test_free_decay_heave(wamit_db):
-    """Damped period and log decrement within 2 % of the frequency-domain prediction.
-
-    FD prediction: the complex root s of det[s^2 (M + A(w)) + s (B(w) + B1) + C] = 0 in heave
-    (heave is uncoupled for this doubly symmetric hull), with A, B taken at the damped
-    frequency (fixed-point iteration); period 2 pi / Im s, decrement 2 pi Re(-s) / Im s.
     """
     b33 = 2.0e6  # [N s/m] about 3 % of critical
     damping = np.zeros((6, 6))
