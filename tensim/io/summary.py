@@ -17,8 +17,13 @@ LEADING = list(summary_defaults())
 
 
 def _cell(value: Any) -> str:
-    if isinstance(value, float):
-        return "" if math.isnan(value) else repr(value)
+    if isinstance(value, bool):
+        return str(value)
+    if isinstance(value, float | int) and not isinstance(value, bool):
+        number = float(value) if isinstance(value, float) else int(value)
+        if isinstance(number, float) and math.isnan(number):
+            return ""
+        return repr(number)
     if value is None:
         return ""
     return str(value)

@@ -1,0 +1,267 @@
+"""Coupled runs (SPEC Sec. 7): statics, the compiled loop, channels and summary.
+
+``run_coupled(case)`` builds the :class:`~tensim.solver.coupled_model.CoupledModel`, runs
+:func:`~tensim.solver.coupled_kernel.run_kernel` and returns a :class:`Result` whose
+summary holds the statistics of every step after ``output.transient`` (tension, stroke,
+relative displacement, riser top and bottom tension, flex-joint angles, mooring tension),
+the stick-slip events and the energy per cycle; envelopes along the riser (bending moment,
+von Mises stress) are taken on the output samples.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time as wallclock
+from typing import Any
+
+import numpy as np
+
+from tensim.case.schema import Case
+from tensim.errors import RunError
+from tensim.physics.riser import node_mass_matrices, wall_tension
+from tensim.post.stats import summary_defaults
+from tensim.result import Result
+from tensim.solver import coupled_kernel as kernel
+from tensim.solver.connection import friction_arguments
+from tensim.solver.coupled_model import CoupledModel, build_coupled_model
+
+LOG = logging.getLogger(__name__)
+
+MAX_STICK_EVENTS = 20000
+MAX_STOP_EVENTS = 1000
+#: Regular waves: the two halves of the statistics window must agree within this (SPEC Sec. 7).
+TRANSIENT_TOLERANCE = 0.01
+
+
+def _window_indices(model: CoupledModel) -> tuple[int, int, int]:
+    """(first step of the statistics, first step of the whole-cycle energy window, middle)."""
+    i_stats = int(math.ceil(model.transient / model.dt - 1e-9))
+    i_half = (i_stats + model.n_steps) // 2
+    period = model.cycle_period
+    if math.isfinite(period):
+        window = (model.n_steps - i_stats) * model.dt
+        cycles = max(1, math.floor(window / period + 1e-9))
+        i_energy = model.n_steps - int(round(cycles * period / model.dt))
+        i_energy = max(i_energy, i_stats)
+    else:
+        i_energy = i_stats
+    return i_stats, i_energy, i_half
+
+
+def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any, ...]:
+    p = model.platform
+    riser = model.riser
+    tensioner = model.tensioner
+    phi, gamma = p.radiation.discretized(model.dt)
+    i_stats, i_energy, i_half = _window_indices(model)
+    if model.mooring is not None:
+        mooring_arrays = model.mooring.kernel_arrays()
+    else:
+        mooring_arrays = (np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0, dtype=np.int64),
+                          np.zeros((1, 4)), np.zeros((1, 4)), np.zeros((1, 1)),
+                          np.zeros((1, 1)), np.zeros((1, 4)))
+    mass = node_mass_matrices(model.riser_x, model.riser_z, riser.node_mass, riser.added_mass)
+    inv_mass = np.linalg.inv(mass)
+    s0 = tensioner.operating_stroke
+    gas = np.array([tensioner.rod_annulus_area, tensioner.piston_area, tensioner.hp_volume,
+                    tensioner.hp_pressure, tensioner.lp_volume, tensioner.lp_pressure,
+                    tensioner.gas_exponent])
+    n, fs, fc, vl, kv, av, stribeck, viscous, pressure = friction_arguments(tensioner)
+    drag = p.drag
+    return (
+        model.n_steps, model.dt, model.stride, i_stats, i_energy, i_half,
+        np.linalg.inv(p.inertia), p.stiffness, model.platform_constant_force,
+        p.linear_damping, p.quadratic_damping, drag.positions, drag.areas, drag.cd,
+        drag.speed_mask, p.rho, phi, gamma, p.radiation.c, p.excitation, p.fluid_velocity,
+        p.dt / 2.0, model.platform_offset.copy(), model.connection, model.heading_vector,
+        model.mooring is not None, *mooring_arrays,
+        riser.rest_length, riser.axial_stiffness, riser.axial_damping, riser.bend_stiffness,
+        riser.bend_damping, inv_mass, riser.node_mass, riser.node_weight,
+        riser.hydro_diameter, riser.hydro_length, riser.drag_coefficient,
+        riser.added_mass_coefficient, riser.axial_drag_coefficient, model.riser_fluid,
+        model.load_dt, model.riser_x.copy(), model.riser_z.copy(),
+        gas, tensioner.model == "linear", float(tensioner.gas_force(s0)),
+        float(tensioner.gas_stiffness(s0)), s0, n, fs, fc, vl, kv, av, stribeck, viscous,
+        pressure, tensioner.stroke_limit, tensioner.end_stop_stiffness,
+        tensioner.end_stop_damping, tensioner.end_stop_travel, s0,
+        model.reference_relative_displacement, model.static_stroke,
+        buffers["platform"], buffers["scalars"], buffers["mooring"], buffers["tension"],
+        buffers["moment"], buffers["stats"], buffers["events"], buffers["stops"],
+    )
+
+
+def _buffers(model: CoupledModel) -> dict[str, np.ndarray]:
+    n_out = model.n_steps // model.stride + 1
+    nodes = model.riser_x.size
+    lines = model.mooring.n_lines if model.mooring is not None else 0
+    stats = np.zeros(len(kernel.STATS))
+    for name in kernel.STATS:
+        if name.endswith("_min"):
+            stats[kernel.STAT[name]] = np.inf
+        elif name.endswith("_max") and name not in ("flex_upper_max", "flex_lower_max",
+                                                    "mooring_tension_max"):
+            stats[kernel.STAT[name]] = -np.inf
+    return {
+        "platform": np.full((n_out, 6), np.nan),
+        "scalars": np.full((n_out, len(kernel.SCALARS)), np.nan),
+        "mooring": np.full((n_out, lines), np.nan),
+        "tension": np.full((n_out, nodes - 1), np.nan),
+        "moment": np.full((n_out, nodes), np.nan),
+        "stats": stats,
+        "events": np.zeros((MAX_STICK_EVENTS, 4)),
+        "stops": np.zeros((MAX_STOP_EVENTS, 3)),
+    }
+
+
+def simulate(model: CoupledModel, compiled: bool = True) -> tuple[dict[str, np.ndarray], int,
+                                                                  int, float, float]:
+    """Run the loop; returns (buffers, status, steps done, detail, wall time [s])."""
+    buffers = _buffers(model)
+    arguments = _arguments(model, buffers)
+    function = kernel.run_kernel if compiled else kernel.run_kernel.py_func
+    started = wallclock.perf_counter()
+    status, steps, detail = function(*arguments)
+    wall = wallclock.perf_counter() - started
+    return buffers, int(status), int(steps), float(detail), wall
+
+
+_FAILURES = {
+    kernel.NOT_FINITE: "the solution diverged (not a finite number)",
+    kernel.GAS_VOLUME: "a tensioner gas volume reached zero",
+    kernel.END_STOP_TRAVEL: "stroke past the end stop's travel",
+}
+
+
+def _failure(model: CoupledModel, status: int, steps: int, detail: float) -> str:
+    if status == kernel.MOORING_TABLE:
+        return f"mooring line {int(detail) + 1} left its fairlead-force table"
+    text = _FAILURES.get(status, f"kernel status {status}")
+    if status == kernel.END_STOP_TRAVEL:
+        text += f" (+-{model.tensioner.travel_limit:.3f} m)"
+    return text
+
+
+def _channels(model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
+              ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    time = model.dt * model.stride * np.arange(n_out)
+    channels: dict[str, np.ndarray] = {}
+    scalars = buffers["scalars"][:n_out]
+    for i, name in enumerate(kernel.SCALARS):
+        channels[name] = scalars[:, i].copy()
+    tensioner = model.tensioner
+    channels["hp_pressure"] = tensioner.hp_pressure_at(channels["stroke"])
+    channels["lp_pressure"] = tensioner.lp_pressure_at(channels["stroke"])
+    for i, name in enumerate(("surge", "sway", "heave", "roll", "pitch", "yaw")):
+        channels[name] = buffers["platform"][:n_out, i].copy()
+    eta = np.interp(time, model.load_dt * np.arange(model.wave_elevation.size),
+                    model.wave_elevation)
+    channels["wave_elevation"] = eta
+    for line in range(buffers["mooring"].shape[1]):
+        channels[f"mooring_tension_{line + 1}"] = buffers["mooring"][:n_out, line].copy()
+    channels["cylinder_stroke"] = np.repeat(channels["stroke"][:, None],
+                                            tensioner.n_cylinders, axis=1)
+    if tensioner.n_failed:
+        channels["cylinder_stroke"][:, tensioner.n_active:] = np.nan
+    channels["riser_effective_tension"] = buffers["tension"][:n_out].copy()
+    return time, channels
+
+
+def _riser_envelopes(model: CoupledModel, channels: dict[str, np.ndarray], keep: np.ndarray
+                     ) -> dict[str, float]:
+    """Bending moment and von Mises stress maxima over the kept output samples [N m, Pa]."""
+    riser = model.riser
+    z_mid = 0.5 * (model.riser_z[1:] + model.riser_z[:-1])
+    tension = channels["riser_effective_tension"][keep]
+    wall = wall_tension(riser, z_mid, tension)
+    area = riser.steel_area
+    outer, inner = riser.outer_diameter, riser.inner_diameter
+    inertia = math.pi / 64.0 * (outer**4 - inner**4)
+    moment = np.abs(channels["riser_bending_moment"][keep])
+    node_moment = np.maximum(moment[:, 1:], moment[:, :-1])
+    axial = np.abs(wall / area) + node_moment * outer / 2.0 / inertia
+    return {
+        "riser_stress_max": float(np.max(axial)) if axial.size else math.nan,
+        "riser_bending_moment_max": float(np.max(moment)) if moment.size else math.nan,
+    }
+
+
+def _summary(model: CoupledModel, buffers: dict[str, np.ndarray], wall: float,
+             steps: int) -> dict[str, Any]:
+    st = dict(zip(kernel.STATS, buffers["stats"], strict=True))
+    count = max(st["count"], 1.0)
+    summary = summary_defaults()
+    mean = st["tension_sum"] / count
+    summary.update(
+        case=model.case.name, model=model.tensioner.model,
+        tension_min=st["tension_min"], tension_max=st["tension_max"], tension_mean=mean,
+        tension_std=math.sqrt(max(st["tension_sumsq"] / count - mean * mean, 0.0)),
+        tension_range=st["tension_max"] - st["tension_min"],
+        stroke_min=st["stroke_min"], stroke_max=st["stroke_max"],
+        stroke_mean=st["stroke_sum"] / count,
+        stroke_std=math.sqrt(max(st["stroke_sumsq"] / count - (st["stroke_sum"] / count) ** 2,
+                                 0.0)),
+        stroke_range=st["stroke_max"] - st["stroke_min"],
+        relative_displacement_min=st["rd_min"], relative_displacement_max=st["rd_max"],
+        stroke_limit_events=int(st["end_stop_events"]),
+        mooring_tension_max=st["mooring_tension_max"] if model.mooring is not None else math.nan,
+        flex_joint_angle_max=max(st["flex_upper_max"], st["flex_lower_max"]),
+        simulated_time=steps * model.dt, wall_time=wall,
+        realtime_factor=steps * model.dt / wall if wall > 0 else math.inf,
+    )
+    period = model.cycle_period
+    energy_time = st["energy_time"]
+    if math.isfinite(period) and energy_time > 0:
+        summary["energy_per_cycle"] = st["friction_work"] * period / energy_time
+        summary["tensioner_net_work_per_cycle"] = st["net_work"] * period / energy_time
+    summary.update(
+        riser_top_tension_min=st["top_tension_min"], riser_top_tension_max=st["top_tension_max"],
+        riser_bottom_tension_min=st["bottom_tension_min"],
+        riser_bottom_tension_max=st["bottom_tension_max"],
+        riser_top_angle_range=st["top_angle_max"] - st["top_angle_min"],
+        flex_joint_angle_upper_max=st["flex_upper_max"],
+        flex_joint_angle_lower_max=st["flex_lower_max"],
+        stuck_fraction=st["stuck_steps"] / count, stick_events=int(st["stick_events"]),
+        static_tension=model.static_tension, static_stroke=model.static_stroke,
+        static_relative_displacement=model.static_relative_displacement,
+        static_heave=float(model.platform_offset[2]), transient=model.transient,
+    )
+    first = st["first_half_max"] - st["first_half_min"]
+    second = st["second_half_max"] - st["second_half_min"]
+    drift = abs(second - first) / max(abs(first), abs(second), 1e-300)
+    summary["transient_drift"] = drift
+    waves = model.case.waves
+    if waves is not None and waves.kind in ("airy", "stokes2") and drift > TRANSIENT_TOLERANCE:
+        LOG.warning(
+            "%s: the tension range differs by %.2f %% between the two halves of the statistics "
+            "window (tolerance %.0f %%): not yet steady; lengthen solver.duration or "
+            "output.transient", model.case.name, 100 * drift, 100 * TRANSIENT_TOLERANCE)
+    return summary
+
+
+def run_coupled(case: Case) -> Result:
+    """Run a coupled ``platform`` + ``tensioner`` + ``riser`` (+ ``mooring``) case."""
+    model = build_coupled_model(case)
+    buffers, status, steps, detail, wall = simulate(model)
+    n_out = steps // model.stride + 1
+    time, channels = _channels(model, buffers, n_out)
+    channels["riser_bending_moment"] = buffers["moment"][:n_out].copy()
+    summary = _summary(model, buffers, wall, steps)
+    keep = time >= model.transient - 1e-9
+    summary.update(_riser_envelopes(model, channels, keep))
+    n_events = int(summary["stick_events"])
+    metadata: dict[str, Any] = {
+        "complete": status == kernel.OK,
+        "wall_time": wall,
+        "stick_events": buffers["events"][: min(n_events, MAX_STICK_EVENTS)].tolist(),
+        "end_stop_events": buffers["stops"][: summary["stroke_limit_events"]].tolist(),
+    }
+    static = {"riser_node_z": model.riser_z.copy()}
+    result = Result(case.name, time, channels, summary, metadata, static)
+    if status != kernel.OK:
+        t_fail = steps * model.dt
+        state = (f"stroke {channels['stroke'][-1]:.4f} m at the last sample, heave "
+                 f"{channels['heave'][-1]:.4f} m")
+        raise RunError(_failure(model, status, steps, detail), time=t_fail, state=state,
+                       partial=result)
+    return result

@@ -1,0 +1,291 @@
+"""Assembly of the coupled platform / tensioner / riser / mooring system (SPEC Sec. 7).
+
+:func:`build_coupled_model` turns a validated case into a :class:`CoupledModel`: plain
+arrays for the compiled time loop (:mod:`tensim.solver.coupled_kernel`), built once, from
+the force models of each part:
+
+- platform: Cummins equation arrays of :func:`tensim.solver.platform.build_platform_model`
+  (mass + A_inf, hydrostatics, state-space radiation, excitation and hull-drag fluid
+  velocities sampled on the *load grid*), with the weight-buoyancy balance but without the
+  platform-only stand-in ``vertical_load``: here the mooring and the tensioner act for real;
+- mooring: :func:`tensim.physics.mooring.build_mooring` tables (numba arrays);
+- riser: :func:`tensim.physics.riser.build_riser` in the wave plane, with Morison fluid
+  kinematics at the static node positions on the load grid (waves + current);
+- tensioner: :func:`tensim.solver.operating_point.tensioner_from_section`.
+
+Static equilibrium first: the riser under the tensioner's static force, the platform under
+hydrostatics, mooring and the tensioner's reaction, iterated to a common state. The stroke
+is ``s = s0 + (rd - rd_ref)`` with ``rd = z_connection - z_riser_top`` the relative
+displacement (SPEC Sec. 1) and ``rd_ref`` its value in the intact static state.
+
+Wave loads are sampled every ``LOAD_DT`` and interpolated linearly in the loop (wave energy
+lies below 0.5 Hz: 20 samples per period at 0.5 Hz).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from tensim.case.schema import Case
+from tensim.errors import CaseError
+from tensim.physics.current import current_velocity
+from tensim.physics.mooring import MooringSystem, build_mooring
+from tensim.physics.riser import RiserModel, build_riser, wetted
+from tensim.physics.riser_statics import riser_statics, stable_time_step
+from tensim.physics.tensioner import Tensioner
+from tensim.physics.waves import WaveField, build_wave_field, ramp_factor
+from tensim.solver.operating_point import tensioner_from_section
+from tensim.solver.platform import PlatformModel, build_platform_model
+
+LOG = logging.getLogger(__name__)
+
+#: Sampling interval of wave loads and kinematics [s] (interpolated linearly in the loop).
+LOAD_DT = 0.1
+#: Safety factor on the riser's explicit stability limit (SPEC Sec. 7 time-step rule).
+TIME_STEP_SAFETY = 0.9
+#: Static iterations between platform and riser (the coupling is weak: 3-4 suffice).
+STATIC_ITERATIONS = 8
+
+
+@dataclass(frozen=True)
+class CoupledModel:
+    """Everything the coupled time loop needs (SI units, global frame, z up).
+
+    Time grid: ``n_steps`` steps of ``dt`` [s]; load grid: ``load_dt`` [s] from t = 0.
+    Riser coordinates are in the vertical plane of the wave heading: ``x`` along
+    ``heading_vector`` (2,) from the wellhead, which is below the platform origin.
+    """
+
+    case: Case
+    dt: float
+    n_steps: int
+    stride: int
+    transient: float
+    cycle_period: float
+    load_dt: float
+    tensioner: Tensioner
+    riser: RiserModel
+    mooring: MooringSystem | None
+    platform: PlatformModel
+    waves: WaveField
+    heading_vector: np.ndarray
+    connection: np.ndarray  # (3,) body frame [m]
+    platform_offset: np.ndarray  # (6,) static platform offset
+    riser_x: np.ndarray  # (N+1,) static node positions
+    riser_z: np.ndarray
+    static_tension: float  # tensioner force in the static state [N]
+    static_stroke: float  # [m]
+    reference_relative_displacement: float  # rd_ref [m]: intact static state, stroke s0
+    static_relative_displacement: float  # [m] in this case's static state
+    riser_fluid: np.ndarray  # (n_load, N+1, 4): u, w, du/dt, dw/dt at the nodes
+    wave_elevation: np.ndarray  # (n_load,) at the platform origin, ramp applied
+    platform_constant_force: np.ndarray  # (6,) buoyancy - weight (no stand-in load)
+
+    @property
+    def duration(self) -> float:
+        """Simulated time [s]."""
+        return self.n_steps * self.dt
+
+
+def _heading_vector(case: Case) -> np.ndarray:
+    heading = math.radians(case.waves.heading_deg) if case.waves is not None else 0.0
+    return np.array([math.cos(heading), math.sin(heading)])
+
+
+def connection_height(offset: np.ndarray, connection: np.ndarray) -> float:
+    """Global z [m] of a body point under the small-angle platform offset (6,)."""
+    x, y, z = connection
+    return float(offset[2] + offset[3] * y - offset[4] * x + z)
+
+
+def connection_horizontal(offset: np.ndarray, connection: np.ndarray, d: np.ndarray) -> float:
+    """Position [m] of a body point along the riser plane's horizontal axis ``d``."""
+    x, y, z = connection
+    gx = offset[0] + offset[4] * z - offset[5] * y + x
+    gy = offset[1] + offset[5] * x - offset[3] * z + y
+    return float(d[0] * gx + d[1] * gy)
+
+
+def _cycle_period(case: Case) -> float:
+    waves = case.waves
+    if waves is None or waves.kind == "none":
+        return math.nan
+    if waves.kind in ("airy", "stokes2"):
+        assert waves.period is not None
+        return waves.period
+    from tensim.physics.waves import spectrum_of
+
+    return float(spectrum_of(waves).tz())
+
+
+def _check_time_step(case: Case, riser: RiserModel) -> None:
+    limit = TIME_STEP_SAFETY * stable_time_step(riser)
+    if case.solver.dt > limit:
+        raise CaseError(
+            f"{case.source}: solver.dt: must be <= {limit:.5g} s for this riser mesh "
+            f"({riser.n_elements} elements, shortest {riser.rest_length.min():.2f} m: "
+            f"{TIME_STEP_SAFETY:.0%} of the explicit limit of the highest axial mode with its "
+            f"structural damping) (got {case.solver.dt} s)"
+        )
+
+
+def _riser_fluid(
+    case: Case, field_: WaveField, x: np.ndarray, z: np.ndarray, d: np.ndarray, n_load: int,
+    load_dt: float,
+) -> np.ndarray:
+    """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] at static riser nodes."""
+    points = np.column_stack([x * d[0], x * d[1], z])
+    out = np.zeros((n_load, x.size, 4))
+    if field_.components.size:
+        velocity, acceleration = field_.kinematics(0.0, load_dt, n_load, points)
+        ramp = np.asarray(ramp_factor(load_dt * np.arange(n_load), field_.ramp_duration))
+        ramp = ramp.reshape(n_load, 1)
+        out[..., 0] = ramp * (velocity[..., 0] * d[0] + velocity[..., 1] * d[1])
+        out[..., 1] = ramp * velocity[..., 2]
+        out[..., 2] = ramp * (acceleration[..., 0] * d[0] + acceleration[..., 1] * d[1])
+        out[..., 3] = ramp * acceleration[..., 2]
+    current = case.environment.current
+    if current is not None:
+        flow = current_velocity(
+            np.minimum(z, 0.0), current.surface_speed, math.radians(current.heading_deg),
+            current.exponent, case.environment.water_depth,
+        )
+        out[..., 0] += flow[:, 0] * d[0] + flow[:, 1] * d[1]
+    out[:, z > 0.0, :] = 0.0  # nodes in air
+    return out
+
+
+def _mooring(case: Case) -> MooringSystem | None:
+    if case.mooring is None:
+        return None
+    from tensim.commands.mooring import mooring_cache_dir
+
+    env = case.environment
+    source = Path(case.source)
+    return build_mooring(
+        case.mooring, env.water_depth, env.water_density, env.gravity,
+        mooring_cache_dir(source if source.exists() else Path.cwd() / "case.yaml"),
+    )
+
+
+def _failed_state(
+    riser: RiserModel, tensioner: Tensioner, top_x: float, z_connection: float,
+    reference: tuple[float, float],
+) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """Riser shape and tension with ``n_active`` cylinders on the intact stroke law.
+
+    The stroke follows ``s = s_ref + rd - rd_ref`` with (rd_ref, s_ref) of the intact static
+    state; the fixed point ``T = n_active F_gas(s(T))`` is damped by halving.
+    Returns (x, z, tension, stroke).
+    """
+    rd_ref, s_ref = reference
+    tension = tensioner.n_active * float(tensioner.hydraulic_force(s_ref))
+    for _ in range(60):
+        x, z, _ = riser_statics(riser, tension, top_x)
+        stroke = s_ref + (z_connection - float(z[-1])) - rd_ref
+        new = tensioner.n_active * float(tensioner.hydraulic_force(stroke))
+        if abs(new - tension) < 1e-10 * abs(tension):
+            return x, z, new, stroke
+        tension = 0.5 * (tension + new)
+    raise CaseError(f"tensioner.n_failed: no static equilibrium with {tensioner.n_active} "
+                    "cylinders (the stroke law does not converge)")
+
+
+def build_coupled_model(case: Case) -> CoupledModel:
+    """All arrays of a coupled run, at static equilibrium (module docstring)."""
+    assert case.platform is not None and case.tensioner is not None and case.riser is not None
+    env = case.environment
+    tensioner = tensioner_from_section(case.tensioner, case.source)
+    if case.tensioner.cylinder_radius > 0.0:
+        raise CaseError(
+            f"{case.source}: tensioner.cylinder_radius: cylinders off the moonpool centre are "
+            f"not supported by the coupled solver yet (got {case.tensioner.cylinder_radius} m; "
+            "allowed: 0)"
+        )
+    stiffness = tensioner.n_active * float(tensioner.gas_stiffness(tensioner.operating_stroke))
+    riser = build_riser(case.riser, env.water_depth, env.water_density, env.gravity, stiffness)
+    _check_time_step(case, riser)
+    mooring = _mooring(case)
+    connection = np.array(case.tensioner.platform_connection, dtype=float)
+    d = _heading_vector(case)
+
+    intact_tension = tensioner.n_cylinders * float(tensioner.hydraulic_force(
+        tensioner.operating_stroke))
+    mooring_down = -float(mooring.static_force()[2]) if mooring is not None else 0.0
+    load_case = case.model_copy(update={"solver": case.solver.model_copy(
+        update={"dt": LOAD_DT})})
+    platform = build_platform_model(load_case, external_vertical_load=intact_tension + mooring_down)
+    constant = np.zeros(6)
+    constant[2] = platform.buoyancy - platform.mass * platform.database.g
+
+    # intact static state: the tension is n F_gas(s0) by definition of the operating point
+    offset = np.zeros(6)
+    tension = intact_tension
+    x = z = np.zeros(0)
+    for _ in range(STATIC_ITERATIONS):
+        x, z, _ = riser_statics(riser, tension, connection_horizontal(offset, connection, d))
+        previous = offset.copy()
+        offset = _platform_equilibrium(platform, constant, mooring, tension, connection, offset)
+        if np.max(np.abs(offset - previous)) < 1e-8:
+            break
+    x, z, _ = riser_statics(riser, tension, connection_horizontal(offset, connection, d))
+    reference = (connection_height(offset, connection) - float(z[-1]), tensioner.operating_stroke)
+    stroke = tensioner.operating_stroke
+    if tensioner.n_failed:
+        for _ in range(STATIC_ITERATIONS):
+            x, z, tension, stroke = _failed_state(
+                riser, tensioner, connection_horizontal(offset, connection, d),
+                connection_height(offset, connection), reference)
+            previous = offset.copy()
+            offset = _platform_equilibrium(platform, constant, mooring, tension, connection,
+                                           offset)
+            if np.max(np.abs(offset - previous)) < 1e-8:
+                break
+    rd = connection_height(offset, connection) - float(z[-1])
+    riser = wetted(riser, z)
+    assert reference is not None
+    LOG.info(
+        "statics: tension %.4f MN, stroke %.4f m, relative displacement %.4f m, heave %.4f m",
+        tension / 1e6, stroke, rd, offset[2],
+    )
+    solver = case.solver
+    n_steps = int(round(solver.duration / solver.dt))
+    stride = max(1, int(round(case.output.dt / solver.dt)))
+    field_ = build_wave_field(case.waves, env.water_depth, env.gravity, solver.duration,
+                              solver.ramp, env.water_density)
+    n_load = int(math.ceil(solver.duration / LOAD_DT)) + 2
+    fluid = _riser_fluid(case, field_, x, z, d, n_load, LOAD_DT)
+    eta = field_.elevation(0.0, LOAD_DT, n_load, np.zeros(1), np.zeros(1))[:, 0]
+    eta = eta * np.asarray(ramp_factor(LOAD_DT * np.arange(n_load), field_.ramp_duration))
+    return CoupledModel(
+        case=case, dt=solver.dt, n_steps=n_steps, stride=stride,
+        transient=case.output.transient, cycle_period=_cycle_period(case), load_dt=LOAD_DT,
+        tensioner=tensioner, riser=riser, mooring=mooring, platform=platform, waves=field_,
+        heading_vector=d, connection=connection, platform_offset=offset, riser_x=x, riser_z=z,
+        static_tension=tension, static_stroke=stroke,
+        reference_relative_displacement=reference[0], static_relative_displacement=rd,
+        riser_fluid=fluid,
+        wave_elevation=eta, platform_constant_force=constant,
+    )
+
+
+def _platform_equilibrium(
+    platform: PlatformModel, constant: np.ndarray, mooring: MooringSystem | None,
+    tension: float, connection: np.ndarray, x0: np.ndarray,
+) -> np.ndarray:
+    """Platform offset (6,) under hydrostatics, mooring and the tensioner's reaction."""
+    from tensim.solver.statics import solve_platform_equilibrium
+
+    reaction = np.zeros(6)
+    reaction[2] = -tension
+    reaction[3] = -tension * connection[1]
+    reaction[4] = tension * connection[0]
+    models = [mooring] if mooring is not None else []
+    weight = np.zeros(6)
+    buoyancy = constant.copy()
+    return solve_platform_equilibrium(platform.stiffness, buoyancy, weight, models, reaction, x0)
