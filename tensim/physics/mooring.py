@@ -40,7 +40,7 @@ from tensim.physics.mooring_line import (
 )
 from tensim.physics.mooring_table import (
     FairleadForceTable,
-    bicubic,
+    bicubic_pair_into,
     cached_arrays,
     load_or_tabulate,
 )
@@ -242,6 +242,66 @@ class MooringSystem:
 
 
 @njit(cache=True)
+def mooring_force_into(
+    x: np.ndarray,
+    fairleads_body: np.ndarray,
+    anchors: np.ndarray,
+    type_index: np.ndarray,
+    knots_x: np.ndarray,
+    knots_z: np.ndarray,
+    coefficients_h: np.ndarray,
+    coefficients_v: np.ndarray,
+    bounds: np.ndarray,
+    force: np.ndarray,
+    tensions: np.ndarray,
+    work: np.ndarray,
+) -> int:
+    """:func:`mooring_force_kernel` written into ``force`` (6,) and ``tensions`` (n,).
+
+    ``work`` (9, 4) is scratch for the spline basis; no allocation (for the time loop).
+    Returns the status (-1, or the index of the first line outside its table).
+    """
+    cr, sr = math.cos(x[3]), math.sin(x[3])
+    cp, sp = math.cos(x[4]), math.sin(x[4])
+    cy, sy = math.cos(x[5]), math.sin(x[5])
+    r00, r01, r02 = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
+    r10, r11, r12 = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
+    r20, r21, r22 = -sp, cp * sr, cp * cr
+    for j in range(6):
+        force[j] = 0.0
+    status = -1
+    for i in range(fairleads_body.shape[0]):
+        k = type_index[i]
+        bx, by, bz = fairleads_body[i, 0], fairleads_body[i, 1], fairleads_body[i, 2]
+        ax = r00 * bx + r01 * by + r02 * bz
+        ay = r10 * bx + r11 * by + r12 * bz
+        az = r20 * bx + r21 * by + r22 * bz
+        dx = anchors[i, 0] - (x[0] + ax)
+        dy = anchors[i, 1] - (x[1] + ay)
+        span = math.sqrt(dx * dx + dy * dy)
+        height = x[2] + az - anchors[i, 2]
+        tensions[i] = 0.0
+        if not (bounds[k, 0] <= span <= bounds[k, 1] and bounds[k, 2] <= height <= bounds[k, 3]):
+            if status < 0:
+                status = i
+            continue
+        horizontal, vertical = bicubic_pair_into(
+            knots_x[k], knots_z[k], coefficients_h[k], coefficients_v[k], span, height, work
+        )
+        fx = horizontal * dx / span
+        fy = horizontal * dy / span
+        fz = -vertical
+        force[0] += fx
+        force[1] += fy
+        force[2] += fz
+        force[3] += ay * fz - az * fy
+        force[4] += az * fx - ax * fz
+        force[5] += ax * fy - ay * fx
+        tensions[i] = math.sqrt(horizontal * horizontal + vertical * vertical)
+    return status
+
+
+@njit(cache=True)
 def mooring_force_kernel(
     x: np.ndarray,
     fairleads_body: np.ndarray,
@@ -258,43 +318,12 @@ def mooring_force_kernel(
     ``status`` is -1, or the 0-based index of the first line whose fairlead left its table
     (the force is then incomplete: call :meth:`MooringSystem.check_kernel_status`).
     """
-    cr, sr = math.cos(x[3]), math.sin(x[3])
-    cp, sp = math.cos(x[4]), math.sin(x[4])
-    cy, sy = math.cos(x[5]), math.sin(x[5])
-    rot = np.array(
-        [
-            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-            [-sp, cp * sr, cp * cr],
-        ]
-    )
-    n = fairleads_body.shape[0]
     force = np.zeros(6)
-    tensions = np.zeros(n)
-    status = -1
-    for i in range(n):
-        k = type_index[i]
-        arm = rot @ fairleads_body[i]
-        dx = anchors[i, 0] - (x[0] + arm[0])
-        dy = anchors[i, 1] - (x[1] + arm[1])
-        span = math.sqrt(dx * dx + dy * dy)
-        height = x[2] + arm[2] - anchors[i, 2]
-        if not (bounds[k, 0] <= span <= bounds[k, 1] and bounds[k, 2] <= height <= bounds[k, 3]):
-            if status < 0:
-                status = i
-            continue
-        horizontal = bicubic(knots_x[k], knots_z[k], coefficients_h[k], span, height)[0]
-        vertical = bicubic(knots_x[k], knots_z[k], coefficients_v[k], span, height)[0]
-        fx = horizontal * dx / span
-        fy = horizontal * dy / span
-        fz = -vertical
-        force[0] += fx
-        force[1] += fy
-        force[2] += fz
-        force[3] += arm[1] * fz - arm[2] * fy
-        force[4] += arm[2] * fx - arm[0] * fz
-        force[5] += arm[0] * fy - arm[1] * fx
-        tensions[i] = math.sqrt(horizontal * horizontal + vertical * vertical)
+    tensions = np.zeros(fairleads_body.shape[0])
+    status = mooring_force_into(
+        x, fairleads_body, anchors, type_index, knots_x, knots_z, coefficients_h,
+        coefficients_v, bounds, force, tensions, np.empty((9, 4)),
+    )
     return force, tensions, status
 
 

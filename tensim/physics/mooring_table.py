@@ -239,10 +239,14 @@ def load_or_tabulate(
 
 
 @njit(cache=True)
-def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarray]:
-    """Knot span ``l`` and the 4 non-zero cubic B-splines ``N_{l-3..l}`` and derivatives at x.
+def _cubic_basis_into(
+    knots: np.ndarray, x: float, ndu: np.ndarray, left: np.ndarray, right: np.ndarray,
+    values: np.ndarray, slopes: np.ndarray,
+) -> int:
+    """:func:`_cubic_basis` written into work arrays (``ndu`` (4, 4), the others (4,)).
 
-    ``knots[l] <= x < knots[l+1]`` (the last span is closed on the right).
+    Returns the knot span ``l``; ``values`` and ``slopes`` hold ``N_{l-3..l}`` and their
+    derivatives at x (no allocation, for the time loop).
     """
     n_coef = knots.size - _DEGREE - 1
     if x >= knots[n_coef]:
@@ -257,9 +261,6 @@ def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarr
             else:
                 low = mid
         span = low
-    ndu = np.empty((_DEGREE + 1, _DEGREE + 1))
-    left = np.empty(_DEGREE + 1)
-    right = np.empty(_DEGREE + 1)
     ndu[0, 0] = 1.0
     for j in range(1, _DEGREE + 1):
         left[j] = x - knots[span + 1 - j]
@@ -271,8 +272,6 @@ def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarr
             ndu[r, j] = saved + right[r + 1] * temp
             saved = left[j - r] * temp
         ndu[j, j] = saved
-    values = np.empty(_DEGREE + 1)
-    slopes = np.empty(_DEGREE + 1)
     for r in range(_DEGREE + 1):
         values[r] = ndu[r, _DEGREE]
         slope = 0.0
@@ -281,7 +280,47 @@ def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarr
         if r <= _DEGREE - 1:
             slope -= ndu[r, _DEGREE - 1] / ndu[_DEGREE, r]
         slopes[r] = _DEGREE * slope
+    return span
+
+
+@njit(cache=True)
+def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarray]:
+    """Knot span ``l`` and the 4 non-zero cubic B-splines ``N_{l-3..l}`` and derivatives at x.
+
+    ``knots[l] <= x < knots[l+1]`` (the last span is closed on the right).
+    """
+    values = np.empty(_DEGREE + 1)
+    slopes = np.empty(_DEGREE + 1)
+    span = _cubic_basis_into(knots, x, np.empty((_DEGREE + 1, _DEGREE + 1)),
+                             np.empty(_DEGREE + 1), np.empty(_DEGREE + 1), values, slopes)
     return span, values, slopes
+
+
+@njit(cache=True)
+def bicubic_pair_into(
+    knots_x: np.ndarray, knots_z: np.ndarray, coefficients_a: np.ndarray,
+    coefficients_b: np.ndarray, x: float, z: float, work: np.ndarray,
+) -> tuple[float, float]:
+    """Values of two splines on the same knots at (x, z), sharing one basis evaluation.
+
+    ``work`` (9, 4): scratch rows (ndu 0-3, left 4, right 5, x basis 6, z basis 7, slopes
+    8); no allocation.
+    """
+    n_z = knots_z.size - _DEGREE - 1
+    ndu, left, right, slopes = work[0:4], work[4], work[5], work[8]
+    span_x = _cubic_basis_into(knots_x, x, ndu, left, right, work[6], slopes)
+    nx0, nx1, nx2, nx3 = work[6, 0], work[6, 1], work[6, 2], work[6, 3]
+    span_z = _cubic_basis_into(knots_z, z, ndu, left, right, work[7], slopes)
+    value_a = 0.0
+    value_b = 0.0
+    for a in range(_DEGREE + 1):
+        na = nx0 if a == 0 else (nx1 if a == 1 else (nx2 if a == 2 else nx3))
+        row = (span_x - _DEGREE + a) * n_z + span_z - _DEGREE
+        for b in range(_DEGREE + 1):
+            weight = na * work[7, b]
+            value_a += coefficients_a[row + b] * weight
+            value_b += coefficients_b[row + b] * weight
+    return value_a, value_b
 
 
 @njit(cache=True)

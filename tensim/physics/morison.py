@@ -66,3 +66,26 @@ def morison_force(
         - added * member_normal
         + skin.reshape((m, 1)) * unit
     )
+
+
+def morison_point(
+    u: float, w: float, ax: float, az: float, vx: float, vz: float, tx: float, tz: float,
+    diameter: float, length: float, cd_normal: float, ca: float, cd_axial: float, rho: float,
+) -> tuple[float, float]:
+    """:func:`morison_force` for one segment in a vertical plane, member acceleration zero.
+
+    Fluid velocity (u, w) [m/s] and acceleration (ax, az) [m/s2], member velocity (vx, vz)
+    [m/s], unit tangent (tx, tz): the same equations (module docstring) written on scalars,
+    so a compiled loop evaluates them without allocating. Returns the force (fx, fz) [N].
+    """
+    ru, rw = u - vx, w - vz
+    along = ru * tx + rw * tz
+    nu, nw = ru - along * tx, rw - along * tz
+    speed = (nu * nu + nw * nw) ** 0.5
+    drag = 0.5 * rho * cd_normal * diameter * length * speed
+    a_along = ax * tx + az * tz
+    inertia = rho * (1.0 + ca) * 0.25 * np.pi * diameter * diameter * length
+    skin = 0.5 * rho * cd_axial * np.pi * diameter * length * abs(along) * along
+    fx = drag * nu + inertia * (ax - a_along * tx) + skin * tx
+    fz = drag * nw + inertia * (az - a_along * tz) + skin * tz
+    return fx, fz

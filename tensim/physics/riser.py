@@ -39,9 +39,10 @@ import numpy as np
 from numba import njit
 
 from tensim.case.riser_schema import RiserSection
-from tensim.physics.morison import morison_force
+from tensim.physics.morison import morison_force, morison_point
 
 _morison = njit(cache=True)(morison_force)
+_morison_point = njit(cache=True)(morison_point)
 
 GRADING_RATIO = 4.0  # coarsest / finest element of a graded mesh [-]
 TOP_ZONE = 100.0  # [m] refined zone below the tension ring (SPEC Sec. 5)
@@ -323,23 +324,12 @@ def _wrap(angle: float) -> float:
 
 
 @njit(cache=True)
-def turning_angles(
-    x: np.ndarray,
-    z: np.ndarray,
-    vx: np.ndarray,
-    vz: np.ndarray,
-    bottom_axis: float,
-    top_axis: float,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Turning angles ``theta_i = phi_i - phi_{i-1}`` [rad] and their rates [rad/s], (N+1,).
-
-    ``phi_j = atan2(dz_j, dx_j)`` is the angle of element j from +x; ``phi_{-1}`` is the
-    wellhead axis ``bottom_axis`` and ``phi_N`` the platform axis ``top_axis`` [rad]
-    (``pi/2``: vertical), so ``theta_0`` and ``theta_N`` are the flex-joint angles.
-    """
+def turning_angles_into(
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, bottom_axis: float,
+    top_axis: float, theta: np.ndarray, rate: np.ndarray,
+) -> None:
+    """:func:`turning_angles` written into ``theta`` and ``rate`` (N+1,) (no allocation)."""
     n = x.size - 1
-    theta = np.empty(n + 1)
-    rate = np.empty(n + 1)
     previous = bottom_axis
     previous_rate = 0.0
     for j in range(n + 1):
@@ -353,22 +343,62 @@ def turning_angles(
         theta[j] = _wrap(phi - previous)
         rate[j] = phi_rate - previous_rate
         previous, previous_rate = phi, phi_rate
+
+
+@njit(cache=True)
+def turning_angles(
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, bottom_axis: float,
+    top_axis: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Turning angles ``theta_i = phi_i - phi_{i-1}`` [rad] and their rates [rad/s], (N+1,).
+
+    ``phi_j = atan2(dz_j, dx_j)`` is the angle of element j from +x; ``phi_{-1}`` is the
+    wellhead axis ``bottom_axis`` and ``phi_N`` the platform axis ``top_axis`` [rad]
+    (``pi/2``: vertical), so ``theta_0`` and ``theta_N`` are the flex-joint angles.
+    """
+    theta = np.empty(x.size)
+    rate = np.empty(x.size)
+    turning_angles_into(x, z, vx, vz, bottom_axis, top_axis, theta, rate)
     return theta, rate
 
 
 @njit(cache=True)
+def internal_forces_into(
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, rest_length: np.ndarray,
+    ea: np.ndarray, axial_damping: np.ndarray, bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray, bottom_axis: float, top_axis: float, fx: np.ndarray,
+    fz: np.ndarray, theta: np.ndarray, rate: np.ndarray,
+) -> None:
+    """:func:`internal_forces` written into ``fx``, ``fz`` (N+1,); ``theta``, ``rate`` are
+    work arrays (N+1,) left holding the turning angles and rates (no allocation)."""
+    n = x.size - 1
+    turning_angles_into(x, z, vx, vz, bottom_axis, top_axis, theta, rate)
+    for i in range(n + 1):
+        fx[i] = 0.0
+        fz[i] = 0.0
+    for j in range(n):
+        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+        l2 = dx * dx + dz * dz
+        length = math.sqrt(l2)
+        tx, tz = dx / length, dz / length
+        stretch_rate = (vx[j + 1] - vx[j]) * tx + (vz[j + 1] - vz[j]) * tz
+        tension = ea[j] * (length - rest_length[j]) / rest_length[j]
+        tension += axial_damping[j] * stretch_rate
+        q = (bend_stiffness[j + 1] * theta[j + 1] + bend_damping[j + 1] * rate[j + 1]) - (
+            bend_stiffness[j] * theta[j] + bend_damping[j] * rate[j]
+        )
+        gx, gz = -dz / l2 * q, dx / l2 * q
+        fx[j] += tension * tx - gx
+        fz[j] += tension * tz - gz
+        fx[j + 1] += -tension * tx + gx
+        fz[j + 1] += -tension * tz + gz
+
+
+@njit(cache=True)
 def internal_forces(
-    x: np.ndarray,
-    z: np.ndarray,
-    vx: np.ndarray,
-    vz: np.ndarray,
-    rest_length: np.ndarray,
-    ea: np.ndarray,
-    axial_damping: np.ndarray,
-    bend_stiffness: np.ndarray,
-    bend_damping: np.ndarray,
-    bottom_axis: float,
-    top_axis: float,
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, rest_length: np.ndarray,
+    ea: np.ndarray, axial_damping: np.ndarray, bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray, bottom_axis: float, top_axis: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Node forces [N] from axial springs, bending springs and structural damping, (N+1,) x 2.
 
@@ -379,25 +409,10 @@ def internal_forces(
     (``-dU/dphi_j``) and ``dphi_j/dr_{j+1} = (-dz_j, dx_j) / l_j^2 = -dphi_j/dr_j``.
     Positions x, z [m], velocities vx, vz [m/s]; axes [rad] as in :func:`turning_angles`.
     """
-    n = x.size - 1
-    fx = np.zeros(n + 1)
-    fz = np.zeros(n + 1)
-    theta, theta_rate = turning_angles(x, z, vx, vz, bottom_axis, top_axis)
-    moment = bend_stiffness * theta + bend_damping * theta_rate
-    for j in range(n):
-        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
-        l2 = dx * dx + dz * dz
-        length = math.sqrt(l2)
-        tx, tz = dx / length, dz / length
-        stretch_rate = (vx[j + 1] - vx[j]) * tx + (vz[j + 1] - vz[j]) * tz
-        tension = ea[j] * (length - rest_length[j]) / rest_length[j]
-        tension += axial_damping[j] * stretch_rate
-        q = moment[j + 1] - moment[j]
-        gx, gz = -dz / l2 * q, dx / l2 * q
-        fx[j] += tension * tx - gx
-        fz[j] += tension * tz - gz
-        fx[j + 1] += -tension * tx + gx
-        fz[j + 1] += -tension * tz + gz
+    m = x.size
+    fx, fz, theta, rate = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+    internal_forces_into(x, z, vx, vz, rest_length, ea, axial_damping, bend_stiffness,
+                         bend_damping, bottom_axis, top_axis, fx, fz, theta, rate)
     return fx, fz
 
 
@@ -525,6 +540,38 @@ def hydro_loads(
         rho,
     )
     return force[:, 0].copy(), force[:, 2].copy()
+
+
+@njit(cache=True)
+def hydro_loads_into(
+    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, fluid: np.ndarray,
+    diameter: np.ndarray, wet_length: np.ndarray, cd: float, ca: float, cd_axial: float,
+    rho: float, fx: np.ndarray, fz: np.ndarray,
+) -> None:
+    """:func:`hydro_loads` added into ``fx``, ``fz`` (N+1,) without allocating.
+
+    ``fluid`` (N+1, 4): u, w [m/s], du/dt, dw/dt [m/s2] at the nodes; node tangents as in
+    :func:`node_tangents`; the per-node Morison load of :func:`morison_point`.
+    """
+    n = x.size - 1
+    for i in range(n + 1):
+        if wet_length[i] <= 0.0:
+            continue
+        tx = 0.0
+        tz = 0.0
+        for j in (i - 1, i):
+            if 0 <= j < n:
+                dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+                length = math.sqrt(dx * dx + dz * dz)
+                tx += dx / length
+                tz += dz / length
+        norm = math.sqrt(tx * tx + tz * tz)
+        gx, gz = _morison_point(
+            fluid[i, 0], fluid[i, 1], fluid[i, 2], fluid[i, 3], vx[i], vz[i], tx / norm,
+            tz / norm, diameter[i], wet_length[i], cd, ca, cd_axial, rho,
+        )
+        fx[i] += gx
+        fz[i] += gz
 
 
 def riser_internal_forces(

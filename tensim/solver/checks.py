@@ -7,7 +7,7 @@ from __future__ import annotations
 import logging
 
 from tensim.case.schema import Case
-from tensim.errors import CaseError
+from tensim.errors import CaseError, RunError
 
 LOG = logging.getLogger(__name__)
 
@@ -19,15 +19,18 @@ def check_case(case: Case, source: str) -> None:
             f"{source}: nothing to run: give 'tensioner' + 'stroke' (prescribed stroke), "
             "'platform' (+ 'waves'), or 'platform' + 'tensioner' + 'riser' (coupled)"
         )
+    tensioner = None
     if case.tensioner is not None:
         from tensim.solver.operating_point import tensioner_from_section
 
-        tensioner_from_section(case.tensioner, source)
-    if case.stroke is not None:
-        from tensim.errors import RunError
-        from tensim.solver.prescribed import output_stride
+        tensioner = tensioner_from_section(case.tensioner, source)
+    from tensim.solver.prescribed import output_stride
 
-        try:
-            output_stride(case.solver.dt, case.output.dt)
-        except RunError as exc:
-            raise CaseError(f"{source}: output.dt: {exc}") from None
+    try:
+        output_stride(case.solver.dt, case.output.dt)
+    except RunError as exc:
+        raise CaseError(f"{source}: output.dt: {exc}") from None
+    if case.kind == "coupled" and tensioner is not None:
+        from tensim.solver.coupled_model import check_time_step, coupled_riser
+
+        check_time_step(case, coupled_riser(case, tensioner))

@@ -62,7 +62,10 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
                           np.zeros((1, 4)), np.zeros((1, 4)), np.zeros((1, 1)),
                           np.zeros((1, 1)), np.zeros((1, 4)))
     mass = node_mass_matrices(model.riser_x, model.riser_z, riser.node_mass, riser.added_mass)
-    inv_mass = np.linalg.inv(mass)
+    blocks = p.radiation.blocks
+    block_start = np.concatenate([[0], np.cumsum([b[2] for b in blocks])]).astype(np.int64)
+    block_in = np.array([b[1] for b in blocks], dtype=np.int64)
+    block_out = np.array([b[0] for b in blocks], dtype=np.int64)
     s0 = tensioner.operating_stroke
     gas = np.array([tensioner.rod_annulus_area, tensioner.piston_area, tensioner.hp_volume,
                     tensioner.hp_pressure, tensioner.lp_volume, tensioner.lp_pressure,
@@ -73,11 +76,13 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
         model.n_steps, model.dt, model.stride, i_stats, i_energy, i_half,
         np.linalg.inv(p.inertia), p.stiffness, model.platform_constant_force,
         p.linear_damping, p.quadratic_damping, drag.positions, drag.areas, drag.cd,
-        drag.speed_mask, p.rho, phi, gamma, p.radiation.c, p.excitation, p.fluid_velocity,
+        drag.speed_mask, p.rho, np.ascontiguousarray(phi), np.ascontiguousarray(gamma),
+        np.ascontiguousarray(p.radiation.c), block_start, block_in, block_out, p.excitation,
+        p.fluid_velocity,
         p.dt / 2.0, model.platform_offset.copy(), model.connection, model.heading_vector,
         model.mooring is not None, *mooring_arrays,
         riser.rest_length, riser.axial_stiffness, riser.axial_damping, riser.bend_stiffness,
-        riser.bend_damping, inv_mass, riser.node_mass, riser.node_weight,
+        riser.bend_damping, mass, riser.node_mass, riser.node_weight,
         riser.hydro_diameter, riser.hydro_length, riser.drag_coefficient,
         riser.added_mass_coefficient, riser.axial_drag_coefficient, model.riser_fluid,
         model.load_dt, model.riser_x.copy(), model.riser_z.copy(),

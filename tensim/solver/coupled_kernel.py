@@ -28,8 +28,8 @@ import math
 import numpy as np
 from numba import njit
 
-from tensim.physics.mooring import mooring_force_kernel
-from tensim.physics.riser import bending_moment, hydro_loads, internal_forces
+from tensim.physics.mooring import mooring_force_into
+from tensim.physics.riser import bending_moment, hydro_loads_into, internal_forces_into
 from tensim.solver.connection import riser_top_step, stick_onset_tension
 from tensim.solver.platform_kernel import _loads
 
@@ -56,13 +56,94 @@ OK, NOT_FINITE, GAS_VOLUME, END_STOP_TRAVEL, MOORING_TABLE = 0, 1, 2, 3, 4
 
 
 @njit(cache=True)
-def _interp(table: np.ndarray, position: float) -> np.ndarray:
-    """Row-linear interpolation of ``table`` (n, ...) at fractional index ``position``."""
+def _interp_into(table: np.ndarray, position: float, out: np.ndarray) -> None:
+    """Row-linear interpolation of ``table`` (n, ...) at fractional index ``position``,
+    written into ``out`` (the shape of one row); the last row holds beyond the end."""
     i = int(position)
-    if i >= table.shape[0] - 1:
-        return table[table.shape[0] - 1].copy()
     f = position - i
-    return (1.0 - f) * table[i] + f * table[i + 1]
+    if i >= table.shape[0] - 1:
+        i, f = table.shape[0] - 2, 1.0
+    a = table[i].ravel()
+    b = table[i + 1].ravel()
+    flat = out.ravel()
+    for k in range(flat.size):
+        flat[k] = (1.0 - f) * a[k] + f * b[k]
+
+
+@njit(cache=True)
+def _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, work, v, force):  # noqa: ANN001, ANN202
+    """Block state-space radiation: ``z_b = Phi_b z_b + Gamma_b v_j`` per (i, j) entry, then
+    ``force_i -= C_b z_b``; each block drives one force DOF from one velocity DOF."""
+    for b in range(block_in.size):
+        s0, s1, j = block_start[b], block_start[b + 1], block_in[b]
+        for r in range(s0, s1):
+            acc = gamma[r, j] * v[j]
+            for c in range(s0, s1):
+                acc += phi[r, c] * zr[c]
+            work[r] = acc
+        i = block_out[b]
+        acc = 0.0
+        for r in range(s0, s1):
+            zr[r] = work[r]
+            acc += cr[i, r] * zr[r]
+        force[i] -= acc
+
+
+@njit(cache=True)
+def _implicit_axial_damping(vx, vz, rx, rz, gx, gz, dt, mass, axial_damping, w_inv, g):  # noqa: ANN001, ANN202
+    """Interior riser velocities with the axial dashpots implicit (block-tridiagonal solve).
+
+    ``(M_i + dt (D_i + D_{i-1})) v_i - dt D_i v_{i+1} - dt D_{i-1} v_{i-1} = M_i v_i + dt g_i``
+    with ``D_j = c_j t_j t_j^T`` of element j, the wellhead fixed and the top node's
+    velocity lagged (its own update follows); ``g`` the explicit forces. Block Thomas
+    algorithm on 2x2 blocks; ``w_inv`` (N+1, 2, 2) and ``g`` (N+1, 2) are work arrays.
+    """
+    top = rx.size - 1
+    for i in range(1, top):
+        # element below (i-1) and above (i) dashpot matrices
+        dxl, dzl = rx[i] - rx[i - 1], rz[i] - rz[i - 1]
+        ll = dxl * dxl + dzl * dzl
+        cl = dt * axial_damping[i - 1] / ll
+        lxx, lxz, lzz = cl * dxl * dxl, cl * dxl * dzl, cl * dzl * dzl
+        dxu, dzu = rx[i + 1] - rx[i], rz[i + 1] - rz[i]
+        lu = dxu * dxu + dzu * dzu
+        cu = dt * axial_damping[i] / lu
+        uxx, uxz, uzz = cu * dxu * dxu, cu * dxu * dzu, cu * dzu * dzu
+        r0 = mass[i, 0, 0] * vx[i] + mass[i, 0, 1] * vz[i] + dt * gx[i]
+        r1 = mass[i, 1, 0] * vx[i] + mass[i, 1, 1] * vz[i] + dt * gz[i]
+        a00 = mass[i, 0, 0] + lxx + uxx
+        a01 = mass[i, 0, 1] + lxz + uxz
+        a10 = mass[i, 1, 0] + lxz + uxz
+        a11 = mass[i, 1, 1] + lzz + uzz
+        if i == top - 1:  # the top node's (lagged) velocity moves to the right side
+            r0 += uxx * vx[top] + uxz * vz[top]
+            r1 += uxz * vx[top] + uzz * vz[top]
+        if i > 1:  # eliminate v_{i-1}: lower block L = -D_{i-1} dt, upper of i-1 = -D_{i-1} dt
+            k00 = -(lxx * w_inv[i - 1, 0, 0] + lxz * w_inv[i - 1, 1, 0])
+            k01 = -(lxx * w_inv[i - 1, 0, 1] + lxz * w_inv[i - 1, 1, 1])
+            k10 = -(lxz * w_inv[i - 1, 0, 0] + lzz * w_inv[i - 1, 1, 0])
+            k11 = -(lxz * w_inv[i - 1, 0, 1] + lzz * w_inv[i - 1, 1, 1])
+            a00 += k00 * lxx + k01 * lxz
+            a01 += k00 * lxz + k01 * lzz
+            a10 += k10 * lxx + k11 * lxz
+            a11 += k10 * lxz + k11 * lzz
+            r0 -= k00 * g[i - 1, 0] + k01 * g[i - 1, 1]
+            r1 -= k10 * g[i - 1, 0] + k11 * g[i - 1, 1]
+        det = a00 * a11 - a01 * a10
+        w_inv[i, 0, 0], w_inv[i, 0, 1] = a11 / det, -a01 / det
+        w_inv[i, 1, 0], w_inv[i, 1, 1] = -a10 / det, a00 / det
+        g[i, 0], g[i, 1] = r0, r1
+    next_x, next_z = 0.0, 0.0
+    for i in range(top - 1, 0, -1):
+        r0, r1 = g[i, 0], g[i, 1]
+        if i < top - 1:  # upper block of i is -dt D_i: subtract it times v_{i+1}
+            dxu, dzu = rx[i + 1] - rx[i], rz[i + 1] - rz[i]
+            cu = dt * axial_damping[i] / (dxu * dxu + dzu * dzu)
+            r0 += cu * dxu * (dxu * next_x + dzu * next_z)
+            r1 += cu * dzu * (dxu * next_x + dzu * next_z)
+        vx[i] = w_inv[i, 0, 0] * r0 + w_inv[i, 0, 1] * r1
+        vz[i] = w_inv[i, 1, 0] * r0 + w_inv[i, 1, 1] * r1
+        next_x, next_z = vx[i], vz[i]
 
 
 @njit(cache=True)
@@ -112,10 +193,10 @@ def _minmax(stats, i_min, value):  # noqa: ANN001, ANN202
 @njit(cache=True)
 def run_kernel(  # noqa: PLR0913, PLR0915
     n_steps, dt, stride, i_stats, i_energy, i_half,
-    inv, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho, phi, gamma, cr, exc, ufl,
-    half_dt, x_platform, connection, d,
+    inv, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho, phi, gamma, cr,
+    block_start, block_in, block_out, exc, ufl, half_dt, x_platform, connection, d,
     has_mooring, fairleads, anchors, type_index, knots_x, knots_z, coef_h, coef_v, bounds,
-    rest_length, ea, axial_damping, bend_stiffness, bend_damping, inv_mass, node_mass,
+    rest_length, ea, axial_damping, bend_stiffness, bend_damping, mass, node_mass,
     node_weight, diameter, wet_length, cd_r, ca_r, cdax_r, fluid, load_dt, rx, rz,
     gas, linear, f_lin, k_lin, s_lin, n_active, fs, fc, vl, kv, av, stribeck, viscous,
     pressure, limit, es_k, es_c, travel, s_ref, rd_ref, s_start,
@@ -127,15 +208,28 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     x = x_platform.copy()
     v = np.zeros(6)
     zr = np.zeros(phi.shape[0])
+    zwork = np.zeros(phi.shape[0])
     vx = np.zeros(nn)
     vz = np.zeros(nn)
+    fx = np.zeros(nn)
+    fz = np.zeros(nn)
+    theta = np.zeros(nn)
+    theta_rate = np.zeros(nn)
+    no_damping = np.zeros(nn - 1)
+    kin = np.zeros((nn, 4))
+    fexc = np.zeros(6)
+    uhull = np.zeros((ufl.shape[1], 3))
+    w_inv = np.zeros((nn, 2, 2))
+    g_work = np.zeros((nn, 2))
+    f_moor = np.zeros(6)
+    moor_t = np.zeros(fairleads.shape[0])
+    spline_work = np.zeros((9, 4))
     cx, cy, cz = connection[0], connection[1], connection[2]
     bound = 0.0
     if stribeck:
         bound += n_active * fs
     if pressure:
         bound += n_active * fs
-    tension = 0.0
     stroke = s_start
     rate = 0.0
     stuck = False
@@ -149,36 +243,37 @@ def run_kernel(  # noqa: PLR0913, PLR0915
                            linear, f_lin, k_lin, s_lin) * n_active
     tension = hyd_force
     friction = 0.0
-    moor_t = np.zeros(fairleads.shape[0])
     for step in range(n_steps + 1):
         t = step * dt
         # ---- loads at t from the state at t ----
         tilt = x[4] * d[0] - x[3] * d[1]
         top_axis = 0.5 * math.pi - tilt
-        fint_x, fint_z = internal_forces(rx, rz, vx, vz, rest_length, ea, axial_damping,
-                                         bend_stiffness, bend_damping, 0.5 * math.pi, top_axis)
-        kin = _interp(fluid, t / load_dt)
-        fh_x, fh_z = hydro_loads(rx, rz, vx, vz, kin[:, 0], kin[:, 1], kin[:, 2], kin[:, 3],
-                                 diameter, wet_length, cd_r, ca_r, cdax_r, rho)
-        # riser observables of this state
+        internal_forces_into(rx, rz, vx, vz, rest_length, ea, no_damping, bend_stiffness,
+                             bend_damping, 0.5 * math.pi, top_axis, fx, fz, theta, theta_rate)
+        _interp_into(fluid, t / load_dt, kin)
+        hydro_loads_into(rx, rz, vx, vz, kin, diameter, wet_length, cd_r, ca_r, cdax_r, rho,
+                         fx, fz)
+        # riser observables of this state (effective tension includes the dashpot)
         dx0, dz0 = rx[1] - rx[0], rz[1] - rz[0]
         l0 = math.sqrt(dx0 * dx0 + dz0 * dz0)
-        bottom_t = ea[0] * (l0 - rest_length[0]) / rest_length[0]
+        bottom_t = ea[0] * (l0 - rest_length[0]) / rest_length[0] + axial_damping[0] * (
+            vx[1] * dx0 + vz[1] * dz0) / l0
         dxt, dzt = rx[top] - rx[top - 1], rz[top] - rz[top - 1]
         lt = math.sqrt(dxt * dxt + dzt * dzt)
-        top_t = ea[top - 1] * (lt - rest_length[top - 1]) / rest_length[top - 1]
+        top_rate = ((vx[top] - vx[top - 1]) * dxt + (vz[top] - vz[top - 1]) * dzt) / lt
+        top_t = ea[top - 1] * (lt - rest_length[top - 1]) / rest_length[top - 1] \
+            + axial_damping[top - 1] * top_rate
         flex_lower = math.atan2(dx0, dz0)
         top_angle = math.atan2(dxt, dzt)
         flex_upper = top_angle - tilt
         z_conn = x[2] + x[3] * cy - x[4] * cx + cz
         rd = z_conn - rz[top]
         if has_mooring:
-            f_moor, moor_t, moor_status = mooring_force_kernel(
-                x, fairleads, anchors, type_index, knots_x, knots_z, coef_h, coef_v, bounds)
+            moor_status = mooring_force_into(x, fairleads, anchors, type_index, knots_x,
+                                             knots_z, coef_h, coef_v, bounds, f_moor, moor_t,
+                                             spline_work)
             if moor_status >= 0:
                 return MOORING_TABLE, step, float(moor_status)
-        else:
-            f_moor = np.zeros(6)
         # ---- output sample and statistics of the state at t ----
         if step % stride == 0:
             j = step // stride
@@ -192,11 +287,14 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             row[8], row[9], row[10], row[11] = es, rd, rz[top], bottom_t
             row[12], row[13] = flex_upper, flex_lower
             out_mooring[j] = moor_t
-            out_moment[j] = bending_moment(rx, rz, bend_stiffness, 0.5 * math.pi, top_axis)
+            for e in range(nn):
+                out_moment[j, e] = bend_stiffness[e] * theta[e]
             for e in range(nn - 1):
                 ddx, ddz = rx[e + 1] - rx[e], rz[e + 1] - rz[e]
-                out_tension[j, e] = ea[e] * (math.sqrt(ddx * ddx + ddz * ddz) - rest_length[e]) \
-                    / rest_length[e]
+                length = math.sqrt(ddx * ddx + ddz * ddz)
+                out_tension[j, e] = ea[e] * (length - rest_length[e]) / rest_length[e] + \
+                    axial_damping[e] * ((vx[e + 1] - vx[e]) * ddx + (vz[e + 1] - vz[e]) * ddz) \
+                    / length
         if step >= i_stats:
             _minmax(stats, 0, tension)
             stats[2] += tension
@@ -220,9 +318,12 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             break
         # ---- platform step ----
         h = t / half_dt
-        f = _loads(x, v, _interp(exc, h), _interp(ufl, h), stiffness, fconst, blin, bquad, pos,
-                   area, cd, mask, rho) - cr @ zr + f_moor
-        horizontal = fint_x[top] + fh_x[top]
+        _interp_into(exc, h, fexc)
+        _interp_into(ufl, h, uhull)
+        f = _loads(x, v, fexc, uhull, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho)
+        for k in range(6):
+            f[k] += f_moor[k]
+        horizontal = fx[top]
         fxp, fyp = horizontal * d[0], horizontal * d[1]
         f[0] += fxp
         f[1] += fyp
@@ -230,28 +331,34 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         f[3] += -tension * cy - cz * fyp
         f[4] += tension * cx + cz * fxp
         f[5] += cx * fyp - cy * fxp
-        v = v + dt * (inv @ f)
-        x = x + dt * v
-        zr = phi @ zr + gamma @ v
-        # ---- riser step: interior nodes ----
+        _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, zwork, v, f)
+        for k in range(6):
+            acc = 0.0
+            for m in range(6):
+                acc += inv[k, m] * f[m]
+            v[k] += dt * acc
+        for k in range(6):
+            x[k] += dt * v[k]
+        # ---- riser step: interior nodes, axial dashpots implicit ----
         for i in range(1, top):
-            gx = fint_x[i] + fh_x[i]
-            gz = fint_z[i] + fh_z[i] - node_weight[i]
-            vx[i] += dt * (inv_mass[i, 0, 0] * gx + inv_mass[i, 0, 1] * gz)
-            vz[i] += dt * (inv_mass[i, 1, 0] * gx + inv_mass[i, 1, 1] * gz)
+            fz[i] -= node_weight[i]
+        _implicit_axial_damping(vx, vz, rx, rz, fx, fz, dt, mass, axial_damping, w_inv, g_work)
+        for i in range(1, top):
             rx[i] += dt * vx[i]
             rz[i] += dt * vz[i]
         # ---- top node: horizontal with the platform, vertical through the tensioner ----
         gxp = x[0] + x[4] * cz - x[5] * cy + cx
         gyp = x[1] + x[5] * cx - x[3] * cz + cy
         new_top_x = d[0] * gxp + d[1] * gyp
-        vx[top] = (new_top_x - rx[top]) / dt
-        rx[top] = new_top_x
         v_conn = v[2] + v[3] * cy - v[4] * cx
         es = _end_stop(stroke, rate, limit, es_k, es_c) * n_active
         hyd_force = _gas_force(stroke, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6],
                                linear, f_lin, k_lin, s_lin) * n_active + es
-        other = fint_z[top] + fh_z[top] - node_weight[top]
+        damp_top = axial_damping[top - 1] * (
+            (vx[top] - vx[top - 1]) * dxt + (vz[top] - vz[top - 1]) * dzt) / (lt * lt)
+        other = fz[top] - node_weight[top] - damp_top * dzt
+        vx[top] = (new_top_x - rx[top]) / dt
+        rx[top] = new_top_x
         was_stuck, previous_rate = stuck, rate
         friction, rate, stuck, vz[top] = riser_top_step(
             node_mass[top], dt, vz[top], v_conn, other, hyd_force, n_active, fs, fc, vl, kv, av,

@@ -111,6 +111,15 @@ def connection_horizontal(offset: np.ndarray, connection: np.ndarray, d: np.ndar
     return float(d[0] * gx + d[1] * gy)
 
 
+def coupled_riser(case: Case, tensioner: Tensioner) -> RiserModel:
+    """The riser of a coupled case, its damping set at the first axial mode with the
+    tensioner's gas stiffness at the operating point."""
+    assert case.riser is not None
+    env = case.environment
+    stiffness = tensioner.n_active * float(tensioner.gas_stiffness(tensioner.operating_stroke))
+    return build_riser(case.riser, env.water_depth, env.water_density, env.gravity, stiffness)
+
+
 def _cycle_period(case: Case) -> float:
     waves = case.waves
     if waves is None or waves.kind == "none":
@@ -123,14 +132,15 @@ def _cycle_period(case: Case) -> float:
     return float(spectrum_of(waves).tz())
 
 
-def _check_time_step(case: Case, riser: RiserModel) -> None:
-    limit = TIME_STEP_SAFETY * stable_time_step(riser)
+def check_time_step(case: Case, riser: RiserModel) -> None:
+    """Refuse a ``solver.dt`` above the riser's stable step (SPEC Sec. 7 time-step rule)."""
+    limit = TIME_STEP_SAFETY * stable_time_step(riser, implicit_damping=True)
     if case.solver.dt > limit:
         raise CaseError(
             f"{case.source}: solver.dt: must be <= {limit:.5g} s for this riser mesh "
             f"({riser.n_elements} elements, shortest {riser.rest_length.min():.2f} m: "
-            f"{TIME_STEP_SAFETY:.0%} of the explicit limit of the highest axial mode with its "
-            f"structural damping) (got {case.solver.dt} s)"
+            f"{TIME_STEP_SAFETY:.0%} of the explicit limit 2/omega_max of the highest axial "
+            f"mode; the axial dashpots are implicit) (got {case.solver.dt} s)"
         )
 
 
@@ -207,9 +217,8 @@ def build_coupled_model(case: Case) -> CoupledModel:
             f"not supported by the coupled solver yet (got {case.tensioner.cylinder_radius} m; "
             "allowed: 0)"
         )
-    stiffness = tensioner.n_active * float(tensioner.gas_stiffness(tensioner.operating_stroke))
-    riser = build_riser(case.riser, env.water_depth, env.water_density, env.gravity, stiffness)
-    _check_time_step(case, riser)
+    riser = coupled_riser(case, tensioner)
+    check_time_step(case, riser)
     mooring = _mooring(case)
     connection = np.array(case.tensioner.platform_connection, dtype=float)
     d = _heading_vector(case)

@@ -23,23 +23,36 @@ if TYPE_CHECKING:
 
 @numba.njit(cache=True)
 def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho):  # noqa: ANN001, ANN202
-    """Sum of the non-radiation loads (6,) at one instant."""
-    f = fexc + fconst - stiffness @ x - blin @ v - bquad @ (np.abs(v) * v)
+    """Sum of the non-radiation loads (6,) at one instant.
+
+    ``fexc + fconst - C x - B1 v - B2 |v| v`` plus the Morison drag of each hull element
+    ``1/2 rho Cd A |u_rel| u_rel`` (per axis, speed from the masked components) with the
+    relative velocity ``u_rel = u_fluid - (v_t + w x r)``; written on scalars (one
+    allocation: the result).
+    """
+    f = np.empty(6)
+    for i in range(6):
+        acc = fexc[i] + fconst[i]
+        for j in range(6):
+            acc -= stiffness[i, j] * x[j] + blin[i, j] * v[j] + bquad[i, j] * abs(v[j]) * v[j]
+        f[i] = acc
     for e in range(pos.shape[0]):
-        r = pos[e]
-        body = np.empty(3)
-        body[0] = v[0] + v[4] * r[2] - v[5] * r[1]
-        body[1] = v[1] + v[5] * r[0] - v[3] * r[2]
-        body[2] = v[2] + v[3] * r[1] - v[4] * r[0]
-        rel = ufl[e] - body
-        speed = np.sqrt(np.sum(mask[e] * rel * rel))
-        fe = 0.5 * rho * cd[e] * area[e] * speed * rel
-        f[0] += fe[0]
-        f[1] += fe[1]
-        f[2] += fe[2]
-        f[3] += r[1] * fe[2] - r[2] * fe[1]
-        f[4] += r[2] * fe[0] - r[0] * fe[2]
-        f[5] += r[0] * fe[1] - r[1] * fe[0]
+        r0, r1, r2 = pos[e, 0], pos[e, 1], pos[e, 2]
+        rel0 = ufl[e, 0] - (v[0] + v[4] * r2 - v[5] * r1)
+        rel1 = ufl[e, 1] - (v[1] + v[5] * r0 - v[3] * r2)
+        rel2 = ufl[e, 2] - (v[2] + v[3] * r1 - v[4] * r0)
+        speed = np.sqrt(mask[e, 0] * rel0 * rel0 + mask[e, 1] * rel1 * rel1
+                        + mask[e, 2] * rel2 * rel2)
+        k = 0.5 * rho * speed
+        fe0 = k * cd[e, 0] * area[e, 0] * rel0
+        fe1 = k * cd[e, 1] * area[e, 1] * rel1
+        fe2 = k * cd[e, 2] * area[e, 2] * rel2
+        f[0] += fe0
+        f[1] += fe1
+        f[2] += fe2
+        f[3] += r1 * fe2 - r2 * fe1
+        f[4] += r2 * fe0 - r0 * fe2
+        f[5] += r0 * fe1 - r1 * fe0
     return f
 
 

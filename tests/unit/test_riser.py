@@ -259,3 +259,24 @@ def test_drag_in_a_uniform_current() -> None:
     assert fx == pytest.approx(expected, rel=1e-12)
     assert np.max(np.abs(fz)) < 1e-9 * fx.max()
     assert model.hydro_length[-1] == pytest.approx(0.5 * 50.0 * 50.0 / 52.0, rel=1e-12)
+
+
+def test_allocation_free_hydro_loads_match_the_vectorised_ones():
+    """hydro_loads_into (scalar morison_point per node) against hydro_loads (morison_force)."""
+    from tensim.physics.riser import hydro_loads, hydro_loads_into
+
+    rng = np.random.default_rng(3)
+    n = 12
+    x = np.cumsum(rng.normal(0.0, 0.3, n + 1))
+    z = np.linspace(-300.0, 0.0, n + 1)
+    vx, vz = rng.normal(0, 0.5, n + 1), rng.normal(0, 0.2, n + 1)
+    fluid = rng.normal(0, 1.0, (n + 1, 4))
+    diameter = np.full(n + 1, 0.5334)
+    wet = np.full(n + 1, 25.0)
+    wet[-1] = 0.0
+    ref_x, ref_z = hydro_loads(x, z, vx, vz, fluid[:, 0], fluid[:, 1], fluid[:, 2],
+                               fluid[:, 3], diameter, wet, 1.2, 1.0, 0.008, 1025.0)
+    fx, fz = np.zeros(n + 1), np.zeros(n + 1)
+    hydro_loads_into(x, z, vx, vz, fluid, diameter, wet, 1.2, 1.0, 0.008, 1025.0, fx, fz)
+    np.testing.assert_allclose(fx, ref_x, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(fz, ref_z, rtol=1e-12, atol=1e-9)
