@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
-CASE ?= cases/tensioner_cyclic.yaml
+CASE ?= cases/regular1.yaml
 
 .PHONY: run test test-all lint bench clean
 

@@ -26,7 +26,6 @@ from functools import lru_cache
 from typing import Literal
 
 import numpy as np
-from scipy import integrate, optimize
 
 SpectrumKind = Literal["pm", "jonswap"]
 
@@ -62,6 +61,8 @@ def _shape_integral(order: int, gamma: float, lower: float, upper: float) -> flo
 
     def integrand(x: float) -> float:
         return float(x**order * _shape(x, gamma))
+
+    from scipy import integrate  # imported where used: keeps case loading light
 
     total = 0.0
     edges = [lower, *[e for e in (0.5, 1.0, 1.5, 3.0) if lower < e < upper], upper]
@@ -201,6 +202,8 @@ def peak_period(
         return tp_try * _untruncated_ratios(dnv_gamma(tp_try, hs))[index] - period
 
     # Tz/Tp and T1/Tp lie in (0.7, 0.9) for 1 <= gamma <= 5, so Tp is inside this bracket.
+    from scipy import optimize
+
     tp_found = optimize.brentq(mismatch, period, 1.6 * period, xtol=1e-14, rtol=1e-14)
     return tp_found, dnv_gamma(tp_found, hs)
 

@@ -24,7 +24,6 @@ import math
 from collections.abc import Callable
 
 import numpy as np
-from scipy.signal import CZT
 
 #: Fewer components than this are summed directly (a regular wave has 1 or 2).
 CZT_MIN_COMPONENTS = 16
@@ -80,6 +79,8 @@ def _chirp_sum(omega: np.ndarray, flat: np.ndarray, t0: float, dt: float, n: int
     n_c = omega.size
     d_omega = (omega[-1] - omega[0]) / (n_c - 1)
     block = min(n, max(8192, 4 * n_c))
+    from scipy.signal import CZT  # imported here: scipy.signal costs 0.4 s to import
+
     transform = CZT(n_c, block, w=np.exp(1j * d_omega * dt), a=1.0)
     carrier = np.exp(1j * omega[0] * dt * np.arange(block))[:, None]
     out = np.empty((n, flat.shape[1]))

@@ -19,7 +19,7 @@ import numpy as np
 
 from tensim.case.schema import Case
 from tensim.errors import RunError
-from tensim.physics.riser import node_mass_matrices, wall_tension
+from tensim.physics.riser import wall_tension
 from tensim.post.stats import summary_defaults
 from tensim.result import Result
 from tensim.solver import coupled_kernel as kernel
@@ -61,7 +61,6 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
         mooring_arrays = (np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0, dtype=np.int64),
                           np.zeros((1, 4)), np.zeros((1, 4)), np.zeros((1, 1)),
                           np.zeros((1, 1)), np.zeros((1, 4)))
-    mass = node_mass_matrices(model.riser_x, model.riser_z, riser.node_mass, riser.added_mass)
     blocks = p.radiation.blocks
     block_start = np.concatenate([[0], np.cumsum([b[2] for b in blocks])]).astype(np.int64)
     block_in = np.array([b[1] for b in blocks], dtype=np.int64)
@@ -82,7 +81,7 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
         p.dt / 2.0, model.platform_offset.copy(), model.connection, model.heading_vector,
         model.mooring is not None, *mooring_arrays,
         riser.rest_length, riser.axial_stiffness, riser.axial_damping, riser.bend_stiffness,
-        riser.bend_damping, mass, riser.node_mass, riser.node_weight,
+        riser.bend_damping, riser.added_mass, riser.node_mass, riser.node_weight,
         riser.hydro_diameter, riser.hydro_length, riser.drag_coefficient,
         riser.added_mass_coefficient, riser.axial_drag_coefficient, model.riser_fluid,
         model.load_dt, model.riser_x.copy(), model.riser_z.copy(),
@@ -231,6 +230,11 @@ def _summary(model: CoupledModel, buffers: dict[str, np.ndarray], wall: float,
         static_relative_displacement=model.static_relative_displacement,
         static_heave=float(model.platform_offset[2]), transient=model.transient,
     )
+    for name in ("work_excitation", "work_radiation", "work_hull_drag", "work_riser_hydro",
+                 "work_structural_damping"):
+        summary[name] = st[name]
+    summary["work_friction"] = st["friction_work"]
+    summary["energy_window"] = energy_time
     first = st["first_half_max"] - st["first_half_min"]
     second = st["second_half_max"] - st["second_half_min"]
     drift = abs(second - first) / max(abs(first), abs(second), 1e-300)

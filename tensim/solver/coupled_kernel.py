@@ -29,7 +29,7 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
-from tensim.physics.riser import bending_moment, hydro_loads_into, internal_forces_into
+from tensim.physics.riser import hydro_loads_into, internal_forces_into
 from tensim.solver.connection import riser_top_step, stick_onset_tension
 from tensim.solver.platform_kernel import _loads
 
@@ -48,7 +48,8 @@ STATS = (
     "flex_lower_max", "first_half_min", "first_half_max", "second_half_min",
     "second_half_max", "net_work", "friction_work", "stuck_steps", "stroke_sum",
     "stroke_sumsq", "top_angle_min", "top_angle_max", "energy_time", "stick_events",
-    "end_stop_events",
+    "end_stop_events", "work_excitation", "work_radiation", "work_hull_drag",
+    "work_riser_hydro", "work_structural_damping",
 )
 STAT = {name: i for i, name in enumerate(STATS)}
 # Status codes returned by the kernel.
@@ -90,12 +91,15 @@ def _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, work, 
 
 
 @njit(cache=True)
-def _implicit_axial_damping(vx, vz, rx, rz, gx, gz, dt, mass, axial_damping, w_inv, g):  # noqa: ANN001, ANN202
+def _implicit_axial_damping(vx, vz, rx, rz, gx, gz, dt, node_mass, added_mass, axial_damping,  # noqa: ANN001, ANN202
+                            w_inv, g):
     """Interior riser velocities with the axial dashpots implicit (block-tridiagonal solve).
 
     ``(M_i + dt (D_i + D_{i-1})) v_i - dt D_i v_{i+1} - dt D_{i-1} v_{i-1} = M_i v_i + dt g_i``
     with ``D_j = c_j t_j t_j^T`` of element j, the wellhead fixed and the top node's
-    velocity lagged (its own update follows); ``g`` the explicit forces. Block Thomas
+    velocity lagged (its own update follows); ``g`` the explicit forces. The node mass
+    ``M_i = m I + m_a (I - n n^T)`` takes the added mass normal to the current node tangent
+    (the mean direction of the adjacent elements), updated every step. Block Thomas
     algorithm on 2x2 blocks; ``w_inv`` (N+1, 2, 2) and ``g`` (N+1, 2) are work arrays.
     """
     top = rx.size - 1
@@ -109,12 +113,19 @@ def _implicit_axial_damping(vx, vz, rx, rz, gx, gz, dt, mass, axial_damping, w_i
         lu = dxu * dxu + dzu * dzu
         cu = dt * axial_damping[i] / lu
         uxx, uxz, uzz = cu * dxu * dxu, cu * dxu * dzu, cu * dzu * dzu
-        r0 = mass[i, 0, 0] * vx[i] + mass[i, 0, 1] * vz[i] + dt * gx[i]
-        r1 = mass[i, 1, 0] * vx[i] + mass[i, 1, 1] * vz[i] + dt * gz[i]
-        a00 = mass[i, 0, 0] + lxx + uxx
-        a01 = mass[i, 0, 1] + lxz + uxz
-        a10 = mass[i, 1, 0] + lxz + uxz
-        a11 = mass[i, 1, 1] + lzz + uzz
+        tx = dxl / math.sqrt(ll) + dxu / math.sqrt(lu)
+        tz = dzl / math.sqrt(ll) + dzu / math.sqrt(lu)
+        tn = tx * tx + tz * tz
+        m, ma = node_mass[i], added_mass[i]
+        m00 = m + ma * (1.0 - tx * tx / tn)
+        m01 = -ma * tx * tz / tn
+        m11 = m + ma * (1.0 - tz * tz / tn)
+        r0 = m00 * vx[i] + m01 * vz[i] + dt * gx[i]
+        r1 = m01 * vx[i] + m11 * vz[i] + dt * gz[i]
+        a00 = m00 + lxx + uxx
+        a01 = m01 + lxz + uxz
+        a10 = m01 + lxz + uxz
+        a11 = m11 + lzz + uzz
         if i == top - 1:  # the top node's (lagged) velocity moves to the right side
             r0 += uxx * vx[top] + uxz * vz[top]
             r1 += uxz * vx[top] + uzz * vz[top]
@@ -196,7 +207,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     inv, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho, phi, gamma, cr,
     block_start, block_in, block_out, exc, ufl, half_dt, x_platform, connection, d,
     has_mooring, fairleads, anchors, type_index, knots_x, knots_z, coef_h, coef_v, bounds,
-    rest_length, ea, axial_damping, bend_stiffness, bend_damping, mass, node_mass,
+    rest_length, ea, axial_damping, bend_stiffness, bend_damping, added_mass, node_mass,
     node_weight, diameter, wet_length, cd_r, ca_r, cdax_r, fluid, load_dt, rx, rz,
     gas, linear, f_lin, k_lin, s_lin, n_active, fs, fc, vl, kv, av, stribeck, viscous,
     pressure, limit, es_k, es_c, travel, s_ref, rd_ref, s_start,
@@ -222,6 +233,13 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     w_inv = np.zeros((nn, 2, 2))
     g_work = np.zeros((nn, 2))
     f_moor = np.zeros(6)
+    f_hull = np.zeros(6)
+    f_rad = np.zeros(6)
+    hx = np.zeros(nn)
+    hz = np.zeros(nn)
+    v_old = np.zeros(6)
+    vx_old = np.zeros(nn)
+    vz_old = np.zeros(nn)
     moor_t = np.zeros(fairleads.shape[0])
     spline_work = np.zeros((9, 4))
     cx, cy, cz = connection[0], connection[1], connection[2]
@@ -251,8 +269,14 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         internal_forces_into(rx, rz, vx, vz, rest_length, ea, no_damping, bend_stiffness,
                              bend_damping, 0.5 * math.pi, top_axis, fx, fz, theta, theta_rate)
         _interp_into(fluid, t / load_dt, kin)
+        for i in range(nn):
+            hx[i] = -fx[i]
+            hz[i] = -fz[i]
         hydro_loads_into(rx, rz, vx, vz, kin, diameter, wet_length, cd_r, ca_r, cdax_r, rho,
                          fx, fz)
+        for i in range(nn):
+            hx[i] += fx[i]
+            hz[i] += fz[i]
         # riser observables of this state (effective tension includes the dashpot)
         dx0, dz0 = rx[1] - rx[0], rz[1] - rz[0]
         l0 = math.sqrt(dx0 * dx0 + dz0 * dz0)
@@ -322,6 +346,10 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         _interp_into(ufl, h, uhull)
         f = _loads(x, v, fexc, uhull, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho)
         for k in range(6):
+            restoring = 0.0
+            for m in range(6):
+                restoring += stiffness[k, m] * x[m]
+            f_hull[k] = f[k] - fexc[k] - fconst[k] + restoring
             f[k] += f_moor[k]
         horizontal = fx[top]
         fxp, fyp = horizontal * d[0], horizontal * d[1]
@@ -331,8 +359,13 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         f[3] += -tension * cy - cz * fyp
         f[4] += tension * cx + cz * fxp
         f[5] += cx * fyp - cy * fxp
+        for k in range(6):
+            f_rad[k] = -f[k]
         _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, zwork, v, f)
         for k in range(6):
+            f_rad[k] += f[k]
+        for k in range(6):
+            v_old[k] = v[k]
             acc = 0.0
             for m in range(6):
                 acc += inv[k, m] * f[m]
@@ -340,9 +373,13 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         for k in range(6):
             x[k] += dt * v[k]
         # ---- riser step: interior nodes, axial dashpots implicit ----
+        for i in range(nn):
+            vx_old[i] = vx[i]
+            vz_old[i] = vz[i]
         for i in range(1, top):
             fz[i] -= node_weight[i]
-        _implicit_axial_damping(vx, vz, rx, rz, fx, fz, dt, mass, axial_damping, w_inv, g_work)
+        _implicit_axial_damping(vx, vz, rx, rz, fx, fz, dt, node_mass, added_mass, axial_damping,
+                                w_inv, g_work)
         for i in range(1, top):
             rx[i] += dt * vx[i]
             rz[i] += dt * vz[i]
@@ -387,6 +424,25 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             stats[20] += tension * rate * dt
             stats[21] += friction * rate * dt
             stats[27] += dt
+            # work of the loads over the step with the mid-step velocity (v_k + v_k+1) / 2:
+            # the second-order quadrature of int F . v dt (F_k . v_k or F_k . v_k+1 alone
+            # are first order and miss the balance by about 3 omega dt)
+            for k in range(6):
+                mid = 0.5 * (v[k] + v_old[k]) * dt
+                stats[30] += fexc[k] * mid
+                stats[31] += f_rad[k] * mid
+                stats[32] += f_hull[k] * mid
+            for i in range(1, nn):
+                stats[33] += 0.5 * (hx[i] * (vx[i] + vx_old[i]) + hz[i] * (vz[i] + vz_old[i])) * dt
+            damping_power = 0.0
+            for e in range(nn - 1):
+                ddx, ddz = rx[e + 1] - rx[e], rz[e + 1] - rz[e]
+                stretch = ((vx[e + 1] - vx[e]) * ddx + (vz[e + 1] - vz[e]) * ddz) / math.sqrt(
+                    ddx * ddx + ddz * ddz)
+                damping_power += axial_damping[e] * stretch * stretch
+            for e in range(nn):
+                damping_power += bend_damping[e] * theta_rate[e] * theta_rate[e]
+            stats[34] += damping_power * dt
         contact = abs(stroke) > limit
         if contact and not in_contact and n_stop < stop_events.shape[0]:
             stop_events[n_stop, 0] = t + dt
