@@ -91,8 +91,16 @@ class WavesSection(StrictModel):
         return self
 
     def _foreign_keys(self, keys: tuple[str, ...], family: str) -> None:
+        # A key of the other family at its default value is harmless (a resolved case, as
+        # stored with every result, lists every key with its value): only other values are
+        # refused.
+        fields = type(self).model_fields
         given = sorted(
-            k for k in keys if k in self.model_fields_set and getattr(self, k) is not None
+            k
+            for k in keys
+            if k in self.model_fields_set
+            and getattr(self, k) is not None
+            and getattr(self, k) != fields[k].default
         )
         if given:
             raise ValueError(

@@ -189,3 +189,26 @@ def test_killed_sweep_resumes_without_recomputing(tmp_path, cases_dir):
     assert len(rows) == 12 and all(r["status"] == "ok" for r in rows)
     for path, stamp in stamps.items():
         assert path.stat().st_mtime_ns == stamp
+
+
+def test_wave_period_sweep_of_the_regular_case_pool_and_dask_agree(tmp_path, cases_dir):
+    """Issue 7: a 6-point wave-period sweep of the coupled regular case (short duration)
+    gives identical summary rows through the process pool and a Dask LocalCluster."""
+    pytest.importorskip("dask.distributed")
+    short = ["--set", "solver.duration=40", "--set", "output.transient=20",
+             "--set", "solver.ramp=10"]
+    common = ["sweep", str(cases_dir / "regular1.yaml"), "--param", "waves.period",
+              "--values", "8:13:1", "--workers", "2", "--quiet", *short]
+    pool = CliRunner().invoke(app, [*common, "--out", str(tmp_path / "pool")])
+    assert pool.exit_code == 0, pool.output
+    dask = CliRunner().invoke(app, [*common, "--local-cluster", "--out", str(tmp_path / "dask")])
+    assert dask.exit_code == 0, dask.output
+    a, b = _rows(tmp_path / "pool" / "summary.csv"), _rows(tmp_path / "dask" / "summary.csv")
+    assert [r["waves.period"] for r in a] == ["8", "9", "10", "11", "12", "13"]
+    assert all(r["status"] == "ok" for r in a)
+    for row_a, row_b in zip(a, b, strict=True):
+        assert {k: v for k, v in row_a.items() if k not in IGNORED} == {
+            k: v for k, v in row_b.items() if k not in IGNORED
+        }
+    ranges = [float(r["tension_range"]) for r in a]
+    assert ranges[-1] > ranges[0]  # longer waves, larger heave, larger tension range

@@ -90,3 +90,16 @@ def test_operating_point_key_only_in_its_mode(cases_dir):
                 "tensioner.operating_point.initial_stroke=null",
             ],
         )
+
+
+@pytest.mark.parametrize("name", ["tensioner_cyclic", "regular1", "irregular", "regular2"])
+def test_resolved_case_stored_with_results_validates_again(cases_dir, name):
+    """The resolved YAML written into every result (SI, every key) is itself a valid case."""
+    import yaml
+
+    from tensim.api import resolved_yaml
+    from tensim.case.load import validate
+
+    case = tensim.load_case(cases_dir / f"{name}.yaml")
+    again = validate(yaml.safe_load(resolved_yaml(case)), "resolved")
+    assert again.model_dump() == case.model_dump()
