@@ -45,12 +45,19 @@ class EnvironmentSection(StrictModel):
 
 
 class SolverSection(StrictModel):
-    """Fixed-step time integration [s]. ``ramp`` None: the default of SPEC Sec. 3."""
+    """Fixed-step time integration [s]. ``ramp`` None: the default of SPEC Sec. 3.
+
+    ``integrator`` names the coupled scheme: ``symplectic_euler`` (semi-implicit Euler with
+    the riser's axial dashpots and the tensioner friction implicit; dt below 90 % of the
+    highest axial mode's limit). A linearly implicit axial spring was tried and rejected:
+    it damps the axial modes numerically (bottom-tension range 3 % off at 6.25 ms).
+    Prescribed-stroke runs are exact; platform-only runs use RK4.
+    """
 
     dt: Positive[Time] = 1.0e-3
     duration: Positive[Time] = 1000.0
     ramp: NonNegative[Time] | None = None
-    integrator: Literal["implicit_midpoint", "newmark", "rk4", "exact"] = "newmark"
+    integrator: Literal["symplectic_euler"] = "symplectic_euler"
 
 
 class OutputSection(StrictModel):
