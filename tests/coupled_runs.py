@@ -1,0 +1,59 @@
+"""In-process cache of coupled runs shared by the coupled test modules (no files on disk).
+
+Each distinct (case, overrides) pair is run once per pytest process, so the validation,
+stick-slip and convergence modules reuse the same regular-waves-1 run. Paper values are
+SPEC Sec. 11 (Wang & Liu 2018, read from the 800-1000 s plots).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import tensim
+from tensim.result import Result
+
+CASES = Path(__file__).resolve().parents[1] / "cases"
+
+# Shortened steady regular-wave runs of the verification tests: 300 s, statistics over
+# 200-300 s (the regular cases are steady after ~150 s: transient_drift ~ 4e-5, checked).
+SHORT = ("solver.duration=300", "output.transient=200")
+
+# SPEC Sec. 11: paper tensions [N] (min, max); range is max - min.
+PAPER_TENSION = {
+    ("regular1", "hysteretic"): (5.728e6, 6.605e6),
+    ("regular1", "nonlinear"): (5.948e6, 6.397e6),
+    ("regular2", "hysteretic"): (5.19e6, 7.15e6),
+    ("irregular", "hysteretic"): (5.635e6, 6.579e6),
+    ("irregular", "nonlinear"): (5.826e6, 6.356e6),
+}
+# SPEC Sec. 11: paper relative displacement [m] (reported only, never asserted).
+PAPER_RELATIVE_DISPLACEMENT = {
+    "regular1": (5.4, 7.8),
+    "regular2": (2.0, 10.5),
+    "irregular": (4.85, 7.3),
+}
+SEEDS = (1, 2, 3, 4, 5)
+
+_CACHE: dict[tuple[str, tuple[str, ...]], Result] = {}
+
+
+def coupled_run(case: str, *overrides: str) -> Result:
+    """Run ``cases/<case>.yaml`` with ``overrides`` once per process; return the Result."""
+    key = (case, tuple(overrides))
+    if key not in _CACHE:
+        loaded = tensim.load_case(CASES / f"{case}.yaml", overrides=list(overrides))
+        _CACHE[key] = tensim.run(loaded)
+    return _CACHE[key]
+
+
+def paper_run(case: str, model: str, seed: int | None = None) -> Result:
+    """The full 1000 s paper run (statistics 800-1000 s) of ``case`` with ``model``."""
+    overrides = [f"tensioner.model={model}"]
+    if seed is not None:
+        overrides.append(f"waves.seed={seed}")
+    return coupled_run(case, *overrides)
+
+
+def relative_error(value: float, reference: float) -> float:
+    """(value - reference) / |reference|."""
+    return (value - reference) / abs(reference)
