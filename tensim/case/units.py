@@ -31,6 +31,40 @@ DIMENSIONS: dict[str, str] = {
 }
 
 
+#: Units common in case files, converted without pint (creating pint's registry costs about
+#: 0.9 s): unit -> (factor to SI, kind). Anything else goes through pint.
+COMMON_UNITS: dict[str, tuple[float, str]] = {
+    "m": (1.0, "length"), "mm": (1e-3, "length"), "cm": (1e-2, "length"),
+    "km": (1e3, "length"), "m2": (1.0, "area"), "m3": (1.0, "volume"),
+    "L": (1e-3, "volume"), "l": (1e-3, "volume"), "s": (1.0, "time"),
+    "min": (60.0, "time"), "h": (3600.0, "time"), "Hz": (1.0, "frequency"),
+    "m/s": (1.0, "velocity"), "kg": (1.0, "mass"), "t": (1e3, "mass"),
+    "N": (1.0, "force"), "kN": (1e3, "force"), "MN": (1e6, "force"),
+    "Pa": (1.0, "pressure"), "kPa": (1e3, "pressure"), "MPa": (1e6, "pressure"),
+    "GPa": (1e9, "pressure"), "bar": (1e5, "pressure"), "N/m": (1.0, "stiffness"),
+    "kN/m": (1e3, "stiffness"), "MN/m": (1e6, "stiffness"), "kg/m": (1.0, "mass_per_length"),
+    "kg/m3": (1.0, "density"), "rad": (1.0, "angle"), "deg": (math.pi / 180.0, "angle"),
+}
+#: Kinds that share a dimension: a stiffness [N/m] is also a force per length.
+_SAME_DIMENSION = {"stiffness": "force_per_length", "force_per_length": "stiffness"}
+
+
+def _common(text: str, kind: str) -> float | None:
+    """SI value of ``"<number> <unit>"`` for a unit of :data:`COMMON_UNITS`, else None."""
+    number, _, unit = text.partition(" ")
+    entry = COMMON_UNITS.get(unit.strip())
+    if entry is None:
+        return None
+    try:
+        value = float(number)
+    except ValueError:
+        return None
+    factor, unit_kind = entry
+    if unit_kind != kind and _SAME_DIMENSION.get(unit_kind) != kind:
+        return None  # let pint give the wrong-kind message
+    return value * factor
+
+
 @lru_cache(maxsize=1)
 def registry() -> Any:
     """The shared pint UnitRegistry (created on first use)."""
@@ -52,6 +86,9 @@ def to_si(value: str, kind: str) -> float:
         pass
     else:
         return number
+    common = _common(text, kind)
+    if common is not None:
+        return common
     ureg = registry()
     try:
         quantity = ureg.Quantity(text)

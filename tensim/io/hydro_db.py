@@ -81,16 +81,17 @@ def save_database(db: HydroDatabase, path: Path) -> Path:
 
 
 def load_database(path: Path) -> HydroDatabase:
-    """Read a database written by :func:`save_database`; bad files raise :class:`CaseError`."""
-    import xarray as xr
+    """Read a database written by :func:`save_database`; bad files raise :class:`CaseError`.
 
+    NetCDF-4 is HDF5: the variables are read with h5py directly (xarray's import alone costs
+    0.35 s on every run).
+    """
     path = Path(path)
     if not path.is_file():
         raise CaseError(f"{path}: hydrodynamic database not found")
     try:
-        with xr.open_dataset(path, engine="h5netcdf") as ds:
-            ds = ds.load()
-    except (OSError, ValueError) as exc:
+        ds = _read_netcdf4(path)
+    except (OSError, ValueError, KeyError) as exc:
         raise CaseError(f"{path}: not a readable NetCDF file ({exc})") from None
     if ds.attrs.get("tensim_hydro_format") != FORMAT_VERSION:
         raise CaseError(f"{path}: not a tensim hydrodynamic database (format {FORMAT_VERSION})")
@@ -117,6 +118,39 @@ def load_database(path: Path) -> HydroDatabase:
         )
     except CaseError as exc:
         raise CaseError([f"{path}: {p}" for p in exc.problems]) from None
+
+
+class _Variable:
+    """The ``.values`` of one NetCDF variable (the part of xarray's API used here)."""
+
+    def __init__(self, values: np.ndarray) -> None:
+        self.values = values
+
+
+class _Dataset(dict):
+    """Variables by name plus ``attrs``, read from a NetCDF-4/HDF5 file."""
+
+    attrs: dict
+
+
+def _read_netcdf4(path: Path) -> _Dataset:
+    import h5py
+
+    ds = _Dataset()
+    with h5py.File(path, "r") as f:
+        ds.attrs = {k: _attr(v) for k, v in f.attrs.items()}
+        for name, item in f.items():
+            if isinstance(item, h5py.Dataset):
+                ds[name] = _Variable(np.asarray(item[()]))
+    return ds
+
+
+def _attr(value: object) -> object:
+    if isinstance(value, bytes):
+        return value.decode()
+    if isinstance(value, np.ndarray) and value.size == 1:
+        return value.item()
+    return value
 
 
 def load_any(path: Path, rho: float, g: float, water_depth: float = math.inf) -> HydroDatabase:

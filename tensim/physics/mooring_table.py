@@ -27,10 +27,10 @@ import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from numba import njit
-from scipy.interpolate import RectBivariateSpline
 
 from tensim.physics.mooring_line import LineType, MoorPyLine
 
@@ -58,13 +58,13 @@ class FairleadForceTable:
     heights: np.ndarray
     horizontal: np.ndarray
     vertical: np.ndarray
-    _splines: tuple[RectBivariateSpline, RectBivariateSpline] = field(init=False, repr=False)
+    _splines: tuple[Any, Any] = field(init=False, repr=False)  # scipy RectBivariateSpline
 
     def __post_init__(self) -> None:
         for array in (self.spans, self.heights, self.horizontal, self.vertical):
             array.flags.writeable = False  # parameters are immutable (DESIGN rule 3)
         splines = tuple(
-            RectBivariateSpline(self.spans, self.heights, values, kx=_DEGREE, ky=_DEGREE, s=0)
+            _spline(self.spans, self.heights, values)
             for values in (self.horizontal, self.vertical)
         )
         object.__setattr__(self, "_splines", splines)
@@ -345,3 +345,11 @@ def bicubic(
             d_x += c * dnx[a] * nz[b]
             d_z += c * nx[a] * dnz[b]
     return value, d_x, d_z
+
+
+def _spline(spans: np.ndarray, heights: np.ndarray, values: np.ndarray) -> Any:
+    """Interpolating bicubic spline of ``values`` on the grid (scipy imported when needed:
+    the time loop uses the numba path and never pays for scipy.interpolate)."""
+    from scipy.interpolate import RectBivariateSpline
+
+    return RectBivariateSpline(spans, heights, values, kx=_DEGREE, ky=_DEGREE, s=0)

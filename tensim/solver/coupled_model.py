@@ -226,22 +226,18 @@ def build_coupled_model(case: Case) -> CoupledModel:
     intact_tension = tensioner.n_cylinders * float(tensioner.hydraulic_force(
         tensioner.operating_stroke))
     mooring_down = -float(mooring.static_force()[2]) if mooring is not None else 0.0
+    # the platform model samples its loads at half its dt: 2 LOAD_DT puts them on the load grid
     load_case = case.model_copy(update={"solver": case.solver.model_copy(
-        update={"dt": LOAD_DT})})
+        update={"dt": 2.0 * LOAD_DT})})
     platform = build_platform_model(load_case, external_vertical_load=intact_tension + mooring_down)
     constant = np.zeros(6)
     constant[2] = platform.buoyancy - platform.mass * platform.database.g
 
-    # intact static state: the tension is n F_gas(s0) by definition of the operating point
-    offset = np.zeros(6)
+    # intact static state: the tension is n F_gas(s0) by definition of the operating point,
+    # so the platform's equilibrium does not depend on the riser (whose horizontal top force
+    # vanishes with the top above the wellhead) and each is solved once
     tension = intact_tension
-    x = z = np.zeros(0)
-    for _ in range(STATIC_ITERATIONS):
-        x, z, _ = riser_statics(riser, tension, connection_horizontal(offset, connection, d))
-        previous = offset.copy()
-        offset = _platform_equilibrium(platform, constant, mooring, tension, connection, offset)
-        if np.max(np.abs(offset - previous)) < 1e-8:
-            break
+    offset = _platform_equilibrium(platform, constant, mooring, tension, connection, np.zeros(6))
     x, z, _ = riser_statics(riser, tension, connection_horizontal(offset, connection, d))
     reference = (connection_height(offset, connection) - float(z[-1]), tensioner.operating_stroke)
     stroke = tensioner.operating_stroke

@@ -15,7 +15,6 @@ import logging
 from dataclasses import replace
 
 import numpy as np
-from scipy.optimize import brentq
 
 from tensim.case.tensioner_schema import TensionerSection
 from tensim.errors import CaseError
@@ -109,7 +108,29 @@ def _at_operating_point(tensioner: Tensioner, section: TensionerSection, source:
             f"+-{limit} m: {n} cylinders give {low / 1e6:.4f} to {high / 1e6:.4f} MN "
             f"(got {target / 1e6:.4f} MN)"
         )
-    s0 = brentq(
-        lambda s: n * float(tensioner.gas_force(s)) - target, -limit, limit, xtol=1e-12, rtol=1e-14
-    )
-    return tensioner.with_operating_stroke(float(np.float64(s0)))
+    return tensioner.with_operating_stroke(_static_stroke(tensioner, target / n, limit))
+
+
+def _static_stroke(tensioner: Tensioner, force: float, limit: float) -> float:
+    """Stroke [m] with ``F_gas(s) = force`` inside ``(-limit, limit)``.
+
+    The gas force rises monotonically with the stroke (its stiffness is positive), so
+    Newton's method safeguarded by bisection on the bracket converges to machine precision
+    (scipy.optimize would cost 0.5 s of import on every run).
+    """
+    low, high = -limit, limit
+    s = 0.0
+    for _ in range(100):
+        residual = float(tensioner.gas_force(s)) - force
+        if residual > 0.0:
+            high = s
+        else:
+            low = s
+        step = residual / float(tensioner.gas_stiffness(s))
+        candidate = s - step
+        if not low < candidate < high:
+            candidate = 0.5 * (low + high)
+        if abs(candidate - s) <= 1e-13 * max(1.0, abs(s)):
+            return float(np.float64(candidate))
+        s = candidate
+    return s

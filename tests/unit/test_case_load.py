@@ -103,3 +103,17 @@ def test_resolved_case_stored_with_results_validates_again(cases_dir, name):
     case = tensim.load_case(cases_dir / f"{name}.yaml")
     again = validate(yaml.safe_load(resolved_yaml(case)), "resolved")
     assert again.model_dump() == case.model_dump()
+
+
+def test_fast_unit_table_agrees_with_pint():
+    """The pint-free table of common units gives pint's SI values (to 1e-12)."""
+    import math
+
+    from tensim.case.units import COMMON_UNITS, registry
+
+    spelled = {"m2": "m**2", "m3": "m**3", "kg/m3": "kg/m**3", "N/m": "N/m", "t": "tonne"}
+    for unit, (factor, kind) in COMMON_UNITS.items():
+        quantity = registry().Quantity(2.5, spelled.get(unit, unit))
+        reference = quantity.to("radian").magnitude if kind == "angle" else (
+            quantity.to_base_units().magnitude)
+        assert math.isclose(2.5 * factor, reference, rel_tol=1e-12), unit
