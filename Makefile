@@ -18,6 +18,10 @@ $(STAMP): pyproject.toml | $(BIN)/python
 run: $(STAMP)
 	$(BIN)/tensim run $(CASE)
 
+# one BLAS thread, as the CLI sets it (tensim's matrices are small; see tensim/cli.py)
+export OPENBLAS_NUM_THREADS ?= 1
+export OMP_NUM_THREADS ?= 1
+
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow"
 
@@ -30,6 +34,7 @@ lint: $(STAMP)
 	$(BIN)/mypy tensim
 
 bench: $(STAMP)
+	$(BIN)/python -m pip install --quiet -e ".[bench]"
 	$(BIN)/python bench/run_all.py
 
 clean:

@@ -38,15 +38,17 @@ riser:
   youngs_modulus: 2.07e11      # [Pa] assumed (SPEC Sec. 5)
   internal_fluid_density: 1025 # [kg/m3] seawater (SPEC Sec. 5 default)
   n_elements: 60
-  grading: uniform             # 25 m elements (explicit step limit 7.3 ms; graded meshes with
-                               # 9 m top elements need dt <= 2.4 ms)
+  grading: graded              # 9 m elements in the top 100 m and at the wellhead, 36 m
+                               # between: resolves the bending boundary layer at the flex
+                               # joints (sqrt(EI/T) ~ 5 m); 25 m uniform elements under-read
+                               # the maximum bending moment by 60 % (tests/verification)
   top_mass: 30 t               # tension ring, assumed
   damping_ratio: 0.01          # 1 % at the first axial mode (SPEC Sec. 5)
   drag_coefficient: 1.2        # SPEC Sec. 5
   added_mass_coefficient: 1.0  # SPEC Sec. 5
 solver:
-  dt: 0.00625                  # [s] below 90 % of the riser's stable step 2/omega_max = 7.3 ms
-                               # (checked at run time); 16 steps per output sample
+  dt: 0.002                    # [s] below 90 % of the riser's stable step 2/omega_max = 2.64 ms
+                               # (checked at run time); 50 steps per output sample
   duration: 1000.0             # [s] the paper's runs
 output:
   dt: 0.1                      # [s] stored samples; statistics use every step

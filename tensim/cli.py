@@ -6,17 +6,25 @@ line per problem on stderr, never a traceback (``--verbose`` adds it for bug rep
 
 from __future__ import annotations
 
-import json
-import logging
-import sys
-from collections.abc import Callable
-from enum import StrEnum
-from pathlib import Path
-from typing import Annotated, Any, TypeVar
+import os
 
-import typer
+# tensim's matrices are small (at most a few hundred rows): threaded BLAS only adds overhead,
+# and on a busy machine its spinning threads slow a radiation fit from 0.04 s to several
+# seconds. Set before numpy is first imported; a user's own setting wins.
+for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
 
-from tensim.errors import CaseError, RunError, TensimError
+import json  # noqa: E402
+import logging  # noqa: E402
+import sys  # noqa: E402
+from collections.abc import Callable  # noqa: E402
+from enum import StrEnum  # noqa: E402
+from pathlib import Path  # noqa: E402
+from typing import Annotated, Any, TypeVar  # noqa: E402
+
+import typer  # noqa: E402
+
+from tensim.errors import CaseError, RunError, TensimError  # noqa: E402
 
 LOG = logging.getLogger("tensim")
 EXIT_BAD_INPUT = 1

@@ -146,12 +146,23 @@ class RadiationStateSpace:
         return np.real(np.einsum("ik,tk,kj->tij", left, expo, right))
 
 
-def _era(h: np.ndarray, order: int, ts: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """Continuous (a, b, c) of order ``order`` from samples h_n = K(n ts), or None if unusable."""
+def _hankel(h: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(u, s, vt) of the Hankel matrix H0 of the samples and the shifted matrix H1."""
     m = (h.size - 1) // 2
     idx = np.add.outer(np.arange(m), np.arange(m))
     h0, h1 = h[idx], h[idx + 1]
     u, s, vt = np.linalg.svd(h0)
+    return u, s, vt, h1
+
+
+def _era(
+    h: np.ndarray, order: int, ts: float, hankel: tuple[np.ndarray, ...] | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Continuous (a, b, c) of order ``order`` from samples h_n = K(n ts), or None if unusable.
+
+    ``hankel``: :func:`_hankel` of ``h``, computed once for all the orders tried.
+    """
+    u, s, vt, h1 = _hankel(h) if hankel is None else hankel
     if s[order - 1] <= 1e-12 * s[0]:
         return None
     ur, sr, vr = u[:, :order], s[:order], vt[:order]
@@ -213,8 +224,9 @@ def _fit_entry(
     h: np.ndarray, t: np.ndarray, ts: float, allowed: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     best = None
+    hankel = _hankel(h)
     for order in range(2, MAX_ORDER + 1, 2):
-        fit = _era(h, order, ts)
+        fit = _era(h, order, ts, hankel)
         if fit is None:
             continue
         a, b, c = fit

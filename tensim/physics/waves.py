@@ -441,6 +441,29 @@ class WaveField:
         return np.where(z > eta, self.water_density * self.gravity * z, out[..., 0])
 
 
+#: Samples per block when long records of kinematics are built (bounds the temporaries).
+KINEMATICS_BLOCK = 4096
+
+
+def sampled_kinematics(
+    field_: WaveField, t0: float, dt: float, n: int, points: np.ndarray,
+    acceleration: bool = True,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """:meth:`WaveField.kinematics` on ``t0 + dt * arange(n)``, built in blocks of
+    :data:`KINEMATICS_BLOCK` samples so a 3-hour record needs no more memory than its
+    result; ``acceleration=False`` keeps only the velocity. Ramp not applied."""
+    points = np.atleast_2d(np.asarray(points, dtype=float))
+    velocity = np.empty((n, points.shape[0], 3))
+    accel = np.empty((n, points.shape[0], 3)) if acceleration else None
+    for start in range(0, n, KINEMATICS_BLOCK):
+        count = min(KINEMATICS_BLOCK, n - start)
+        v, a = field_.kinematics(t0 + start * dt, dt, count, points)
+        velocity[start : start + count] = v
+        if accel is not None:
+            accel[start : start + count] = a
+    return velocity, accel
+
+
 def default_ramp(waves: WavesSection | None) -> float:
     """SPEC Sec. 3 default ramp [s]: 10 periods (regular), 100 s (irregular), 0 (calm)."""
     if waves is None or waves.kind == "none":

@@ -22,6 +22,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import lru_cache
+from typing import Any
 
 import numpy as np
 
@@ -75,13 +77,23 @@ def _direct_sum(omega: np.ndarray, flat: np.ndarray, t0: float, dt: float, n: in
     return out
 
 
+@lru_cache(maxsize=16)
+def _czt(n_c: int, block: int, step: float) -> Any:
+    """The chirp-z transform of ``n_c`` inputs onto ``block`` outputs, ratio exp(i step).
+
+    Cached: building one (its chirps and FFTs) costs more than applying it, and a long
+    record's kinematics apply the same transform at every height and time block.
+    """
+    from scipy.signal import CZT  # imported here: scipy.signal costs 0.4 s to import
+
+    return CZT(n_c, block, w=np.exp(1j * step), a=1.0)
+
+
 def _chirp_sum(omega: np.ndarray, flat: np.ndarray, t0: float, dt: float, n: int) -> np.ndarray:
     n_c = omega.size
     d_omega = (omega[-1] - omega[0]) / (n_c - 1)
     block = min(n, max(8192, 4 * n_c))
-    from scipy.signal import CZT  # imported here: scipy.signal costs 0.4 s to import
-
-    transform = CZT(n_c, block, w=np.exp(1j * d_omega * dt), a=1.0)
+    transform = _czt(n_c, block, d_omega * dt)
     carrier = np.exp(1j * omega[0] * dt * np.arange(block))[:, None]
     out = np.empty((n, flat.shape[1]))
     for start in range(0, n, block):

@@ -237,10 +237,14 @@ def _summary(model: CoupledModel, buffers: dict[str, np.ndarray], wall: float,
     summary["energy_window"] = energy_time
     first = st["first_half_max"] - st["first_half_min"]
     second = st["second_half_max"] - st["second_half_min"]
-    drift = abs(second - first) / max(abs(first), abs(second), 1e-300)
+    if math.isfinite(first) and math.isfinite(second):
+        drift = abs(second - first) / max(abs(first), abs(second), 1e-300)
+    else:  # the run ended before one of the halves
+        drift = math.nan
     summary["transient_drift"] = drift
     waves = model.case.waves
-    if waves is not None and waves.kind in ("airy", "stokes2") and drift > TRANSIENT_TOLERANCE:
+    regular = waves is not None and waves.kind in ("airy", "stokes2")
+    if regular and math.isfinite(drift) and drift > TRANSIENT_TOLERANCE:
         LOG.warning(
             "%s: the tension range differs by %.2f %% between the two halves of the statistics "
             "window (tolerance %.0f %%): not yet steady; lengthen solver.duration or "
@@ -269,8 +273,12 @@ def run_coupled(case: Case) -> Result:
     result = Result(case.name, time, channels, summary, metadata, static)
     if status != kernel.OK:
         t_fail = steps * model.dt
-        state = (f"stroke {channels['stroke'][-1]:.4f} m at the last sample, heave "
-                 f"{channels['heave'][-1]:.4f} m")
+        if status == kernel.MOORING_TABLE:
+            state = f"heave {channels['heave'][-1]:.4f} m, surge {channels['surge'][-1]:.4f} m"
+        else:
+            state = (f"stroke {detail:.4f} m at the failing step; last sample: heave "
+                     f"{channels['heave'][-1]:.4f} m, tension "
+                     f"{channels['tension'][-1] / 1e6:.4f} MN")
         raise RunError(_failure(model, status, steps, detail), time=t_fail, state=state,
                        partial=result)
     return result

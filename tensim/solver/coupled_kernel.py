@@ -287,7 +287,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         top_rate = ((vx[top] - vx[top - 1]) * dxt + (vz[top] - vz[top - 1]) * dzt) / lt
         top_t = ea[top - 1] * (lt - rest_length[top - 1]) / rest_length[top - 1] \
             + axial_damping[top - 1] * top_rate
-        flex_lower = math.atan2(dx0, dz0)
+        flex_lower = math.atan2(dx0, dz0)  # chord angles of the end elements from vertical
         top_angle = math.atan2(dxt, dzt)
         flex_upper = top_angle - tilt
         z_conn = x[2] + x[3] * cy - x[4] * cx + cz

@@ -38,7 +38,7 @@ from tensim.physics.mooring import MooringSystem, build_mooring
 from tensim.physics.riser import RiserModel, build_riser, wetted
 from tensim.physics.riser_statics import riser_statics, stable_time_step
 from tensim.physics.tensioner import Tensioner
-from tensim.physics.waves import WaveField, build_wave_field, ramp_factor
+from tensim.physics.waves import WaveField, build_wave_field, ramp_factor, sampled_kinematics
 from tensim.solver.operating_point import tensioner_from_section
 from tensim.solver.platform import PlatformModel, build_platform_model
 
@@ -152,7 +152,8 @@ def _riser_fluid(
     points = np.column_stack([x * d[0], x * d[1], z])
     out = np.zeros((n_load, x.size, 4))
     if field_.components.size:
-        velocity, acceleration = field_.kinematics(0.0, load_dt, n_load, points)
+        velocity, acceleration = sampled_kinematics(field_, 0.0, load_dt, n_load, points)
+        assert acceleration is not None
         ramp = np.asarray(ramp_factor(load_dt * np.arange(n_load), field_.ramp_duration))
         ramp = ramp.reshape(n_load, 1)
         out[..., 0] = ramp * (velocity[..., 0] * d[0] + velocity[..., 1] * d[1])

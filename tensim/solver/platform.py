@@ -32,7 +32,7 @@ from tensim.physics.hull import HullGeometry, MassProperties, balanced_mass
 from tensim.physics.hull_drag import DragElements, drag_force, hull_drag_elements
 from tensim.physics.hydro import DOF_NAMES, HydroDatabase
 from tensim.physics.radiation import RadiationStateSpace, fit_state_space, impulse_response
-from tensim.physics.waves import WaveField, build_wave_field, ramp_factor
+from tensim.physics.waves import WaveField, build_wave_field, ramp_factor, sampled_kinematics
 from tensim.result import Result
 
 LOG = logging.getLogger(__name__)
@@ -223,9 +223,9 @@ def _drag_elements(platform: PlatformSection) -> DragElements:
 def _fluid_velocity(field_: WaveField, drag: DragElements, dt: float, n: int) -> np.ndarray:
     if drag.size == 0 or field_.components.size == 0:
         return np.zeros((n, drag.size, 3))
-    velocity, _ = field_.kinematics(0.0, dt, n, drag.positions)
-    ramp = np.asarray(ramp_factor(dt * np.arange(n), field_.ramp_duration))
-    return velocity * ramp.reshape(n, 1, 1)
+    velocity, _ = sampled_kinematics(field_, 0.0, dt, n, drag.positions, acceleration=False)
+    velocity *= np.asarray(ramp_factor(dt * np.arange(n), field_.ramp_duration)).reshape(n, 1, 1)
+    return velocity
 
 
 # ----------------------------------------------------------------------------------------

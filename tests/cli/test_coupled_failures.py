@@ -98,7 +98,7 @@ def test_too_large_dt_is_bad_input(tmp_path):
     result = invoke("regular1", tmp_path, "solver.dt=0.01")
     assert result.exit_code == 1, result.output
     assert "solver.dt" in result.output
-    assert re.search(r"must be <= 0\.0066\d* s", result.output), result.output
+    assert re.search(r"must be <= 0\.0023\d* s", result.output), result.output
     assert "(got 0.01 s)" in result.output
     assert not (tmp_path / "regular1.h5").exists()
 

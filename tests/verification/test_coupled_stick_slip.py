@@ -9,7 +9,7 @@ equals n [F_hyd(s_ext) +- 2 Fs] at the stroke extreme. Tolerances: 4 Fs n within
 range changes < 0.5 % for a tenfold smaller dt (SPEC Sec. 2, the implicit connection).
 
 Runs: regular1 (hysteretic), 300 s with statistics over 200-300 s (steady: the case's
-transient_drift is ~4e-5, asserted below), so the dt / 10 run stays cheap (~6 s).
+transient_drift is ~4e-5, asserted below), so the dt / 10 run (0.2 ms) stays affordable (~15 s).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from tensim.solver.operating_point import tensioner_from_section
 
 FS = 40950.66  # [N] static friction Ar |Ppr| of one cylinder (SPEC Sec. 2)
 N_ACTIVE = 3
-DT = 0.00625  # [s] the shipped solver.dt
+DT = 0.002  # [s] the shipped solver.dt
 
 
 @pytest.fixture(scope="module")
