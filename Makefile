@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CASE ?= cases/regular1.yaml
 
-.PHONY: run test test-all lint bench clean
+.PHONY: run test test-all lint bench report clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -36,6 +36,9 @@ lint: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e ".[bench]"
 	$(BIN)/python bench/run_all.py
+
+report: $(STAMP)
+	$(BIN)/python tools/validation_report.py --out results/validation
 
 clean:
 	rm -rf $(VENV) results .pytest_cache .mypy_cache .ruff_cache

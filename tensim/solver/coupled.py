@@ -152,22 +152,22 @@ def _channels(model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
     channels: dict[str, np.ndarray] = {}
     scalars = buffers["scalars"][:n_out]
     for i, name in enumerate(kernel.SCALARS):
-        channels[name] = scalars[:, i].copy()
+        channels[name] = scalars[:, i]
     tensioner = model.tensioner
     channels["hp_pressure"] = tensioner.hp_pressure_at(channels["stroke"])
     channels["lp_pressure"] = tensioner.lp_pressure_at(channels["stroke"])
     for i, name in enumerate(("surge", "sway", "heave", "roll", "pitch", "yaw")):
-        channels[name] = buffers["platform"][:n_out, i].copy()
+        channels[name] = buffers["platform"][:n_out, i]
     eta = np.interp(time, model.load_dt * np.arange(model.wave_elevation.size),
                     model.wave_elevation)
     channels["wave_elevation"] = eta
     for line in range(buffers["mooring"].shape[1]):
-        channels[f"mooring_tension_{line + 1}"] = buffers["mooring"][:n_out, line].copy()
+        channels[f"mooring_tension_{line + 1}"] = buffers["mooring"][:n_out, line]
     channels["cylinder_stroke"] = np.repeat(channels["stroke"][:, None],
                                             tensioner.n_cylinders, axis=1)
     if tensioner.n_failed:
         channels["cylinder_stroke"][:, tensioner.n_active:] = np.nan
-    channels["riser_effective_tension"] = buffers["tension"][:n_out].copy()
+    channels["riser_effective_tension"] = buffers["tension"][:n_out]
     return time, channels
 
 
@@ -258,7 +258,7 @@ def run_coupled(case: Case) -> Result:
     buffers, status, steps, detail, wall = simulate(model)
     n_out = steps // model.stride + 1
     time, channels = _channels(model, buffers, n_out)
-    channels["riser_bending_moment"] = buffers["moment"][:n_out].copy()
+    channels["riser_bending_moment"] = buffers["moment"][:n_out]
     summary = _summary(model, buffers, wall, steps)
     keep = time >= model.transient - 1e-9
     summary.update(_riser_envelopes(model, channels, keep))

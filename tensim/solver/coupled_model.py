@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -150,7 +150,7 @@ def _riser_fluid(
 ) -> np.ndarray:
     """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] at static riser nodes."""
     points = np.column_stack([x * d[0], x * d[1], z])
-    out = np.zeros((n_load, x.size, 4))
+    out = np.zeros((n_load, x.size, 4), dtype=np.float32)  # 7 digits: ample for kinematics
     if field_.components.size:
         velocity, acceleration = sampled_kinematics(field_, 0.0, load_dt, n_load, points)
         assert acceleration is not None
@@ -231,6 +231,9 @@ def build_coupled_model(case: Case) -> CoupledModel:
     load_case = case.model_copy(update={"solver": case.solver.model_copy(
         update={"dt": 2.0 * LOAD_DT})})
     platform = build_platform_model(load_case, external_vertical_load=intact_tension + mooring_down)
+    # hull-drag fluid velocities in single precision: a 3-hour record at 140 strips is
+    # 360 MB in double (SPEC Sec. 12 memory target: a 3-hour run under 1 GB)
+    platform = replace(platform, fluid_velocity=platform.fluid_velocity.astype(np.float32))
     constant = np.zeros(6)
     constant[2] = platform.buoyancy - platform.mass * platform.database.g
 
