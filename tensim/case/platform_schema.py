@@ -9,6 +9,9 @@ Keys (all SI after loading; rotations in rad):
   radii of gyration about the CoG [m] or a full 6x6 mass matrix about the origin.
 - ``drag``: Morison drag on columns and pontoons, optional damping matrices.
 - ``radiation``: ``state_space`` (default, faster) or ``convolution``.
+- ``mean_drift``: add the mean wave drift load ``r(t) sum_j |A_j|^2 D(w_j, beta_j)``
+  (:mod:`tensim.physics.drift`); needs drift coefficients in the database (WAMIT ``.9``
+  beside the ``.1`` file, or a NetCDF database written from one). Default false.
 - ``vertical_load`` [N]: static downward load of the riser tensioner and mooring; in a
   platform-only run it is applied as a constant force so the platform floats at its draft.
 - ``initial_offset`` [m, rad]: initial displacement, e.g. for free-decay runs.
@@ -162,5 +165,6 @@ class PlatformSection(StrictModel):
     mass: MassSection | None = None
     drag: DragSection = DragSection()
     radiation: RadiationSection = RadiationSection()
+    mean_drift: bool = False
     vertical_load: NonNegative[Force] = 0.0
     initial_offset: tuple[float, float, float, float, float, float] = (0, 0, 0, 0, 0, 0)

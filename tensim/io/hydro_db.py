@@ -3,7 +3,9 @@
 Complex excitation is stored as two real variables (``excitation_re``, ``excitation_im``) so
 the file is plain netCDF4, readable without tensim; every variable carries ``units`` and
 ``long_name`` attributes, and the file states the convention ``Re{X exp(+i w t)}``. Files
-are written atomically (temporary file, then rename).
+are written atomically (temporary file, then rename). ``mass_matrix`` and ``mean_drift`` are
+optional variables: written when the database has them, None on loading a file without them
+(files written before ``mean_drift`` existed load unchanged).
 """
 
 from __future__ import annotations
@@ -30,7 +32,11 @@ _ATTRS: dict[str, tuple[str, str]] = {
     "hydrostatic_stiffness": ("N/m, N, N m", "buoyancy restoring matrix (weight excluded)"),
     "centre_of_buoyancy": ("m", "centre of buoyancy, body frame"),
     "mass_matrix": ("kg, kg m, kg m2", "rigid-body mass matrix about the origin"),
+    "mean_drift": ("N/m2, N m/m2", "mean wave drift force per unit wave amplitude squared"),
 }
+
+#: Variables a file may lack.
+_OPTIONAL = ("mass_matrix", "mean_drift")
 
 
 def save_database(db: HydroDatabase, path: Path) -> Path:
@@ -49,6 +55,8 @@ def save_database(db: HydroDatabase, path: Path) -> Path:
     }
     if db.mass_matrix is not None:
         data["mass_matrix"] = (("influenced_dof", "radiating_dof"), db.mass_matrix)
+    if db.mean_drift is not None:
+        data["mean_drift"] = (("omega", "heading", "influenced_dof"), db.mean_drift)
     ds = xr.Dataset(
         data,
         coords={
@@ -95,7 +103,7 @@ def load_database(path: Path) -> HydroDatabase:
         raise CaseError(f"{path}: not a readable NetCDF file ({exc})") from None
     if ds.attrs.get("tensim_hydro_format") != FORMAT_VERSION:
         raise CaseError(f"{path}: not a tensim hydrodynamic database (format {FORMAT_VERSION})")
-    missing = [n for n in _ATTRS if n not in ds and n != "mass_matrix"]
+    missing = [n for n in _ATTRS if n not in ds and n not in _OPTIONAL]
     if missing:
         raise CaseError(f"{path}: missing variables {missing}")
     depth = float(ds.attrs["water_depth"])
@@ -114,10 +122,16 @@ def load_database(path: Path) -> HydroDatabase:
             g=float(ds.attrs["g"]),
             water_depth=math.inf if depth < 0 else depth,
             source=str(path),
-            mass_matrix=ds["mass_matrix"].values.astype(float) if "mass_matrix" in ds else None,
+            mass_matrix=_optional(ds, "mass_matrix"),
+            mean_drift=_optional(ds, "mean_drift"),
         )
     except CaseError as exc:
         raise CaseError([f"{path}: {p}" for p in exc.problems]) from None
+
+
+def _optional(ds: _Dataset, name: str) -> np.ndarray | None:
+    """The float array of the optional variable ``name``, None when the file lacks it."""
+    return ds[name].values.astype(float) if name in ds else None
 
 
 class _Variable:

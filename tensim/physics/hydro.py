@@ -45,6 +45,8 @@ class HydroDatabase:
     docstring); ``hydrostatic_stiffness`` (6, 6), buoyancy only (the weight terms come with
     the mass properties); ``volume`` [m3] and ``centre_of_buoyancy`` (3,) [m];
     ``mass_matrix`` (6, 6) about the origin when the source provides one (WAMIT ``.frc``).
+    ``mean_drift`` (nw, nh, 6) [N/m2, N m/m2]: mean wave drift force per unit wave amplitude
+    squared, when the source provides it (WAMIT ``.9``, :mod:`tensim.physics.drift`).
     ``rho`` [kg/m3], ``g`` [m/s2], ``water_depth`` [m] (``inf`` for deep water).
     """
 
@@ -63,6 +65,7 @@ class HydroDatabase:
     source: str = ""
     mass_matrix: np.ndarray | None = None
     added_mass_zero: np.ndarray | None = None
+    mean_drift: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         check_database(self)
@@ -135,6 +138,8 @@ def check_database(db: HydroDatabase, where: str | None = None) -> None:
         "hydrostatic_stiffness": (db.hydrostatic_stiffness, (6, 6)),
         "centre_of_buoyancy": (db.centre_of_buoyancy, (3,)),
     }
+    if db.mean_drift is not None:
+        shapes["mean_drift"] = (db.mean_drift, (nw, nh, 6))
     problems = []
     for name, (arr, shape) in shapes.items():
         if arr.shape != shape:
@@ -210,9 +215,8 @@ def read_wamit_1(
         if len(values) < 5:
             raise CaseError(f"{path}: period {period} s row has no damping column")
         a, b = finite.setdefault(period, (np.zeros((6, 6)), np.zeros((6, 6))))
-        omega = 2 * np.pi / period
         a[i, j] = values[3] * scale
-        b[i, j] = values[4] * scale * omega
+        b[i, j] = values[4] * scale * (2 * np.pi / period)
     periods = np.array(sorted(finite, reverse=True))
     omega = 2 * np.pi / periods
     added = np.array([finite[p][0] for p in periods])
@@ -282,13 +286,15 @@ def read_wamit_frc(path: Path) -> tuple[np.ndarray, np.ndarray]:
 def read_wamit(
     path_1: Path, rho: float, g: float, ulen: float = 1.0, water_depth: float = math.inf
 ) -> HydroDatabase:
-    """The database from WAMIT ``X.1``, ``X.3``, ``X.hst`` and (optionally) ``X.frc``.
+    """The database from WAMIT ``X.1``, ``X.3``, ``X.hst`` and (optionally) ``X.frc``, ``X.9``.
 
     The restoring of ``.hst`` includes the weight terms of a freely floating body
     (``-rho g V zg`` in C44 and C55 with ``zg`` the XCG of ``.frc``); they are removed so the
     stored matrix is buoyancy only. The displaced volume is ``M[0, 0] / rho`` from ``.frc``
     (WAMIT's freely floating assumption); without ``.frc`` it is taken from C33 and the
-    restoring is used as is with zg = 0 (a warning says so).
+    restoring is used as is with zg = 0 (a warning says so). The mean drift coefficients are
+    read from ``X.9`` when it is there (its periods and headings must be those of ``.1`` and
+    ``.3``), otherwise ``mean_drift`` is None.
     """
     path_1 = Path(path_1)
     stem = path_1.with_suffix("")  # water_depth [m]: that of the WAMIT run (.pot HBOT)
@@ -320,6 +326,7 @@ def read_wamit(
     # only its horizontal position (from C46 = -rho g V xb) is known; zb is stored as 0.
     xb = -c_buoy[3, 5] / (rho * g * volume)
     yb = -c_buoy[4, 5] / (rho * g * volume)
+    mean_drift = _read_drift(stem.with_suffix(".9"), rho, g, ulen, omega, heading)
     return HydroDatabase(
         omega=omega,
         added_mass=added,
@@ -336,4 +343,18 @@ def read_wamit(
         source=str(path_1),
         mass_matrix=mass_matrix,
         added_mass_zero=a_zero,
+        mean_drift=mean_drift,
     )
+
+
+def _read_drift(
+    path: Path, rho: float, g: float, ulen: float, omega: np.ndarray, heading: np.ndarray
+) -> np.ndarray | None:
+    """``D`` (nw, nh, 6) from the WAMIT ``.9`` file at ``path``, None when there is none."""
+    if not path.is_file():
+        return None
+    from tensim.physics.drift import check_drift_grid, read_wamit_9
+
+    omega_9, heading_9, drift = read_wamit_9(path, rho, g, ulen)
+    check_drift_grid(path, omega_9, heading_9, omega, heading)
+    return drift

@@ -1,11 +1,14 @@
 """The free-floating platform: Cummins equation in the time domain (SPEC Sec. 4).
 
-    (M + A_inf) x'' + mu(t) + C x = F_exc(t) + F_drag(t, x') - B1 x' - B2 |x'| x' - F_load
+    (M + A_inf) x'' + mu(t) + C x = F_exc(t) + r(t) F_drift + F_drag(t, x') - B1 x' - B2 |x'| x'
+                                    - F_load
 
 ``mu`` is the radiation memory (:mod:`tensim.physics.radiation`): a state-space model
 ``z' = Ar z + Br x'``, ``mu = Cr z`` (default) or the convolution ``int K(t - s) x'(s) ds``;
 ``C`` = buoyancy restoring + weight terms; ``F_load`` = the constant ``platform.vertical_load``
-(downward) standing in for the riser tensioner and mooring of a coupled run.
+(downward) standing in for the riser tensioner and mooring of a coupled run; ``F_drift`` the
+optional constant mean wave drift load (``platform.mean_drift``, :mod:`tensim.physics.drift`)
+under the wave ramp ``r(t)``.
 
 :class:`PlatformModel` holds everything the time loop needs as plain arrays so the coupled
 solver can add its riser, tensioner and mooring forces in its own kernel. Integration: classic
@@ -27,6 +30,7 @@ import numpy as np
 from tensim.case.platform_schema import HullSection, PlatformSection
 from tensim.case.schema import Case
 from tensim.errors import CaseError
+from tensim.physics.drift import MeanDrift, mean_drift_force
 from tensim.physics.excitation import SampledForce, excitation_series
 from tensim.physics.hull import HullGeometry, MassProperties, balanced_mass
 from tensim.physics.hull_drag import DragElements, drag_force, hull_drag_elements
@@ -66,6 +70,9 @@ class PlatformModel:
     ``excitation`` (2n+1, 6) and ``fluid_velocity`` (2n+1, n_drag, 3) are sampled at
     ``t0 + k dt / 2`` (ramp included) for a run of ``n_steps`` steps of ``dt`` [s].
     ``kernel`` (nk, 6, 6) is K(t) at ``k dt / 2`` over the radiation memory (convolution).
+    ``mean_drift`` (6,) [N, N m]: the constant mean drift load (zeros unless
+    ``platform.mean_drift``), applied under the wave ramp of ``ramp_duration`` [s]; it is not
+    part of ``excitation`` (first order only): :meth:`wave_load` is their sum.
     """
 
     mass_matrix: np.ndarray
@@ -88,6 +95,23 @@ class PlatformModel:
     rho: float
     initial_offset: np.ndarray
     database: HydroDatabase = field(repr=False)
+    mean_drift: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    ramp_duration: float = 0.0
+
+    @property
+    def drift(self) -> MeanDrift:
+        """The mean drift load as a ``BodyForce`` (:class:`~tensim.physics.drift.MeanDrift`)."""
+        return MeanDrift(self.mean_drift, self.ramp_duration)
+
+    def wave_load(self) -> np.ndarray:
+        """``excitation`` plus ``r(t) F_drift`` (2n+1, 6) [N, N m] on the same half-step grid.
+
+        The excitation array itself when there is no drift load (no copy).
+        """
+        if not np.any(self.mean_drift):
+            return self.excitation
+        n = self.excitation.shape[0]
+        return self.excitation + self.drift.series(self.t0, self.dt / 2, n)
 
     @property
     def inertia(self) -> np.ndarray:
@@ -174,6 +198,7 @@ def build_platform_model(
     )
     n_half = 2 * n_steps + 1
     excitation = excitation_series(db, field_.components, field_.ramp_duration, 0.0, dt / 2, n_half)
+    drift = _mean_drift(case, db, field_)
     drag = _drag_elements(platform)
     fluid = _fluid_velocity(field_, drag, dt / 2, n_half)
     rad = platform.radiation
@@ -201,7 +226,31 @@ def build_platform_model(
         rho=env.water_density,
         initial_offset=np.array(platform.initial_offset, dtype=float),
         database=db,
+        mean_drift=drift,
+        ramp_duration=field_.ramp_duration,
     )
+
+
+def _mean_drift(case: Case, db: HydroDatabase, field_: WaveField) -> np.ndarray:
+    """The constant mean drift load (6,) [N, N m] when ``platform.mean_drift``, else zeros."""
+    assert case.platform is not None
+    if not case.platform.mean_drift:
+        return np.zeros(6)
+    if db.mean_drift is None:
+        raise CaseError(
+            f"{case.source}: platform.mean_drift: true needs mean drift coefficients, but the "
+            f"hydrodynamic database {db.source} has none (WAMIT: put the .9 file beside the "
+            ".1 file; allowed without them: false)"
+        )
+    force = mean_drift_force(db, field_.components)
+    LOG.info(
+        "mean drift load: surge %.4g N, sway %.4g N, heave %.4g N, yaw %.4g N m",
+        force[0],
+        force[1],
+        force[2],
+        force[5],
+    )
+    return force
 
 
 def _matrix(value: object) -> np.ndarray:
@@ -291,6 +340,8 @@ def force_models(model: PlatformModel) -> list:
         SampledForce(model.t0, half, model.excitation),
         DampingMatrices(model.linear_damping, model.quadratic_damping),
     ]
+    if np.any(model.mean_drift):
+        models.append(model.drift)
     if model.drag.size:
         models.append(HullDrag(model.drag, model.fluid_velocity, model.t0, half, model.rho))
     return models

@@ -1,6 +1,8 @@
 """Compiled (numba) RK4 kernels of the platform's Cummins equation.
 
-The same equations as :func:`tensim.solver.platform.simulate_numpy` (see that module), with
+The same equations as :func:`tensim.solver.platform.simulate_numpy` (see that module; the
+excitation array passed in is :meth:`PlatformModel.wave_load`, first order plus the ramped
+mean drift load), with
 the radiation memory either as the state-space model or as the convolution of K(t) sampled
 at half steps: at the stage time ``t_s = t_n + c dt`` (c = 0, 1/2, 1)
 
@@ -216,7 +218,7 @@ def _common(model: PlatformModel) -> tuple:
         model.constant_force,
         model.linear_damping,
         model.quadratic_damping,
-        np.ascontiguousarray(model.excitation),
+        np.ascontiguousarray(model.wave_load()),
         np.ascontiguousarray(model.fluid_velocity),
         d.positions.astype(float),
         d.areas.astype(float),
