@@ -195,6 +195,150 @@ def riser_top_step(
 
 
 @njit(cache=True)
+def _ring_residual(u, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv, av, stribeck,  # noqa: ANN001, ANN202
+                   viscous, pressure):
+    """``G(u) = m (u - v_free) / dt - sum_k F_k(v_conn_k - u)`` over active cylinders that are
+    not ``skip``-ped (the slip law of one cylinder; F(0) = 0), and ``dG/du``."""
+    value = mass * (u - v_free) / dt
+    slope = mass / dt
+    for k in range(v_conn.size):
+        if not active[k] or skip[k]:
+            continue
+        v = v_conn[k] - u
+        if v != 0.0:
+            force, d_force = slip_friction_raw(v, 1.0, fs, fc, vl, kv, av, stribeck, viscous,
+                                               pressure)
+            value -= force
+            slope += d_force
+    return value, slope
+
+
+@njit(cache=True)
+def ring_step(  # noqa: PLR0913
+    mass: float, dt: float, ring_velocity: float, v_conn: np.ndarray, other_force: float,
+    hydraulic: np.ndarray, active: np.ndarray, fs: float, fc: float, vl: float, kv: float,
+    av: float, stribeck: bool, viscous: bool, pressure: bool, friction: np.ndarray,
+    rate: np.ndarray, stuck: np.ndarray, work: np.ndarray,
+) -> float:
+    """Moreau step of a tension ring held by several cylinders, each with its own stroke.
+
+    The ring (riser top node, vertical velocity ``u``, mass [kg]) is pulled by every active
+    cylinder k with ``hydraulic[k]`` (gas + end stop, explicit) and its friction ``F_k``, a
+    set-valued function of the stroke rate ``v_k = v_conn[k] - u`` (``|F_k| <= B1`` at rest,
+    ``B1 = Fs + Fs``). The step solves the monotone inclusion
+
+        m (u - v_free) / dt = sum_k F_k(v_conn_k - u),   v_free = u0 + dt (other + sum hyd) / m
+
+    ``G(u)`` (left minus right side) increases with u (``m/dt`` exceeds the Stribeck slopes,
+    :func:`connection_is_monotone`) and jumps up by ``2 B1`` per cylinder where u crosses a
+    ``v_conn_k``: the solution is either such a breakpoint, where that group of cylinders
+    sticks and takes the friction that closes the balance (shared equally), or the root of
+    the smooth G between two breakpoints (all slipping), found by Newton's method
+    safeguarded by bisection. With all cylinders at one point this is exactly
+    :func:`riser_top_step` with ``n`` cylinders. Writes ``friction``, ``rate`` and ``stuck``
+    (per cylinder) and returns the ring's velocity at the end of the step; ``work`` (n,) is
+    scratch. Inactive (failed) cylinders get zeros.
+    """
+    n = v_conn.size
+    total = other_force
+    for k in range(n):
+        if active[k]:
+            total += hydraulic[k]
+    v_free = ring_velocity + dt * total / mass
+    bound = (fs if stribeck else 0.0) + (fs if pressure else 0.0)
+    skip = np.zeros(n, dtype=np.bool_)
+    # breakpoints in increasing order (insertion sort of the active connection velocities)
+    count = 0
+    for k in range(n):
+        if active[k]:
+            j = count
+            while j > 0 and work[j - 1] > v_conn[k]:
+                work[j] = work[j - 1]
+                j -= 1
+            work[j] = v_conn[k]
+            count += 1
+    lower = -np.inf
+    solution = np.nan
+    for i in range(count + 1):
+        upper = work[i] if i < count else np.inf
+        if i < count and (i > 0 and work[i] == work[i - 1]):
+            continue
+        # is the root in (lower, upper)?  G(upper-) > 0 (or upper = inf) and G(lower+) < 0
+        if i < count:
+            for k in range(n):
+                skip[k] = active[k] and v_conn[k] == upper
+            g_mid, _ = _ring_residual(upper, mass, dt, v_free, v_conn, active, skip, fs, fc, vl,
+                                      kv, av, stribeck, viscous, pressure)
+            group = 0
+            for k in range(n):
+                if skip[k]:
+                    group += 1
+            g_left, g_right = g_mid - group * bound, g_mid + group * bound
+            if g_left <= 0.0 <= g_right and bound > 0.0:
+                solution = upper
+                share = g_mid / group  # the group's friction closes the balance
+                for k in range(n):
+                    friction[k] = 0.0
+                    rate[k] = 0.0
+                    stuck[k] = False
+                    if skip[k]:
+                        friction[k] = share
+                        stuck[k] = True
+                    elif active[k]:
+                        rate[k] = v_conn[k] - upper
+                        friction[k], _ = slip_friction_raw(rate[k], 1.0, fs, fc, vl, kv, av,
+                                                           stribeck, viscous, pressure)
+                return solution
+            if g_left <= 0.0:
+                lower = upper
+                continue
+        # root in (lower, upper): bracket the unbounded ends by doubling steps
+        for k in range(n):
+            skip[k] = False
+        lo, hi = lower, upper
+        step = max(abs(v_free), 1e-3)
+        if lo == -np.inf:
+            lo = (hi if hi != np.inf else v_free) - step
+            while _ring_residual(lo, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv,
+                                 av, stribeck, viscous, pressure)[0] > 0.0:
+                step *= 2.0
+                lo -= step
+        if hi == np.inf:
+            hi = lo + step
+            while _ring_residual(hi, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv,
+                                 av, stribeck, viscous, pressure)[0] < 0.0:
+                step *= 2.0
+                hi += step
+        u = 0.5 * (lo + hi)
+        for _ in range(_MAX_ITERATIONS):
+            g, dg = _ring_residual(u, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv, av,
+                                   stribeck, viscous, pressure)
+            if g > 0.0:
+                hi = u
+            else:
+                lo = u
+            candidate = u - g / dg
+            if not (lo < candidate < hi):
+                candidate = 0.5 * (lo + hi)
+            if abs(candidate - u) <= 1e-15 + 1e-13 * abs(u) or hi - lo <= 1e-15 + 1e-13 * abs(u):
+                u = candidate
+                break
+            u = candidate
+        solution = u
+        break
+    for k in range(n):
+        friction[k] = 0.0
+        rate[k] = 0.0
+        stuck[k] = False
+        if active[k]:
+            rate[k] = v_conn[k] - solution
+            if rate[k] != 0.0:
+                friction[k], _ = slip_friction_raw(rate[k], 1.0, fs, fc, vl, kv, av, stribeck,
+                                                   viscous, pressure)
+    return solution
+
+
+@njit(cache=True)
 def stick_onset_tension(hydraulic_force: float, approach_stroke_rate: float, bound: float) -> float:
     """Continuous-time tension extreme at a slip-to-stick transition [N].
 

@@ -49,6 +49,26 @@ def _window_indices(model: CoupledModel) -> tuple[int, int, int]:
     return i_stats, i_energy, i_half
 
 
+def _cylinder_arguments(model: CoupledModel) -> tuple[np.ndarray, ...]:
+    """(x, y, active, rd_ref, s_start) per cylinder for the kernel.
+
+    Cylinder k's stroke is ``s_ref + (z_conn_k - z_top) - rd_ref_k`` with ``rd_ref_k`` its
+    relative displacement in the intact static state (all strokes s0 there); the failed
+    cylinders (the last ``n_failed``) carry no load.
+    """
+    tensioner = model.tensioner
+    xy = model.cylinders
+    offset = model.platform_offset
+    cz = model.connection[2]
+    heights = offset[2] + offset[3] * xy[:, 1] - offset[4] * xy[:, 0] + cz
+    centre = offset[2] + offset[3] * model.connection[1] - offset[4] * model.connection[0] + cz
+    rd_ref = model.reference_relative_displacement + (heights - centre)
+    active = np.arange(tensioner.n_cylinders) < tensioner.n_active
+    start = np.full(tensioner.n_cylinders, model.static_stroke)
+    return (np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), active, rd_ref,
+            start)
+
+
 def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any, ...]:
     p = model.platform
     riser = model.riser
@@ -76,7 +96,7 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
         np.linalg.inv(p.inertia), p.stiffness, model.platform_constant_force,
         p.linear_damping, p.quadratic_damping, drag.positions, drag.areas, drag.cd,
         drag.speed_mask, p.rho, np.ascontiguousarray(phi), np.ascontiguousarray(gamma),
-        np.ascontiguousarray(p.radiation.c), block_start, block_in, block_out, p.excitation,
+        np.ascontiguousarray(p.radiation.c), block_start, block_in, block_out, p.wave_load(),
         p.fluid_velocity,
         p.dt / 2.0, model.platform_offset.copy(), model.connection, model.heading_vector,
         model.mooring is not None, *mooring_arrays,
@@ -89,9 +109,10 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
         float(tensioner.gas_stiffness(s0)), s0, n, fs, fc, vl, kv, av, stribeck, viscous,
         pressure, tensioner.stroke_limit, tensioner.end_stop_stiffness,
         tensioner.end_stop_damping, tensioner.end_stop_travel, s0,
-        model.reference_relative_displacement, model.static_stroke,
+        model.reference_relative_displacement, *_cylinder_arguments(model),
         buffers["platform"], buffers["scalars"], buffers["mooring"], buffers["tension"],
-        buffers["moment"], buffers["stats"], buffers["events"], buffers["stops"],
+        buffers["moment"], buffers["cylinder"], buffers["stats"], buffers["events"],
+        buffers["stops"],
     )
 
 
@@ -112,6 +133,7 @@ def _buffers(model: CoupledModel) -> dict[str, np.ndarray]:
         "mooring": np.full((n_out, lines), np.nan),
         "tension": np.full((n_out, nodes - 1), np.nan),
         "moment": np.full((n_out, nodes), np.nan),
+        "cylinder": np.full((n_out, model.tensioner.n_cylinders), np.nan),
         "stats": stats,
         "events": np.zeros((MAX_STICK_EVENTS, 4)),
         "stops": np.zeros((MAX_STOP_EVENTS, 3)),
@@ -163,10 +185,7 @@ def _channels(model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
     channels["wave_elevation"] = eta
     for line in range(buffers["mooring"].shape[1]):
         channels[f"mooring_tension_{line + 1}"] = buffers["mooring"][:n_out, line]
-    channels["cylinder_stroke"] = np.repeat(channels["stroke"][:, None],
-                                            tensioner.n_cylinders, axis=1)
-    if tensioner.n_failed:
-        channels["cylinder_stroke"][:, tensioner.n_active:] = np.nan
+    channels["cylinder_stroke"] = buffers["cylinder"][:n_out]  # NaN for failed cylinders
     channels["riser_effective_tension"] = buffers["tension"][:n_out]
     return time, channels
 

@@ -30,7 +30,7 @@ from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
 from tensim.physics.riser import hydro_loads_into, internal_forces_into
-from tensim.solver.connection import riser_top_step, stick_onset_tension
+from tensim.solver.connection import ring_step
 from tensim.solver.platform_kernel import _loads
 
 # Sampled scalar channels (columns of ``scalars``), in this order.
@@ -210,8 +210,9 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     rest_length, ea, axial_damping, bend_stiffness, bend_damping, added_mass, node_mass,
     node_weight, diameter, wet_length, cd_r, ca_r, cdax_r, fluid, load_dt, rx, rz,
     gas, linear, f_lin, k_lin, s_lin, n_active, fs, fc, vl, kv, av, stribeck, viscous,
-    pressure, limit, es_k, es_c, travel, s_ref, rd_ref, s_start,
-    out_platform, scalars, out_mooring, out_tension, out_moment, stats, events, stop_events,
+    pressure, limit, es_k, es_c, travel, s_ref, rd_ref, cyl_x, cyl_y, active, rd_ref_cyl,
+    s_start_cyl, out_platform, scalars, out_mooring, out_tension, out_moment, out_cylinder,
+    stats, events, stop_events,
 ):  # noqa: ANN001, ANN201
     """The coupled loop (module docstring). Returns (status, step, detail)."""
     nn = rx.size
@@ -243,22 +244,33 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     moor_t = np.zeros(fairleads.shape[0])
     spline_work = np.zeros((9, 4))
     cx, cy, cz = connection[0], connection[1], connection[2]
-    bound = 0.0
-    if stribeck:
-        bound += n_active * fs
-    if pressure:
-        bound += n_active * fs
-    stroke = s_start
+    n_cyl = cyl_x.size
+    bound = (fs if stribeck else 0.0) + (fs if pressure else 0.0)  # one cylinder at rest
+    s_cyl = s_start_cyl.copy()
+    rate_cyl = np.zeros(n_cyl)
+    stuck_cyl = np.zeros(n_cyl, dtype=np.bool_)
+    prev_rate = np.zeros(n_cyl)
+    prev_stuck = np.zeros(n_cyl, dtype=np.bool_)
+    fric_cyl = np.zeros(n_cyl)
+    hyd_cyl = np.zeros(n_cyl)
+    tens_cyl = np.zeros(n_cyl)
+    vconn_cyl = np.zeros(n_cyl)
+    ring_work = np.zeros(n_cyl)
+    for k in range(n_cyl):
+        if active[k]:
+            hyd_cyl[k] = _gas_force(s_cyl[k], gas[0], gas[1], gas[2], gas[3], gas[4], gas[5],
+                                    gas[6], linear, f_lin, k_lin, s_lin)
+            tens_cyl[k] = hyd_cyl[k]
+    stroke = s_ref + (x[2] + x[3] * cy - x[4] * cx + cz - rz[top]) - rd_ref
     rate = 0.0
-    stuck = False
+    any_stuck = False
     n_events = 0
     n_stop = 0
     in_contact = False
     onset_tension = 0.0
     last_stuck_tension = 0.0
     onset_time = 0.0
-    hyd_force = _gas_force(stroke, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6],
-                           linear, f_lin, k_lin, s_lin) * n_active
+    hyd_force = np.sum(hyd_cyl)
     tension = hyd_force
     friction = 0.0
     for step in range(n_steps + 1):
@@ -302,9 +314,14 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         if step % stride == 0:
             j = step // stride
             out_platform[j] = x
-            es = _end_stop(stroke, rate, limit, es_k, es_c) * n_active
-            fa, fb, fcp = _friction_parts(friction, rate, stuck, n_active, fs, fc, vl, kv, av,
-                                          stribeck, viscous, pressure)
+            es, fa, fb, fcp = 0.0, 0.0, 0.0, 0.0
+            for k in range(n_cyl):
+                out_cylinder[j, k] = s_cyl[k] if active[k] else np.nan
+                if active[k]:
+                    es += _end_stop(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
+                    a, b, c = _friction_parts(fric_cyl[k], rate_cyl[k], stuck_cyl[k], 1.0, fs,
+                                              fc, vl, kv, av, stribeck, viscous, pressure)
+                    fa, fb, fcp = fa + a, fb + b, fcp + c
             row = scalars[j]
             row[0], row[1], row[2], row[3] = stroke, rate, tension, top_t
             row[4], row[5], row[6], row[7] = hyd_force - es, fa, fb, fcp
@@ -334,7 +351,11 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             stats[14] = max(stats[14], abs(flex_upper))
             stats[15] = max(stats[15], abs(flex_lower))
             _minmax(stats, 16 if step < i_half else 18, tension)
-            stats[22] += 1.0 if stuck else 0.0
+            n_stuck = 0.0
+            for k in range(n_cyl):
+                if active[k] and stuck_cyl[k]:
+                    n_stuck += 1.0
+            stats[22] += n_stuck / n_active
             stats[23] += stroke
             stats[24] += stroke * stroke
             _minmax(stats, 25, top_angle)
@@ -356,8 +377,11 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         f[0] += fxp
         f[1] += fyp
         f[2] -= tension
-        f[3] += -tension * cy - cz * fyp
-        f[4] += tension * cx + cz * fxp
+        f[3] += -cz * fyp
+        f[4] += cz * fxp
+        for k in range(n_cyl):
+            f[3] -= tens_cyl[k] * cyl_y[k]
+            f[4] += tens_cyl[k] * cyl_x[k]
         f[5] += cx * fyp - cy * fxp
         for k in range(6):
             f_rad[k] = -f[k]
@@ -388,41 +412,66 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         gyp = x[1] + x[5] * cx - x[3] * cz + cy
         new_top_x = d[0] * gxp + d[1] * gyp
         v_conn = v[2] + v[3] * cy - v[4] * cx
-        es = _end_stop(stroke, rate, limit, es_k, es_c) * n_active
-        hyd_force = _gas_force(stroke, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6],
-                               linear, f_lin, k_lin, s_lin) * n_active + es
+        hyd_force = 0.0
+        for k in range(n_cyl):
+            vconn_cyl[k] = v[2] + v[3] * cyl_y[k] - v[4] * cyl_x[k]
+            hyd_cyl[k] = 0.0
+            if active[k]:
+                hyd_cyl[k] = _gas_force(s_cyl[k], gas[0], gas[1], gas[2], gas[3], gas[4],
+                                        gas[5], gas[6], linear, f_lin, k_lin, s_lin) + _end_stop(
+                    s_cyl[k], rate_cyl[k], limit, es_k, es_c)
+                hyd_force += hyd_cyl[k]
+            prev_rate[k] = rate_cyl[k]
+            prev_stuck[k] = stuck_cyl[k]
         damp_top = axial_damping[top - 1] * (
             (vx[top] - vx[top - 1]) * dxt + (vz[top] - vz[top - 1]) * dzt) / (lt * lt)
         other = fz[top] - node_weight[top] - damp_top * dzt
         vx[top] = (new_top_x - rx[top]) / dt
         rx[top] = new_top_x
-        was_stuck, previous_rate = stuck, rate
-        friction, rate, stuck, vz[top] = riser_top_step(
-            node_mass[top], dt, vz[top], v_conn, other, hyd_force, n_active, fs, fc, vl, kv, av,
-            stribeck, viscous, pressure)
+        was_stuck = any_stuck
+        vz[top] = ring_step(node_mass[top], dt, vz[top], vconn_cyl, other, hyd_cyl, active, fs,
+                            fc, vl, kv, av, stribeck, viscous, pressure, fric_cyl, rate_cyl,
+                            stuck_cyl, ring_work)
         rz[top] += dt * vz[top]
+        friction = 0.0
+        any_stuck = False
+        onset_shift = 0.0
+        newly_stuck = False
+        for k in range(n_cyl):
+            tens_cyl[k] = hyd_cyl[k] + fric_cyl[k] if active[k] else 0.0
+            friction += fric_cyl[k]
+            if active[k] and stuck_cyl[k]:
+                any_stuck = True
+                if not prev_stuck[k] and prev_rate[k] != 0.0:
+                    # continuous-time limit at the onset: this cylinder's friction at +-B1
+                    newly_stuck = True
+                    onset_shift += math.copysign(bound, prev_rate[k]) - fric_cyl[k]
+            s_cyl[k] = s_ref + (x[2] + x[3] * cyl_y[k] - x[4] * cyl_x[k] + cz - rz[top]) \
+                - rd_ref_cyl[k]
         tension = hyd_force + friction
         z_conn = x[2] + x[3] * cy - x[4] * cx + cz
         stroke = s_ref + (z_conn - rz[top]) - rd_ref
+        rate = v_conn - vz[top]
         # ---- events and energy (step k -> k+1 belongs to the window if k+1 >= i_stats) ----
         if step + 1 >= i_stats:
-            if stuck and not was_stuck and previous_rate != 0.0:
-                onset_tension = stick_onset_tension(hyd_force, previous_rate, bound)
+            if newly_stuck:
+                onset_tension = tension + onset_shift
                 onset_time = t + dt
                 _minmax(stats, 0, onset_tension)
                 _minmax(stats, 16 if step + 1 < i_half else 18, onset_tension)
                 stats[28] += 1.0
-            if was_stuck and not stuck and n_events < events.shape[0] and onset_time > 0.0:
+            if was_stuck and not any_stuck and n_events < events.shape[0] and onset_time > 0.0:
                 events[n_events, 0] = onset_time
                 events[n_events, 1] = onset_tension
                 events[n_events, 2] = t
                 events[n_events, 3] = last_stuck_tension
                 n_events += 1
-            if stuck:
+            if any_stuck:
                 last_stuck_tension = tension
         if step + 1 > i_energy:
-            stats[20] += tension * rate * dt
-            stats[21] += friction * rate * dt
+            for k in range(n_cyl):
+                stats[20] += tens_cyl[k] * rate_cyl[k] * dt
+                stats[21] += fric_cyl[k] * rate_cyl[k] * dt
             stats[27] += dt
             # work of the loads over the step with the mid-step velocity (v_k + v_k+1) / 2:
             # the second-order quadrature of int F . v dt (F_k . v_k or F_k . v_k+1 alone
@@ -443,25 +492,32 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             for e in range(nn):
                 damping_power += bend_damping[e] * theta_rate[e] * theta_rate[e]
             stats[34] += damping_power * dt
-        contact = abs(stroke) > limit
+        extreme = 0.0  # the stroke of the cylinder farthest out
+        for k in range(n_cyl):
+            if active[k] and abs(s_cyl[k]) > abs(extreme):
+                extreme = s_cyl[k]
+        contact = abs(extreme) > limit
+        stop_force = 0.0
+        for k in range(n_cyl):
+            if active[k]:
+                stop_force += _end_stop(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
         if contact and not in_contact and n_stop < stop_events.shape[0]:
             stop_events[n_stop, 0] = t + dt
-            stop_events[n_stop, 1] = stroke
-            stop_events[n_stop, 2] = _end_stop(stroke, rate, limit, es_k, es_c) * n_active
+            stop_events[n_stop, 1] = extreme
+            stop_events[n_stop, 2] = stop_force
             n_stop += 1
             stats[29] += 1.0
         elif contact and n_stop > 0:
-            if abs(stroke) > abs(stop_events[n_stop - 1, 1]):
-                stop_events[n_stop - 1, 1] = stroke
-            force = _end_stop(stroke, rate, limit, es_k, es_c) * n_active
-            if abs(force) > abs(stop_events[n_stop - 1, 2]):
-                stop_events[n_stop - 1, 2] = force
+            if abs(extreme) > abs(stop_events[n_stop - 1, 1]):
+                stop_events[n_stop - 1, 1] = extreme
+            if abs(stop_force) > abs(stop_events[n_stop - 1, 2]):
+                stop_events[n_stop - 1, 2] = stop_force
         in_contact = contact
         # ---- failure checks ----
         if not (math.isfinite(stroke) and math.isfinite(x[2]) and math.isfinite(rz[top // 2])):
             return NOT_FINITE, step + 1, stroke
-        if 1.0 - gas[0] * stroke / gas[2] <= 0.0 or 1.0 + gas[1] * stroke / gas[4] <= 0.0:
-            return GAS_VOLUME, step + 1, stroke
-        if abs(stroke) > limit + travel:
-            return END_STOP_TRAVEL, step + 1, stroke
+        if 1.0 - gas[0] * extreme / gas[2] <= 0.0 or 1.0 + gas[1] * extreme / gas[4] <= 0.0:
+            return GAS_VOLUME, step + 1, extreme
+        if abs(extreme) > limit + travel:
+            return END_STOP_TRAVEL, step + 1, extreme
     return OK, n_steps, float(n_events)

@@ -74,7 +74,8 @@ class CoupledModel:
     platform: PlatformModel
     waves: WaveField
     heading_vector: np.ndarray
-    connection: np.ndarray  # (3,) body frame [m]
+    connection: np.ndarray  # (3,) body frame [m]: the moonpool centre at tension-ring level
+    cylinders: np.ndarray  # (n_cylinders, 2) body-frame x, y of each cylinder [m]
     platform_offset: np.ndarray  # (6,) static platform offset
     riser_x: np.ndarray  # (N+1,) static node positions
     riser_z: np.ndarray
@@ -95,6 +96,14 @@ class CoupledModel:
 def _heading_vector(case: Case) -> np.ndarray:
     heading = math.radians(case.waves.heading_deg) if case.waves is not None else 0.0
     return np.array([math.cos(heading), math.sin(heading)])
+
+
+def cylinder_positions(connection: np.ndarray, radius: float, n: int) -> np.ndarray:
+    """Body-frame (x, y) [m] of ``n`` cylinders on a circle of ``radius`` around the
+    connection point, the first at azimuth 0 (``tensioner.cylinder_radius``)."""
+    azimuth = 2.0 * math.pi * np.arange(n) / n
+    return np.column_stack([connection[0] + radius * np.cos(azimuth),
+                            connection[1] + radius * np.sin(azimuth)])
 
 
 def connection_height(offset: np.ndarray, connection: np.ndarray) -> float:
@@ -212,12 +221,6 @@ def build_coupled_model(case: Case) -> CoupledModel:
     assert case.platform is not None and case.tensioner is not None and case.riser is not None
     env = case.environment
     tensioner = tensioner_from_section(case.tensioner, case.source)
-    if case.tensioner.cylinder_radius > 0.0:
-        raise CaseError(
-            f"{case.source}: tensioner.cylinder_radius: cylinders off the moonpool centre are "
-            f"not supported by the coupled solver yet (got {case.tensioner.cylinder_radius} m; "
-            "allowed: 0)"
-        )
     riser = coupled_riser(case, tensioner)
     check_time_step(case, riser)
     mooring = _mooring(case)
@@ -275,7 +278,10 @@ def build_coupled_model(case: Case) -> CoupledModel:
         case=case, dt=solver.dt, n_steps=n_steps, stride=stride,
         transient=case.output.transient, cycle_period=_cycle_period(case), load_dt=LOAD_DT,
         tensioner=tensioner, riser=riser, mooring=mooring, platform=platform, waves=field_,
-        heading_vector=d, connection=connection, platform_offset=offset, riser_x=x, riser_z=z,
+        heading_vector=d, connection=connection,
+        cylinders=cylinder_positions(connection, case.tensioner.cylinder_radius,
+                                     tensioner.n_cylinders),
+        platform_offset=offset, riser_x=x, riser_z=z,
         static_tension=tension, static_stroke=stroke,
         reference_relative_displacement=reference[0], static_relative_displacement=rd,
         riser_fluid=fluid,

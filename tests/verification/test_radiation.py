@@ -43,6 +43,7 @@ def test_coarse_grid_warns_naming_the_gap(wamit, caplog):
         added_mass=wamit.added_mass[keep],
         radiation_damping=wamit.radiation_damping[keep],
         excitation=wamit.excitation[keep],
+        mean_drift=None if wamit.mean_drift is None else wamit.mean_drift[keep],
         source="coarse",
     )
     with caplog.at_level(logging.WARNING, logger="tensim.physics.radiation"):
