@@ -29,8 +29,8 @@ test-all: $(STAMP)
 	$(BIN)/python -m pytest -q
 
 lint: $(STAMP)
-	$(BIN)/ruff check tensim tests bench
-	$(BIN)/ruff format --check tensim tests bench
+	$(BIN)/ruff check tensim tests bench tools
+	$(BIN)/ruff format --check tensim tests bench tools
 	$(BIN)/mypy tensim
 
 bench: $(STAMP)

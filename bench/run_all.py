@@ -35,8 +35,9 @@ def bench_regular1_solver() -> str:
     import tensim
 
     case = tensim.load_case(CASES / "regular1.yaml")
-    tensim.run(tensim.load_case(CASES / "regular1.yaml", ["solver.duration=10",
-                                                           "output.transient=0"]))
+    tensim.run(
+        tensim.load_case(CASES / "regular1.yaml", ["solver.duration=10", "output.transient=0"])
+    )
     factors = [tensim.run(case).summary["realtime_factor"] for _ in range(2)]
     return (
         f"regular1 solver time loop: {max(factors):.0f}x real time (1000 s at dt = "
@@ -46,8 +47,16 @@ def bench_regular1_solver() -> str:
 
 def bench_regular1_process() -> str:
     with tempfile.TemporaryDirectory() as out:
-        command = [sys.executable, "-m", "tensim.cli", "run", str(CASES / "regular1.yaml"),
-                   "--out", out, "--quiet"]
+        command = [
+            sys.executable,
+            "-m",
+            "tensim.cli",
+            "run",
+            str(CASES / "regular1.yaml"),
+            "--out",
+            out,
+            "--quiet",
+        ]
         subprocess.run(command, check=True, stdin=subprocess.DEVNULL)  # warm every cache
         best = float("inf")
         for _ in range(2):
@@ -65,10 +74,26 @@ def bench_sweep_scaling() -> str:
     timings = {}
     for workers in (1, 2):
         with tempfile.TemporaryDirectory() as out:
-            command = [sys.executable, "-m", "tensim.cli", "sweep", str(CASES / "regular1.yaml"),
-                       "--param", "waves.period", "--values", values, "--workers",
-                       str(workers), "--out", out, "--quiet", "--set", "solver.duration=300",
-                       "--set", "output.transient=200"]
+            command = [
+                sys.executable,
+                "-m",
+                "tensim.cli",
+                "sweep",
+                str(CASES / "regular1.yaml"),
+                "--param",
+                "waves.period",
+                "--values",
+                values,
+                "--workers",
+                str(workers),
+                "--out",
+                out,
+                "--quiet",
+                "--set",
+                "solver.duration=300",
+                "--set",
+                "output.transient=200",
+            ]
             started = time.perf_counter()
             subprocess.run(command, check=True, stdin=subprocess.DEVNULL)
             timings[workers] = time.perf_counter() - started
@@ -87,8 +112,13 @@ def bench_memory_three_hours() -> str:
         "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, "
         "r.summary['realtime_factor'])"
     )
-    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
-                         text=True, stdin=subprocess.DEVNULL)
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        check=True,
+        capture_output=True,
+        text=True,
+        stdin=subprocess.DEVNULL,
+    )
     peak_kib, factor = out.stdout.split()[-2:]
     return (
         f"3-hour irregular run at 0.1 s output: peak memory {int(peak_kib) / 1024:.0f} MiB "
@@ -105,11 +135,18 @@ def bench_riser_moordyn() -> list[str]:
 
 def main() -> int:
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
-    print(f"tensim benchmarks on {os.cpu_count()} cores; "
-          f"user time so far {resource.getrusage(resource.RUSAGE_SELF).ru_utime:.1f} s",
-          flush=True)
-    for bench in (bench_prescribed_stroke, bench_regular1_solver, bench_regular1_process,
-                  bench_sweep_scaling, bench_memory_three_hours):
+    print(
+        f"tensim benchmarks on {os.cpu_count()} cores; "
+        f"user time so far {resource.getrusage(resource.RUSAGE_SELF).ru_utime:.1f} s",
+        flush=True,
+    )
+    for bench in (
+        bench_prescribed_stroke,
+        bench_regular1_solver,
+        bench_regular1_process,
+        bench_sweep_scaling,
+        bench_memory_three_hours,
+    ):
         try:
             print(bench(), flush=True)
         except Exception as exc:  # a benchmark that fails is reported, never fatal

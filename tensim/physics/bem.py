@@ -42,7 +42,7 @@ class BemSettings:
     water_depth: float = math.inf
 
 
-def _capytaine_body(geom: HullGeometry, settings: BemSettings):  # type: ignore[no-untyped-def]
+def _capytaine_body(geom: HullGeometry, settings: BemSettings):
     import capytaine as cpt
 
     quarter = build_quarter_mesh(geom, settings.panel_size, lid=settings.lid)
@@ -124,7 +124,7 @@ def run_bem(
     return _database(ds, ds_inf, quarter, settings, depth)
 
 
-def _database(ds, ds_inf, quarter, settings: BemSettings, depth: float) -> HydroDatabase:  # type: ignore[no-untyped-def]
+def _database(ds, ds_inf, quarter, settings: BemSettings, depth: float) -> HydroDatabase:
     order = {"influenced_dof": list(_CAPYTAINE_DOFS), "radiating_dof": list(_CAPYTAINE_DOFS)}
     added = ds["added_mass"].sel(**order).transpose("omega", "influenced_dof", "radiating_dof")
     damping = (

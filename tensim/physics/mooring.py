@@ -321,8 +321,18 @@ def mooring_force_kernel(
     force = np.zeros(6)
     tensions = np.zeros(fairleads_body.shape[0])
     status = mooring_force_into(
-        x, fairleads_body, anchors, type_index, knots_x, knots_z, coefficients_h,
-        coefficients_v, bounds, force, tensions, np.empty((9, 4)),
+        x,
+        fairleads_body,
+        anchors,
+        type_index,
+        knots_x,
+        knots_z,
+        coefficients_h,
+        coefficients_v,
+        bounds,
+        force,
+        tensions,
+        np.empty((9, 4)),
     )
     return force, tensions, status
 

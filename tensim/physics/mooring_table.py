@@ -64,8 +64,7 @@ class FairleadForceTable:
         for array in (self.spans, self.heights, self.horizontal, self.vertical):
             array.flags.writeable = False  # parameters are immutable (DESIGN rule 3)
         splines = tuple(
-            _spline(self.spans, self.heights, values)
-            for values in (self.horizontal, self.vertical)
+            _spline(self.spans, self.heights, values) for values in (self.horizontal, self.vertical)
         )
         object.__setattr__(self, "_splines", splines)
 
@@ -240,8 +239,13 @@ def load_or_tabulate(
 
 @njit(cache=True)
 def _cubic_basis_into(
-    knots: np.ndarray, x: float, ndu: np.ndarray, left: np.ndarray, right: np.ndarray,
-    values: np.ndarray, slopes: np.ndarray,
+    knots: np.ndarray,
+    x: float,
+    ndu: np.ndarray,
+    left: np.ndarray,
+    right: np.ndarray,
+    values: np.ndarray,
+    slopes: np.ndarray,
 ) -> int:
     """:func:`_cubic_basis` written into work arrays (``ndu`` (4, 4), the others (4,)).
 
@@ -291,15 +295,27 @@ def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarr
     """
     values = np.empty(_DEGREE + 1)
     slopes = np.empty(_DEGREE + 1)
-    span = _cubic_basis_into(knots, x, np.empty((_DEGREE + 1, _DEGREE + 1)),
-                             np.empty(_DEGREE + 1), np.empty(_DEGREE + 1), values, slopes)
+    span = _cubic_basis_into(
+        knots,
+        x,
+        np.empty((_DEGREE + 1, _DEGREE + 1)),
+        np.empty(_DEGREE + 1),
+        np.empty(_DEGREE + 1),
+        values,
+        slopes,
+    )
     return span, values, slopes
 
 
 @njit(cache=True)
 def bicubic_pair_into(
-    knots_x: np.ndarray, knots_z: np.ndarray, coefficients_a: np.ndarray,
-    coefficients_b: np.ndarray, x: float, z: float, work: np.ndarray,
+    knots_x: np.ndarray,
+    knots_z: np.ndarray,
+    coefficients_a: np.ndarray,
+    coefficients_b: np.ndarray,
+    x: float,
+    z: float,
+    work: np.ndarray,
 ) -> tuple[float, float]:
     """Values of two splines on the same knots at (x, z), sharing one basis evaluation.
 

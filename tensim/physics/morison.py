@@ -69,8 +69,20 @@ def morison_force(
 
 
 def morison_point(
-    u: float, w: float, ax: float, az: float, vx: float, vz: float, tx: float, tz: float,
-    diameter: float, length: float, cd_normal: float, ca: float, cd_axial: float, rho: float,
+    u: float,
+    w: float,
+    ax: float,
+    az: float,
+    vx: float,
+    vz: float,
+    tx: float,
+    tz: float,
+    diameter: float,
+    length: float,
+    cd_normal: float,
+    ca: float,
+    cd_axial: float,
+    rho: float,
 ) -> tuple[float, float]:
     """:func:`morison_force` for one segment in a vertical plane, member acceleration zero.
 

@@ -325,8 +325,14 @@ def _wrap(angle: float) -> float:
 
 @njit(cache=True)
 def turning_angles_into(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, bottom_axis: float,
-    top_axis: float, theta: np.ndarray, rate: np.ndarray,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    bottom_axis: float,
+    top_axis: float,
+    theta: np.ndarray,
+    rate: np.ndarray,
 ) -> None:
     """:func:`turning_angles` written into ``theta`` and ``rate`` (N+1,) (no allocation)."""
     n = x.size - 1
@@ -347,7 +353,11 @@ def turning_angles_into(
 
 @njit(cache=True)
 def turning_angles(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, bottom_axis: float,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    bottom_axis: float,
     top_axis: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Turning angles ``theta_i = phi_i - phi_{i-1}`` [rad] and their rates [rad/s], (N+1,).
@@ -364,10 +374,21 @@ def turning_angles(
 
 @njit(cache=True)
 def internal_forces_into(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, rest_length: np.ndarray,
-    ea: np.ndarray, axial_damping: np.ndarray, bend_stiffness: np.ndarray,
-    bend_damping: np.ndarray, bottom_axis: float, top_axis: float, fx: np.ndarray,
-    fz: np.ndarray, theta: np.ndarray, rate: np.ndarray,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    rest_length: np.ndarray,
+    ea: np.ndarray,
+    axial_damping: np.ndarray,
+    bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray,
+    bottom_axis: float,
+    top_axis: float,
+    fx: np.ndarray,
+    fz: np.ndarray,
+    theta: np.ndarray,
+    rate: np.ndarray,
 ) -> None:
     """:func:`internal_forces` written into ``fx``, ``fz`` (N+1,); ``theta``, ``rate`` are
     work arrays (N+1,) left holding the turning angles and rates (no allocation)."""
@@ -396,9 +417,17 @@ def internal_forces_into(
 
 @njit(cache=True)
 def internal_forces(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, rest_length: np.ndarray,
-    ea: np.ndarray, axial_damping: np.ndarray, bend_stiffness: np.ndarray,
-    bend_damping: np.ndarray, bottom_axis: float, top_axis: float,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    rest_length: np.ndarray,
+    ea: np.ndarray,
+    axial_damping: np.ndarray,
+    bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray,
+    bottom_axis: float,
+    top_axis: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Node forces [N] from axial springs, bending springs and structural damping, (N+1,) x 2.
 
@@ -411,8 +440,23 @@ def internal_forces(
     """
     m = x.size
     fx, fz, theta, rate = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
-    internal_forces_into(x, z, vx, vz, rest_length, ea, axial_damping, bend_stiffness,
-                         bend_damping, bottom_axis, top_axis, fx, fz, theta, rate)
+    internal_forces_into(
+        x,
+        z,
+        vx,
+        vz,
+        rest_length,
+        ea,
+        axial_damping,
+        bend_stiffness,
+        bend_damping,
+        bottom_axis,
+        top_axis,
+        fx,
+        fz,
+        theta,
+        rate,
+    )
     return fx, fz
 
 
@@ -544,9 +588,19 @@ def hydro_loads(
 
 @njit(cache=True)
 def hydro_loads_into(
-    x: np.ndarray, z: np.ndarray, vx: np.ndarray, vz: np.ndarray, fluid: np.ndarray,
-    diameter: np.ndarray, wet_length: np.ndarray, cd: float, ca: float, cd_axial: float,
-    rho: float, fx: np.ndarray, fz: np.ndarray,
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    fluid: np.ndarray,
+    diameter: np.ndarray,
+    wet_length: np.ndarray,
+    cd: float,
+    ca: float,
+    cd_axial: float,
+    rho: float,
+    fx: np.ndarray,
+    fz: np.ndarray,
 ) -> None:
     """:func:`hydro_loads` added into ``fx``, ``fz`` (N+1,) without allocating.
 
@@ -567,8 +621,20 @@ def hydro_loads_into(
                 tz += dz / length
         norm = math.sqrt(tx * tx + tz * tz)
         gx, gz = _morison_point(
-            fluid[i, 0], fluid[i, 1], fluid[i, 2], fluid[i, 3], vx[i], vz[i], tx / norm,
-            tz / norm, diameter[i], wet_length[i], cd, ca, cd_axial, rho,
+            fluid[i, 0],
+            fluid[i, 1],
+            fluid[i, 2],
+            fluid[i, 3],
+            vx[i],
+            vz[i],
+            tx / norm,
+            tz / norm,
+            diameter[i],
+            wet_length[i],
+            cd,
+            ca,
+            cd_axial,
+            rho,
         )
         fx[i] += gx
         fz[i] += gz

@@ -446,7 +446,11 @@ KINEMATICS_BLOCK = 4096
 
 
 def sampled_kinematics(
-    field_: WaveField, t0: float, dt: float, n: int, points: np.ndarray,
+    field_: WaveField,
+    t0: float,
+    dt: float,
+    n: int,
+    points: np.ndarray,
     acceleration: bool = True,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """:meth:`WaveField.kinematics` on ``t0 + dt * arange(n)``, built in blocks of

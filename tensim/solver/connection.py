@@ -195,8 +195,23 @@ def riser_top_step(
 
 
 @njit(cache=True)
-def _ring_residual(u, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv, av, stribeck,  # noqa: ANN001, ANN202
-                   viscous, pressure):
+def _ring_residual(
+    u,
+    mass,
+    dt,
+    v_free,
+    v_conn,
+    active,
+    skip,
+    fs,
+    fc,
+    vl,
+    kv,
+    av,
+    stribeck,  # noqa: ANN001, ANN202
+    viscous,
+    pressure,
+):
     """``G(u) = m (u - v_free) / dt - sum_k F_k(v_conn_k - u)`` over active cylinders that are
     not ``skip``-ped (the slip law of one cylinder; F(0) = 0), and ``dG/du``."""
     value = mass * (u - v_free) / dt
@@ -206,8 +221,9 @@ def _ring_residual(u, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv, av
             continue
         v = v_conn[k] - u
         if v != 0.0:
-            force, d_force = slip_friction_raw(v, 1.0, fs, fc, vl, kv, av, stribeck, viscous,
-                                               pressure)
+            force, d_force = slip_friction_raw(
+                v, 1.0, fs, fc, vl, kv, av, stribeck, viscous, pressure
+            )
             value -= force
             slope += d_force
     return value, slope
@@ -215,10 +231,25 @@ def _ring_residual(u, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv, av
 
 @njit(cache=True)
 def ring_step(  # noqa: PLR0913
-    mass: float, dt: float, ring_velocity: float, v_conn: np.ndarray, other_force: float,
-    hydraulic: np.ndarray, active: np.ndarray, fs: float, fc: float, vl: float, kv: float,
-    av: float, stribeck: bool, viscous: bool, pressure: bool, friction: np.ndarray,
-    rate: np.ndarray, stuck: np.ndarray, work: np.ndarray,
+    mass: float,
+    dt: float,
+    ring_velocity: float,
+    v_conn: np.ndarray,
+    other_force: float,
+    hydraulic: np.ndarray,
+    active: np.ndarray,
+    fs: float,
+    fc: float,
+    vl: float,
+    kv: float,
+    av: float,
+    stribeck: bool,
+    viscous: bool,
+    pressure: bool,
+    friction: np.ndarray,
+    rate: np.ndarray,
+    stuck: np.ndarray,
+    work: np.ndarray,
 ) -> float:
     """Moreau step of a tension ring held by several cylinders, each with its own stroke.
 
@@ -267,8 +298,23 @@ def ring_step(  # noqa: PLR0913
         if i < count:
             for k in range(n):
                 skip[k] = active[k] and v_conn[k] == upper
-            g_mid, _ = _ring_residual(upper, mass, dt, v_free, v_conn, active, skip, fs, fc, vl,
-                                      kv, av, stribeck, viscous, pressure)
+            g_mid, _ = _ring_residual(
+                upper,
+                mass,
+                dt,
+                v_free,
+                v_conn,
+                active,
+                skip,
+                fs,
+                fc,
+                vl,
+                kv,
+                av,
+                stribeck,
+                viscous,
+                pressure,
+            )
             group = 0
             for k in range(n):
                 if skip[k]:
@@ -286,8 +332,9 @@ def ring_step(  # noqa: PLR0913
                         stuck[k] = True
                     elif active[k]:
                         rate[k] = v_conn[k] - upper
-                        friction[k], _ = slip_friction_raw(rate[k], 1.0, fs, fc, vl, kv, av,
-                                                           stribeck, viscous, pressure)
+                        friction[k], _ = slip_friction_raw(
+                            rate[k], 1.0, fs, fc, vl, kv, av, stribeck, viscous, pressure
+                        )
                 return solution
             if g_left <= 0.0:
                 lower = upper
@@ -299,20 +346,71 @@ def ring_step(  # noqa: PLR0913
         step = max(abs(v_free), 1e-3)
         if lo == -np.inf:
             lo = (hi if hi != np.inf else v_free) - step
-            while _ring_residual(lo, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv,
-                                 av, stribeck, viscous, pressure)[0] > 0.0:
+            while (
+                _ring_residual(
+                    lo,
+                    mass,
+                    dt,
+                    v_free,
+                    v_conn,
+                    active,
+                    skip,
+                    fs,
+                    fc,
+                    vl,
+                    kv,
+                    av,
+                    stribeck,
+                    viscous,
+                    pressure,
+                )[0]
+                > 0.0
+            ):
                 step *= 2.0
                 lo -= step
         if hi == np.inf:
             hi = lo + step
-            while _ring_residual(hi, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv,
-                                 av, stribeck, viscous, pressure)[0] < 0.0:
+            while (
+                _ring_residual(
+                    hi,
+                    mass,
+                    dt,
+                    v_free,
+                    v_conn,
+                    active,
+                    skip,
+                    fs,
+                    fc,
+                    vl,
+                    kv,
+                    av,
+                    stribeck,
+                    viscous,
+                    pressure,
+                )[0]
+                < 0.0
+            ):
                 step *= 2.0
                 hi += step
         u = 0.5 * (lo + hi)
         for _ in range(_MAX_ITERATIONS):
-            g, dg = _ring_residual(u, mass, dt, v_free, v_conn, active, skip, fs, fc, vl, kv, av,
-                                   stribeck, viscous, pressure)
+            g, dg = _ring_residual(
+                u,
+                mass,
+                dt,
+                v_free,
+                v_conn,
+                active,
+                skip,
+                fs,
+                fc,
+                vl,
+                kv,
+                av,
+                stribeck,
+                viscous,
+                pressure,
+            )
             if g > 0.0:
                 hi = u
             else:
@@ -333,8 +431,9 @@ def ring_step(  # noqa: PLR0913
         if active[k]:
             rate[k] = v_conn[k] - solution
             if rate[k] != 0.0:
-                friction[k], _ = slip_friction_raw(rate[k], 1.0, fs, fc, vl, kv, av, stribeck,
-                                                   viscous, pressure)
+                friction[k], _ = slip_friction_raw(
+                    rate[k], 1.0, fs, fc, vl, kv, av, stribeck, viscous, pressure
+                )
     return solution
 
 

@@ -65,8 +65,7 @@ def _cylinder_arguments(model: CoupledModel) -> tuple[np.ndarray, ...]:
     rd_ref = model.reference_relative_displacement + (heights - centre)
     active = np.arange(tensioner.n_cylinders) < tensioner.n_active
     start = np.full(tensioner.n_cylinders, model.static_stroke)
-    return (np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), active, rd_ref,
-            start)
+    return (np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), active, rd_ref, start)
 
 
 def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any, ...]:
@@ -78,40 +77,111 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
     if model.mooring is not None:
         mooring_arrays = model.mooring.kernel_arrays()
     else:
-        mooring_arrays = (np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0, dtype=np.int64),
-                          np.zeros((1, 4)), np.zeros((1, 4)), np.zeros((1, 1)),
-                          np.zeros((1, 1)), np.zeros((1, 4)))
+        mooring_arrays = (
+            np.zeros((0, 3)),
+            np.zeros((0, 3)),
+            np.zeros(0, dtype=np.int64),
+            np.zeros((1, 4)),
+            np.zeros((1, 4)),
+            np.zeros((1, 1)),
+            np.zeros((1, 1)),
+            np.zeros((1, 4)),
+        )
     blocks = p.radiation.blocks
     block_start = np.concatenate([[0], np.cumsum([b[2] for b in blocks])]).astype(np.int64)
     block_in = np.array([b[1] for b in blocks], dtype=np.int64)
     block_out = np.array([b[0] for b in blocks], dtype=np.int64)
     s0 = tensioner.operating_stroke
-    gas = np.array([tensioner.rod_annulus_area, tensioner.piston_area, tensioner.hp_volume,
-                    tensioner.hp_pressure, tensioner.lp_volume, tensioner.lp_pressure,
-                    tensioner.gas_exponent])
+    gas = np.array(
+        [
+            tensioner.rod_annulus_area,
+            tensioner.piston_area,
+            tensioner.hp_volume,
+            tensioner.hp_pressure,
+            tensioner.lp_volume,
+            tensioner.lp_pressure,
+            tensioner.gas_exponent,
+        ]
+    )
     n, fs, fc, vl, kv, av, stribeck, viscous, pressure = friction_arguments(tensioner)
     drag = p.drag
     return (
-        model.n_steps, model.dt, model.stride, i_stats, i_energy, i_half,
-        np.linalg.inv(p.inertia), p.stiffness, model.platform_constant_force,
-        p.linear_damping, p.quadratic_damping, drag.positions, drag.areas, drag.cd,
-        drag.speed_mask, p.rho, np.ascontiguousarray(phi), np.ascontiguousarray(gamma),
-        np.ascontiguousarray(p.radiation.c), block_start, block_in, block_out, p.wave_load(),
+        model.n_steps,
+        model.dt,
+        model.stride,
+        i_stats,
+        i_energy,
+        i_half,
+        np.linalg.inv(p.inertia),
+        p.stiffness,
+        model.platform_constant_force,
+        p.linear_damping,
+        p.quadratic_damping,
+        drag.positions,
+        drag.areas,
+        drag.cd,
+        drag.speed_mask,
+        p.rho,
+        np.ascontiguousarray(phi),
+        np.ascontiguousarray(gamma),
+        np.ascontiguousarray(p.radiation.c),
+        block_start,
+        block_in,
+        block_out,
+        p.wave_load(),
         p.fluid_velocity,
-        p.dt / 2.0, model.platform_offset.copy(), model.connection, model.heading_vector,
-        model.mooring is not None, *mooring_arrays,
-        riser.rest_length, riser.axial_stiffness, riser.axial_damping, riser.bend_stiffness,
-        riser.bend_damping, riser.added_mass, riser.node_mass, riser.node_weight,
-        riser.hydro_diameter, riser.hydro_length, riser.drag_coefficient,
-        riser.added_mass_coefficient, riser.axial_drag_coefficient, model.riser_fluid,
-        model.load_dt, model.riser_x.copy(), model.riser_z.copy(),
-        gas, tensioner.model == "linear", float(tensioner.gas_force(s0)),
-        float(tensioner.gas_stiffness(s0)), s0, n, fs, fc, vl, kv, av, stribeck, viscous,
-        pressure, tensioner.stroke_limit, tensioner.end_stop_stiffness,
-        tensioner.end_stop_damping, tensioner.end_stop_travel, s0,
-        model.reference_relative_displacement, *_cylinder_arguments(model),
-        buffers["platform"], buffers["scalars"], buffers["mooring"], buffers["tension"],
-        buffers["moment"], buffers["cylinder"], buffers["stats"], buffers["events"],
+        p.dt / 2.0,
+        model.platform_offset.copy(),
+        model.connection,
+        model.heading_vector,
+        model.mooring is not None,
+        *mooring_arrays,
+        riser.rest_length,
+        riser.axial_stiffness,
+        riser.axial_damping,
+        riser.bend_stiffness,
+        riser.bend_damping,
+        riser.added_mass,
+        riser.node_mass,
+        riser.node_weight,
+        riser.hydro_diameter,
+        riser.hydro_length,
+        riser.drag_coefficient,
+        riser.added_mass_coefficient,
+        riser.axial_drag_coefficient,
+        model.riser_fluid,
+        model.load_dt,
+        model.riser_x.copy(),
+        model.riser_z.copy(),
+        gas,
+        tensioner.model == "linear",
+        float(tensioner.gas_force(s0)),
+        float(tensioner.gas_stiffness(s0)),
+        s0,
+        n,
+        fs,
+        fc,
+        vl,
+        kv,
+        av,
+        stribeck,
+        viscous,
+        pressure,
+        tensioner.stroke_limit,
+        tensioner.end_stop_stiffness,
+        tensioner.end_stop_damping,
+        tensioner.end_stop_travel,
+        s0,
+        model.reference_relative_displacement,
+        *_cylinder_arguments(model),
+        buffers["platform"],
+        buffers["scalars"],
+        buffers["mooring"],
+        buffers["tension"],
+        buffers["moment"],
+        buffers["cylinder"],
+        buffers["stats"],
+        buffers["events"],
         buffers["stops"],
     )
 
@@ -124,8 +194,11 @@ def _buffers(model: CoupledModel) -> dict[str, np.ndarray]:
     for name in kernel.STATS:
         if name.endswith("_min"):
             stats[kernel.STAT[name]] = np.inf
-        elif name.endswith("_max") and name not in ("flex_upper_max", "flex_lower_max",
-                                                    "mooring_tension_max"):
+        elif name.endswith("_max") and name not in (
+            "flex_upper_max",
+            "flex_lower_max",
+            "mooring_tension_max",
+        ):
             stats[kernel.STAT[name]] = -np.inf
     return {
         "platform": np.full((n_out, 6), np.nan),
@@ -140,8 +213,9 @@ def _buffers(model: CoupledModel) -> dict[str, np.ndarray]:
     }
 
 
-def simulate(model: CoupledModel, compiled: bool = True) -> tuple[dict[str, np.ndarray], int,
-                                                                  int, float, float]:
+def simulate(
+    model: CoupledModel, compiled: bool = True
+) -> tuple[dict[str, np.ndarray], int, int, float, float]:
     """Run the loop; returns (buffers, status, steps done, detail, wall time [s])."""
     buffers = _buffers(model)
     arguments = _arguments(model, buffers)
@@ -168,8 +242,9 @@ def _failure(model: CoupledModel, status: int, steps: int, detail: float) -> str
     return text
 
 
-def _channels(model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
-              ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+def _channels(
+    model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
+) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     time = model.dt * model.stride * np.arange(n_out)
     channels: dict[str, np.ndarray] = {}
     scalars = buffers["scalars"][:n_out]
@@ -180,8 +255,9 @@ def _channels(model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
     channels["lp_pressure"] = tensioner.lp_pressure_at(channels["stroke"])
     for i, name in enumerate(("surge", "sway", "heave", "roll", "pitch", "yaw")):
         channels[name] = buffers["platform"][:n_out, i]
-    eta = np.interp(time, model.load_dt * np.arange(model.wave_elevation.size),
-                    model.wave_elevation)
+    eta = np.interp(
+        time, model.load_dt * np.arange(model.wave_elevation.size), model.wave_elevation
+    )
     channels["wave_elevation"] = eta
     for line in range(buffers["mooring"].shape[1]):
         channels[f"mooring_tension_{line + 1}"] = buffers["mooring"][:n_out, line]
@@ -190,8 +266,9 @@ def _channels(model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
     return time, channels
 
 
-def _riser_envelopes(model: CoupledModel, channels: dict[str, np.ndarray], keep: np.ndarray
-                     ) -> dict[str, float]:
+def _riser_envelopes(
+    model: CoupledModel, channels: dict[str, np.ndarray], keep: np.ndarray
+) -> dict[str, float]:
     """Bending moment and von Mises stress maxima over the kept output samples [N m, Pa]."""
     riser = model.riser
     z_mid = 0.5 * (model.riser_z[1:] + model.riser_z[:-1])
@@ -209,27 +286,35 @@ def _riser_envelopes(model: CoupledModel, channels: dict[str, np.ndarray], keep:
     }
 
 
-def _summary(model: CoupledModel, buffers: dict[str, np.ndarray], wall: float,
-             steps: int) -> dict[str, Any]:
+def _summary(
+    model: CoupledModel, buffers: dict[str, np.ndarray], wall: float, steps: int
+) -> dict[str, Any]:
     st = dict(zip(kernel.STATS, buffers["stats"], strict=True))
     count = max(st["count"], 1.0)
     summary = summary_defaults()
     mean = st["tension_sum"] / count
     summary.update(
-        case=model.case.name, model=model.tensioner.model,
-        tension_min=st["tension_min"], tension_max=st["tension_max"], tension_mean=mean,
+        case=model.case.name,
+        model=model.tensioner.model,
+        tension_min=st["tension_min"],
+        tension_max=st["tension_max"],
+        tension_mean=mean,
         tension_std=math.sqrt(max(st["tension_sumsq"] / count - mean * mean, 0.0)),
         tension_range=st["tension_max"] - st["tension_min"],
-        stroke_min=st["stroke_min"], stroke_max=st["stroke_max"],
+        stroke_min=st["stroke_min"],
+        stroke_max=st["stroke_max"],
         stroke_mean=st["stroke_sum"] / count,
-        stroke_std=math.sqrt(max(st["stroke_sumsq"] / count - (st["stroke_sum"] / count) ** 2,
-                                 0.0)),
+        stroke_std=math.sqrt(
+            max(st["stroke_sumsq"] / count - (st["stroke_sum"] / count) ** 2, 0.0)
+        ),
         stroke_range=st["stroke_max"] - st["stroke_min"],
-        relative_displacement_min=st["rd_min"], relative_displacement_max=st["rd_max"],
+        relative_displacement_min=st["rd_min"],
+        relative_displacement_max=st["rd_max"],
         stroke_limit_events=int(st["end_stop_events"]),
         mooring_tension_max=st["mooring_tension_max"] if model.mooring is not None else math.nan,
         flex_joint_angle_max=max(st["flex_upper_max"], st["flex_lower_max"]),
-        simulated_time=steps * model.dt, wall_time=wall,
+        simulated_time=steps * model.dt,
+        wall_time=wall,
         realtime_factor=steps * model.dt / wall if wall > 0 else math.inf,
     )
     period = model.cycle_period
@@ -238,19 +323,28 @@ def _summary(model: CoupledModel, buffers: dict[str, np.ndarray], wall: float,
         summary["energy_per_cycle"] = st["friction_work"] * period / energy_time
         summary["tensioner_net_work_per_cycle"] = st["net_work"] * period / energy_time
     summary.update(
-        riser_top_tension_min=st["top_tension_min"], riser_top_tension_max=st["top_tension_max"],
+        riser_top_tension_min=st["top_tension_min"],
+        riser_top_tension_max=st["top_tension_max"],
         riser_bottom_tension_min=st["bottom_tension_min"],
         riser_bottom_tension_max=st["bottom_tension_max"],
         riser_top_angle_range=st["top_angle_max"] - st["top_angle_min"],
         flex_joint_angle_upper_max=st["flex_upper_max"],
         flex_joint_angle_lower_max=st["flex_lower_max"],
-        stuck_fraction=st["stuck_steps"] / count, stick_events=int(st["stick_events"]),
-        static_tension=model.static_tension, static_stroke=model.static_stroke,
+        stuck_fraction=st["stuck_steps"] / count,
+        stick_events=int(st["stick_events"]),
+        static_tension=model.static_tension,
+        static_stroke=model.static_stroke,
         static_relative_displacement=model.static_relative_displacement,
-        static_heave=float(model.platform_offset[2]), transient=model.transient,
+        static_heave=float(model.platform_offset[2]),
+        transient=model.transient,
     )
-    for name in ("work_excitation", "work_radiation", "work_hull_drag", "work_riser_hydro",
-                 "work_structural_damping"):
+    for name in (
+        "work_excitation",
+        "work_radiation",
+        "work_hull_drag",
+        "work_riser_hydro",
+        "work_structural_damping",
+    ):
         summary[name] = st[name]
     summary["work_friction"] = st["friction_work"]
     summary["energy_window"] = energy_time
@@ -267,7 +361,11 @@ def _summary(model: CoupledModel, buffers: dict[str, np.ndarray], wall: float,
         LOG.warning(
             "%s: the tension range differs by %.2f %% between the two halves of the statistics "
             "window (tolerance %.0f %%): not yet steady; lengthen solver.duration or "
-            "output.transient", model.case.name, 100 * drift, 100 * TRANSIENT_TOLERANCE)
+            "output.transient",
+            model.case.name,
+            100 * drift,
+            100 * TRANSIENT_TOLERANCE,
+        )
     return summary
 
 
@@ -295,9 +393,12 @@ def run_coupled(case: Case) -> Result:
         if status == kernel.MOORING_TABLE:
             state = f"heave {channels['heave'][-1]:.4f} m, surge {channels['surge'][-1]:.4f} m"
         else:
-            state = (f"stroke {detail:.4f} m at the failing step; last sample: heave "
-                     f"{channels['heave'][-1]:.4f} m, tension "
-                     f"{channels['tension'][-1] / 1e6:.4f} MN")
-        raise RunError(_failure(model, status, steps, detail), time=t_fail, state=state,
-                       partial=result)
+            state = (
+                f"stroke {detail:.4f} m at the failing step; last sample: heave "
+                f"{channels['heave'][-1]:.4f} m, tension "
+                f"{channels['tension'][-1] / 1e6:.4f} MN"
+            )
+        raise RunError(
+            _failure(model, status, steps, detail), time=t_fail, state=state, partial=result
+        )
     return result

@@ -35,21 +35,58 @@ from tensim.solver.platform_kernel import _loads
 
 # Sampled scalar channels (columns of ``scalars``), in this order.
 SCALARS = (
-    "stroke", "stroke_rate", "tension", "riser_top_tension", "hydraulic_force",
-    "friction_stribeck", "friction_viscous", "friction_pressure", "end_stop_force",
-    "relative_displacement", "riser_top_z", "riser_bottom_tension", "flex_joint_angle_upper",
+    "stroke",
+    "stroke_rate",
+    "tension",
+    "riser_top_tension",
+    "hydraulic_force",
+    "friction_stribeck",
+    "friction_viscous",
+    "friction_pressure",
+    "end_stop_force",
+    "relative_displacement",
+    "riser_top_z",
+    "riser_bottom_tension",
+    "flex_joint_angle_upper",
     "flex_joint_angle_lower",
 )
 # Accumulators of ``stats``.
 STATS = (
-    "tension_min", "tension_max", "tension_sum", "tension_sumsq", "count",
-    "stroke_min", "stroke_max", "rd_min", "rd_max", "top_tension_min", "top_tension_max",
-    "bottom_tension_min", "bottom_tension_max", "mooring_tension_max", "flex_upper_max",
-    "flex_lower_max", "first_half_min", "first_half_max", "second_half_min",
-    "second_half_max", "net_work", "friction_work", "stuck_steps", "stroke_sum",
-    "stroke_sumsq", "top_angle_min", "top_angle_max", "energy_time", "stick_events",
-    "end_stop_events", "work_excitation", "work_radiation", "work_hull_drag",
-    "work_riser_hydro", "work_structural_damping",
+    "tension_min",
+    "tension_max",
+    "tension_sum",
+    "tension_sumsq",
+    "count",
+    "stroke_min",
+    "stroke_max",
+    "rd_min",
+    "rd_max",
+    "top_tension_min",
+    "top_tension_max",
+    "bottom_tension_min",
+    "bottom_tension_max",
+    "mooring_tension_max",
+    "flex_upper_max",
+    "flex_lower_max",
+    "first_half_min",
+    "first_half_max",
+    "second_half_min",
+    "second_half_max",
+    "net_work",
+    "friction_work",
+    "stuck_steps",
+    "stroke_sum",
+    "stroke_sumsq",
+    "top_angle_min",
+    "top_angle_max",
+    "energy_time",
+    "stick_events",
+    "end_stop_events",
+    "work_excitation",
+    "work_radiation",
+    "work_hull_drag",
+    "work_riser_hydro",
+    "work_structural_damping",
 )
 STAT = {name: i for i, name in enumerate(STATS)}
 # Status codes returned by the kernel.
@@ -91,8 +128,20 @@ def _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, work, 
 
 
 @njit(cache=True)
-def _implicit_axial_damping(vx, vz, rx, rz, gx, gz, dt, node_mass, added_mass, axial_damping,  # noqa: ANN001, ANN202
-                            w_inv, g):
+def _implicit_axial_damping(
+    vx,
+    vz,
+    rx,
+    rz,
+    gx,
+    gz,
+    dt,
+    node_mass,
+    added_mass,
+    axial_damping,  # noqa: ANN001, ANN202
+    w_inv,
+    g,
+):
     """Interior riser velocities with the axial dashpots implicit (block-tridiagonal solve).
 
     ``(M_i + dt (D_i + D_{i-1})) v_i - dt D_i v_{i+1} - dt D_{i-1} v_{i-1} = M_i v_i + dt g_i``
@@ -203,16 +252,94 @@ def _minmax(stats, i_min, value):  # noqa: ANN001, ANN202
 
 @njit(cache=True)
 def run_kernel(  # noqa: PLR0913, PLR0915
-    n_steps, dt, stride, i_stats, i_energy, i_half,
-    inv, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho, phi, gamma, cr,
-    block_start, block_in, block_out, exc, ufl, half_dt, x_platform, connection, d,
-    has_mooring, fairleads, anchors, type_index, knots_x, knots_z, coef_h, coef_v, bounds,
-    rest_length, ea, axial_damping, bend_stiffness, bend_damping, added_mass, node_mass,
-    node_weight, diameter, wet_length, cd_r, ca_r, cdax_r, fluid, load_dt, rx, rz,
-    gas, linear, f_lin, k_lin, s_lin, n_active, fs, fc, vl, kv, av, stribeck, viscous,
-    pressure, limit, es_k, es_c, travel, s_ref, rd_ref, cyl_x, cyl_y, active, rd_ref_cyl,
-    s_start_cyl, out_platform, scalars, out_mooring, out_tension, out_moment, out_cylinder,
-    stats, events, stop_events,
+    n_steps,
+    dt,
+    stride,
+    i_stats,
+    i_energy,
+    i_half,
+    inv,
+    stiffness,
+    fconst,
+    blin,
+    bquad,
+    pos,
+    area,
+    cd,
+    mask,
+    rho,
+    phi,
+    gamma,
+    cr,
+    block_start,
+    block_in,
+    block_out,
+    exc,
+    ufl,
+    half_dt,
+    x_platform,
+    connection,
+    d,
+    has_mooring,
+    fairleads,
+    anchors,
+    type_index,
+    knots_x,
+    knots_z,
+    coef_h,
+    coef_v,
+    bounds,
+    rest_length,
+    ea,
+    axial_damping,
+    bend_stiffness,
+    bend_damping,
+    added_mass,
+    node_mass,
+    node_weight,
+    diameter,
+    wet_length,
+    cd_r,
+    ca_r,
+    cdax_r,
+    fluid,
+    load_dt,
+    rx,
+    rz,
+    gas,
+    linear,
+    f_lin,
+    k_lin,
+    s_lin,
+    n_active,
+    fs,
+    fc,
+    vl,
+    kv,
+    av,
+    stribeck,
+    viscous,
+    pressure,
+    limit,
+    es_k,
+    es_c,
+    travel,
+    s_ref,
+    rd_ref,
+    cyl_x,
+    cyl_y,
+    active,
+    rd_ref_cyl,
+    s_start_cyl,
+    out_platform,
+    scalars,
+    out_mooring,
+    out_tension,
+    out_moment,
+    out_cylinder,
+    stats,
+    events,
+    stop_events,
 ):  # noqa: ANN001, ANN201
     """The coupled loop (module docstring). Returns (status, step, detail)."""
     nn = rx.size
@@ -258,8 +385,20 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     ring_work = np.zeros(n_cyl)
     for k in range(n_cyl):
         if active[k]:
-            hyd_cyl[k] = _gas_force(s_cyl[k], gas[0], gas[1], gas[2], gas[3], gas[4], gas[5],
-                                    gas[6], linear, f_lin, k_lin, s_lin)
+            hyd_cyl[k] = _gas_force(
+                s_cyl[k],
+                gas[0],
+                gas[1],
+                gas[2],
+                gas[3],
+                gas[4],
+                gas[5],
+                gas[6],
+                linear,
+                f_lin,
+                k_lin,
+                s_lin,
+            )
             tens_cyl[k] = hyd_cyl[k]
     stroke = s_ref + (x[2] + x[3] * cy - x[4] * cx + cz - rz[top]) - rd_ref
     rate = 0.0
@@ -278,36 +417,65 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         # ---- loads at t from the state at t ----
         tilt = x[4] * d[0] - x[3] * d[1]
         top_axis = 0.5 * math.pi - tilt
-        internal_forces_into(rx, rz, vx, vz, rest_length, ea, no_damping, bend_stiffness,
-                             bend_damping, 0.5 * math.pi, top_axis, fx, fz, theta, theta_rate)
+        internal_forces_into(
+            rx,
+            rz,
+            vx,
+            vz,
+            rest_length,
+            ea,
+            no_damping,
+            bend_stiffness,
+            bend_damping,
+            0.5 * math.pi,
+            top_axis,
+            fx,
+            fz,
+            theta,
+            theta_rate,
+        )
         _interp_into(fluid, t / load_dt, kin)
         for i in range(nn):
             hx[i] = -fx[i]
             hz[i] = -fz[i]
-        hydro_loads_into(rx, rz, vx, vz, kin, diameter, wet_length, cd_r, ca_r, cdax_r, rho,
-                         fx, fz)
+        hydro_loads_into(rx, rz, vx, vz, kin, diameter, wet_length, cd_r, ca_r, cdax_r, rho, fx, fz)
         for i in range(nn):
             hx[i] += fx[i]
             hz[i] += fz[i]
         # riser observables of this state (effective tension includes the dashpot)
         dx0, dz0 = rx[1] - rx[0], rz[1] - rz[0]
         l0 = math.sqrt(dx0 * dx0 + dz0 * dz0)
-        bottom_t = ea[0] * (l0 - rest_length[0]) / rest_length[0] + axial_damping[0] * (
-            vx[1] * dx0 + vz[1] * dz0) / l0
+        bottom_t = (
+            ea[0] * (l0 - rest_length[0]) / rest_length[0]
+            + axial_damping[0] * (vx[1] * dx0 + vz[1] * dz0) / l0
+        )
         dxt, dzt = rx[top] - rx[top - 1], rz[top] - rz[top - 1]
         lt = math.sqrt(dxt * dxt + dzt * dzt)
         top_rate = ((vx[top] - vx[top - 1]) * dxt + (vz[top] - vz[top - 1]) * dzt) / lt
-        top_t = ea[top - 1] * (lt - rest_length[top - 1]) / rest_length[top - 1] \
+        top_t = (
+            ea[top - 1] * (lt - rest_length[top - 1]) / rest_length[top - 1]
             + axial_damping[top - 1] * top_rate
+        )
         flex_lower = math.atan2(dx0, dz0)  # chord angles of the end elements from vertical
         top_angle = math.atan2(dxt, dzt)
         flex_upper = top_angle - tilt
         z_conn = x[2] + x[3] * cy - x[4] * cx + cz
         rd = z_conn - rz[top]
         if has_mooring:
-            moor_status = mooring_force_into(x, fairleads, anchors, type_index, knots_x,
-                                             knots_z, coef_h, coef_v, bounds, f_moor, moor_t,
-                                             spline_work)
+            moor_status = mooring_force_into(
+                x,
+                fairleads,
+                anchors,
+                type_index,
+                knots_x,
+                knots_z,
+                coef_h,
+                coef_v,
+                bounds,
+                f_moor,
+                moor_t,
+                spline_work,
+            )
             if moor_status >= 0:
                 return MOORING_TABLE, step, float(moor_status)
         # ---- output sample and statistics of the state at t ----
@@ -319,8 +487,20 @@ def run_kernel(  # noqa: PLR0913, PLR0915
                 out_cylinder[j, k] = s_cyl[k] if active[k] else np.nan
                 if active[k]:
                     es += _end_stop(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
-                    a, b, c = _friction_parts(fric_cyl[k], rate_cyl[k], stuck_cyl[k], 1.0, fs,
-                                              fc, vl, kv, av, stribeck, viscous, pressure)
+                    a, b, c = _friction_parts(
+                        fric_cyl[k],
+                        rate_cyl[k],
+                        stuck_cyl[k],
+                        1.0,
+                        fs,
+                        fc,
+                        vl,
+                        kv,
+                        av,
+                        stribeck,
+                        viscous,
+                        pressure,
+                    )
                     fa, fb, fcp = fa + a, fb + b, fcp + c
             row = scalars[j]
             row[0], row[1], row[2], row[3] = stroke, rate, tension, top_t
@@ -333,9 +513,12 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             for e in range(nn - 1):
                 ddx, ddz = rx[e + 1] - rx[e], rz[e + 1] - rz[e]
                 length = math.sqrt(ddx * ddx + ddz * ddz)
-                out_tension[j, e] = ea[e] * (length - rest_length[e]) / rest_length[e] + \
-                    axial_damping[e] * ((vx[e + 1] - vx[e]) * ddx + (vz[e + 1] - vz[e]) * ddz) \
+                out_tension[j, e] = (
+                    ea[e] * (length - rest_length[e]) / rest_length[e]
+                    + axial_damping[e]
+                    * ((vx[e + 1] - vx[e]) * ddx + (vz[e + 1] - vz[e]) * ddz)
                     / length
+                )
         if step >= i_stats:
             _minmax(stats, 0, tension)
             stats[2] += tension
@@ -402,8 +585,9 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             vz_old[i] = vz[i]
         for i in range(1, top):
             fz[i] -= node_weight[i]
-        _implicit_axial_damping(vx, vz, rx, rz, fx, fz, dt, node_mass, added_mass, axial_damping,
-                                w_inv, g_work)
+        _implicit_axial_damping(
+            vx, vz, rx, rz, fx, fz, dt, node_mass, added_mass, axial_damping, w_inv, g_work
+        )
         for i in range(1, top):
             rx[i] += dt * vx[i]
             rz[i] += dt * vz[i]
@@ -417,21 +601,53 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             vconn_cyl[k] = v[2] + v[3] * cyl_y[k] - v[4] * cyl_x[k]
             hyd_cyl[k] = 0.0
             if active[k]:
-                hyd_cyl[k] = _gas_force(s_cyl[k], gas[0], gas[1], gas[2], gas[3], gas[4],
-                                        gas[5], gas[6], linear, f_lin, k_lin, s_lin) + _end_stop(
-                    s_cyl[k], rate_cyl[k], limit, es_k, es_c)
+                hyd_cyl[k] = _gas_force(
+                    s_cyl[k],
+                    gas[0],
+                    gas[1],
+                    gas[2],
+                    gas[3],
+                    gas[4],
+                    gas[5],
+                    gas[6],
+                    linear,
+                    f_lin,
+                    k_lin,
+                    s_lin,
+                ) + _end_stop(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
                 hyd_force += hyd_cyl[k]
             prev_rate[k] = rate_cyl[k]
             prev_stuck[k] = stuck_cyl[k]
-        damp_top = axial_damping[top - 1] * (
-            (vx[top] - vx[top - 1]) * dxt + (vz[top] - vz[top - 1]) * dzt) / (lt * lt)
+        damp_top = (
+            axial_damping[top - 1]
+            * ((vx[top] - vx[top - 1]) * dxt + (vz[top] - vz[top - 1]) * dzt)
+            / (lt * lt)
+        )
         other = fz[top] - node_weight[top] - damp_top * dzt
         vx[top] = (new_top_x - rx[top]) / dt
         rx[top] = new_top_x
         was_stuck = any_stuck
-        vz[top] = ring_step(node_mass[top], dt, vz[top], vconn_cyl, other, hyd_cyl, active, fs,
-                            fc, vl, kv, av, stribeck, viscous, pressure, fric_cyl, rate_cyl,
-                            stuck_cyl, ring_work)
+        vz[top] = ring_step(
+            node_mass[top],
+            dt,
+            vz[top],
+            vconn_cyl,
+            other,
+            hyd_cyl,
+            active,
+            fs,
+            fc,
+            vl,
+            kv,
+            av,
+            stribeck,
+            viscous,
+            pressure,
+            fric_cyl,
+            rate_cyl,
+            stuck_cyl,
+            ring_work,
+        )
         rz[top] += dt * vz[top]
         friction = 0.0
         any_stuck = False
@@ -446,8 +662,9 @@ def run_kernel(  # noqa: PLR0913, PLR0915
                     # continuous-time limit at the onset: this cylinder's friction at +-B1
                     newly_stuck = True
                     onset_shift += math.copysign(bound, prev_rate[k]) - fric_cyl[k]
-            s_cyl[k] = s_ref + (x[2] + x[3] * cyl_y[k] - x[4] * cyl_x[k] + cz - rz[top]) \
-                - rd_ref_cyl[k]
+            s_cyl[k] = (
+                s_ref + (x[2] + x[3] * cyl_y[k] - x[4] * cyl_x[k] + cz - rz[top]) - rd_ref_cyl[k]
+            )
         tension = hyd_force + friction
         z_conn = x[2] + x[3] * cy - x[4] * cx + cz
         stroke = s_ref + (z_conn - rz[top]) - rd_ref
@@ -487,7 +704,8 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             for e in range(nn - 1):
                 ddx, ddz = rx[e + 1] - rx[e], rz[e + 1] - rz[e]
                 stretch = ((vx[e + 1] - vx[e]) * ddx + (vz[e + 1] - vz[e]) * ddz) / math.sqrt(
-                    ddx * ddx + ddz * ddz)
+                    ddx * ddx + ddz * ddz
+                )
                 damping_power += axial_damping[e] * stretch * stretch
             for e in range(nn):
                 damping_power += bend_damping[e] * theta_rate[e] * theta_rate[e]

@@ -102,8 +102,9 @@ def cylinder_positions(connection: np.ndarray, radius: float, n: int) -> np.ndar
     """Body-frame (x, y) [m] of ``n`` cylinders on a circle of ``radius`` around the
     connection point, the first at azimuth 0 (``tensioner.cylinder_radius``)."""
     azimuth = 2.0 * math.pi * np.arange(n) / n
-    return np.column_stack([connection[0] + radius * np.cos(azimuth),
-                            connection[1] + radius * np.sin(azimuth)])
+    return np.column_stack(
+        [connection[0] + radius * np.cos(azimuth), connection[1] + radius * np.sin(azimuth)]
+    )
 
 
 def connection_height(offset: np.ndarray, connection: np.ndarray) -> float:
@@ -154,7 +155,12 @@ def check_time_step(case: Case, riser: RiserModel) -> None:
 
 
 def _riser_fluid(
-    case: Case, field_: WaveField, x: np.ndarray, z: np.ndarray, d: np.ndarray, n_load: int,
+    case: Case,
+    field_: WaveField,
+    x: np.ndarray,
+    z: np.ndarray,
+    d: np.ndarray,
+    n_load: int,
     load_dt: float,
 ) -> np.ndarray:
     """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] at static riser nodes."""
@@ -172,8 +178,11 @@ def _riser_fluid(
     current = case.environment.current
     if current is not None:
         flow = current_velocity(
-            np.minimum(z, 0.0), current.surface_speed, math.radians(current.heading_deg),
-            current.exponent, case.environment.water_depth,
+            np.minimum(z, 0.0),
+            current.surface_speed,
+            math.radians(current.heading_deg),
+            current.exponent,
+            case.environment.water_depth,
         )
         out[..., 0] += flow[:, 0] * d[0] + flow[:, 1] * d[1]
     out[:, z > 0.0, :] = 0.0  # nodes in air
@@ -188,13 +197,19 @@ def _mooring(case: Case) -> MooringSystem | None:
     env = case.environment
     source = Path(case.source)
     return build_mooring(
-        case.mooring, env.water_depth, env.water_density, env.gravity,
+        case.mooring,
+        env.water_depth,
+        env.water_density,
+        env.gravity,
         mooring_cache_dir(source if source.exists() else Path.cwd() / "case.yaml"),
     )
 
 
 def _failed_state(
-    riser: RiserModel, tensioner: Tensioner, top_x: float, z_connection: float,
+    riser: RiserModel,
+    tensioner: Tensioner,
+    top_x: float,
+    z_connection: float,
     reference: tuple[float, float],
 ) -> tuple[np.ndarray, np.ndarray, float, float]:
     """Riser shape and tension with ``n_active`` cylinders on the intact stroke law.
@@ -212,8 +227,10 @@ def _failed_state(
         if abs(new - tension) < 1e-10 * abs(tension):
             return x, z, new, stroke
         tension = 0.5 * (tension + new)
-    raise CaseError(f"tensioner.n_failed: no static equilibrium with {tensioner.n_active} "
-                    "cylinders (the stroke law does not converge)")
+    raise CaseError(
+        f"tensioner.n_failed: no static equilibrium with {tensioner.n_active} "
+        "cylinders (the stroke law does not converge)"
+    )
 
 
 def build_coupled_model(case: Case) -> CoupledModel:
@@ -227,12 +244,14 @@ def build_coupled_model(case: Case) -> CoupledModel:
     connection = np.array(case.tensioner.platform_connection, dtype=float)
     d = _heading_vector(case)
 
-    intact_tension = tensioner.n_cylinders * float(tensioner.hydraulic_force(
-        tensioner.operating_stroke))
+    intact_tension = tensioner.n_cylinders * float(
+        tensioner.hydraulic_force(tensioner.operating_stroke)
+    )
     mooring_down = -float(mooring.static_force()[2]) if mooring is not None else 0.0
     # the platform model samples its loads at half its dt: 2 LOAD_DT puts them on the load grid
-    load_case = case.model_copy(update={"solver": case.solver.model_copy(
-        update={"dt": 2.0 * LOAD_DT})})
+    load_case = case.model_copy(
+        update={"solver": case.solver.model_copy(update={"dt": 2.0 * LOAD_DT})}
+    )
     platform = build_platform_model(load_case, external_vertical_load=intact_tension + mooring_down)
     # hull-drag fluid velocities in single precision: a 3-hour record at 140 strips is
     # 360 MB in double (SPEC Sec. 12 memory target: a 3-hour run under 1 GB)
@@ -251,11 +270,14 @@ def build_coupled_model(case: Case) -> CoupledModel:
     if tensioner.n_failed:
         for _ in range(STATIC_ITERATIONS):
             x, z, tension, stroke = _failed_state(
-                riser, tensioner, connection_horizontal(offset, connection, d),
-                connection_height(offset, connection), reference)
+                riser,
+                tensioner,
+                connection_horizontal(offset, connection, d),
+                connection_height(offset, connection),
+                reference,
+            )
             previous = offset.copy()
-            offset = _platform_equilibrium(platform, constant, mooring, tension, connection,
-                                           offset)
+            offset = _platform_equilibrium(platform, constant, mooring, tension, connection, offset)
             if np.max(np.abs(offset - previous)) < 1e-8:
                 break
     rd = connection_height(offset, connection) - float(z[-1])
@@ -263,35 +285,59 @@ def build_coupled_model(case: Case) -> CoupledModel:
     assert reference is not None
     LOG.info(
         "statics: tension %.4f MN, stroke %.4f m, relative displacement %.4f m, heave %.4f m",
-        tension / 1e6, stroke, rd, offset[2],
+        tension / 1e6,
+        stroke,
+        rd,
+        offset[2],
     )
     solver = case.solver
     n_steps = int(round(solver.duration / solver.dt))
     stride = max(1, int(round(case.output.dt / solver.dt)))
-    field_ = build_wave_field(case.waves, env.water_depth, env.gravity, solver.duration,
-                              solver.ramp, env.water_density)
+    field_ = build_wave_field(
+        case.waves, env.water_depth, env.gravity, solver.duration, solver.ramp, env.water_density
+    )
     n_load = int(math.ceil(solver.duration / LOAD_DT)) + 2
     fluid = _riser_fluid(case, field_, x, z, d, n_load, LOAD_DT)
     eta = field_.elevation(0.0, LOAD_DT, n_load, np.zeros(1), np.zeros(1))[:, 0]
     eta = eta * np.asarray(ramp_factor(LOAD_DT * np.arange(n_load), field_.ramp_duration))
     return CoupledModel(
-        case=case, dt=solver.dt, n_steps=n_steps, stride=stride,
-        transient=case.output.transient, cycle_period=_cycle_period(case), load_dt=LOAD_DT,
-        tensioner=tensioner, riser=riser, mooring=mooring, platform=platform, waves=field_,
-        heading_vector=d, connection=connection,
-        cylinders=cylinder_positions(connection, case.tensioner.cylinder_radius,
-                                     tensioner.n_cylinders),
-        platform_offset=offset, riser_x=x, riser_z=z,
-        static_tension=tension, static_stroke=stroke,
-        reference_relative_displacement=reference[0], static_relative_displacement=rd,
+        case=case,
+        dt=solver.dt,
+        n_steps=n_steps,
+        stride=stride,
+        transient=case.output.transient,
+        cycle_period=_cycle_period(case),
+        load_dt=LOAD_DT,
+        tensioner=tensioner,
+        riser=riser,
+        mooring=mooring,
+        platform=platform,
+        waves=field_,
+        heading_vector=d,
+        connection=connection,
+        cylinders=cylinder_positions(
+            connection, case.tensioner.cylinder_radius, tensioner.n_cylinders
+        ),
+        platform_offset=offset,
+        riser_x=x,
+        riser_z=z,
+        static_tension=tension,
+        static_stroke=stroke,
+        reference_relative_displacement=reference[0],
+        static_relative_displacement=rd,
         riser_fluid=fluid,
-        wave_elevation=eta, platform_constant_force=constant,
+        wave_elevation=eta,
+        platform_constant_force=constant,
     )
 
 
 def _platform_equilibrium(
-    platform: PlatformModel, constant: np.ndarray, mooring: MooringSystem | None,
-    tension: float, connection: np.ndarray, x0: np.ndarray,
+    platform: PlatformModel,
+    constant: np.ndarray,
+    mooring: MooringSystem | None,
+    tension: float,
+    connection: np.ndarray,
+    x0: np.ndarray,
 ) -> np.ndarray:
     """Platform offset (6,) under hydrostatics, mooring and the tensioner's reaction."""
     from tensim.solver.statics import solve_platform_equilibrium

@@ -43,8 +43,9 @@ def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask,
         rel0 = ufl[e, 0] - (v[0] + v[4] * r2 - v[5] * r1)
         rel1 = ufl[e, 1] - (v[1] + v[5] * r0 - v[3] * r2)
         rel2 = ufl[e, 2] - (v[2] + v[3] * r1 - v[4] * r0)
-        speed = np.sqrt(mask[e, 0] * rel0 * rel0 + mask[e, 1] * rel1 * rel1
-                        + mask[e, 2] * rel2 * rel2)
+        speed = np.sqrt(
+            mask[e, 0] * rel0 * rel0 + mask[e, 1] * rel1 * rel1 + mask[e, 2] * rel2 * rel2
+        )
         k = 0.5 * rho * speed
         fe0 = k * cd[e, 0] * area[e, 0] * rel0
         fe1 = k * cd[e, 1] * area[e, 1] * rel1
@@ -231,11 +232,11 @@ def _common(model: PlatformModel) -> tuple:
 def simulate_state_space(model: PlatformModel) -> np.ndarray:
     """Displacements (n+1, 6), state-space radiation."""
     ss = model.radiation
-    return _run_state_space(*_common(model), ss.a, ss.b, ss.c)
+    return _run_state_space(*_common(model), ss.a, ss.b, ss.c)  # type: ignore[call-arg]
 
 
 def simulate_convolution(model: PlatformModel) -> np.ndarray:
     """Displacements (n+1, 6), radiation by convolution of K(t) (half-step samples)."""
     if model.kernel.shape[0] < 3:
         raise ValueError("the model was built without K(t) samples (radiation.method)")
-    return _run_convolution(*_common(model), np.ascontiguousarray(model.kernel))
+    return _run_convolution(*_common(model), np.ascontiguousarray(model.kernel))  # type: ignore[call-arg]

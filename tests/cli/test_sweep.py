@@ -195,10 +195,26 @@ def test_wave_period_sweep_of_the_regular_case_pool_and_dask_agree(tmp_path, cas
     """Issue 7: a 6-point wave-period sweep of the coupled regular case (short duration)
     gives identical summary rows through the process pool and a Dask LocalCluster."""
     pytest.importorskip("dask.distributed")
-    short = ["--set", "solver.duration=40", "--set", "output.transient=20",
-             "--set", "solver.ramp=10"]
-    common = ["sweep", str(cases_dir / "regular1.yaml"), "--param", "waves.period",
-              "--values", "8:13:1", "--workers", "2", "--quiet", *short]
+    short = [
+        "--set",
+        "solver.duration=40",
+        "--set",
+        "output.transient=20",
+        "--set",
+        "solver.ramp=10",
+    ]
+    common = [
+        "sweep",
+        str(cases_dir / "regular1.yaml"),
+        "--param",
+        "waves.period",
+        "--values",
+        "8:13:1",
+        "--workers",
+        "2",
+        "--quiet",
+        *short,
+    ]
     pool = CliRunner().invoke(app, [*common, "--out", str(tmp_path / "pool")])
     assert pool.exit_code == 0, pool.output
     dask = CliRunner().invoke(app, [*common, "--local-cluster", "--out", str(tmp_path / "dask")])

@@ -114,6 +114,9 @@ def test_fast_unit_table_agrees_with_pint():
     spelled = {"m2": "m**2", "m3": "m**3", "kg/m3": "kg/m**3", "N/m": "N/m", "t": "tonne"}
     for unit, (factor, kind) in COMMON_UNITS.items():
         quantity = registry().Quantity(2.5, spelled.get(unit, unit))
-        reference = quantity.to("radian").magnitude if kind == "angle" else (
-            quantity.to_base_units().magnitude)
+        reference = (
+            quantity.to("radian").magnitude
+            if kind == "angle"
+            else (quantity.to_base_units().magnitude)
+        )
         assert math.isclose(2.5 * factor, reference, rel_tol=1e-12), unit

@@ -23,8 +23,27 @@ def _ring(u0, v_conn, other, hydraulic, active):
     n = v_conn.size
     friction, rate = np.zeros(n), np.zeros(n)
     stuck = np.zeros(n, dtype=np.bool_)
-    u = ring_step(MASS, DT, u0, v_conn, other, hydraulic, active, FS, FC, VL, KV, AV, True,
-                  True, True, friction, rate, stuck, np.zeros(n))
+    u = ring_step(
+        MASS,
+        DT,
+        u0,
+        v_conn,
+        other,
+        hydraulic,
+        active,
+        FS,
+        FC,
+        VL,
+        KV,
+        AV,
+        True,
+        True,
+        True,
+        friction,
+        rate,
+        stuck,
+        np.zeros(n),
+    )
     return u, friction, rate, stuck
 
 
@@ -34,10 +53,12 @@ def test_coincident_cylinders_reproduce_the_single_contact_step():
         u0 = rng.normal(0, 0.3)
         vc = rng.normal(0, 0.3) * rng.choice([1.0, 1e-3, 1e-6])
         other, hyd = rng.normal(-6.0e6, 2e5), 2.05e6 + rng.normal(0, 1e5)
-        f1, _, stuck1, u1 = riser_top_step(MASS, DT, u0, vc, other, 3 * hyd, 3.0, FS, FC, VL,
-                                           KV, AV, True, True, True)
-        u2, friction, _, stuck = _ring(u0, np.full(3, vc), other, np.full(3, hyd),
-                                       np.ones(3, dtype=np.bool_))
+        f1, _, stuck1, u1 = riser_top_step(
+            MASS, DT, u0, vc, other, 3 * hyd, 3.0, FS, FC, VL, KV, AV, True, True, True
+        )
+        u2, friction, _, stuck = _ring(
+            u0, np.full(3, vc), other, np.full(3, hyd), np.ones(3, dtype=np.bool_)
+        )
         assert u2 == pytest.approx(u1, abs=1e-12)
         assert friction.sum() == pytest.approx(f1, abs=1e-6)
         assert bool(stuck.all()) == stuck1 == bool(stuck.any())
@@ -68,8 +89,9 @@ def test_distinct_cylinders_satisfy_the_inclusion():
 
 def test_failed_cylinders_carry_nothing():
     active = np.array([True, True, False])
-    u, friction, rate, stuck = _ring(0.1, np.array([0.1, 0.1, 0.1]), -4.2e6,
-                                     np.array([2.05e6, 2.05e6, 2.05e6]), active)
+    u, friction, rate, stuck = _ring(
+        0.1, np.array([0.1, 0.1, 0.1]), -4.2e6, np.array([2.05e6, 2.05e6, 2.05e6]), active
+    )
     assert friction[2] == 0.0 and rate[2] == 0.0 and not stuck[2]
     v_free = 0.1 + DT * (-4.2e6 + 4.1e6) / MASS
     assert MASS * (u - v_free) / DT == pytest.approx(friction[:2].sum(), rel=1e-12)

@@ -12,9 +12,10 @@ from tensim.solver.platform import build_platform_model, simulate, simulate_nump
 
 def test_kernel_matches_numpy_path_with_drag_and_waves(cases_dir):
     """Same equations, two implementations: agreement to round-off (1e-9 of the motion)."""
-    case = load_case(cases_dir / "platform_regular.yaml",
-                     ["solver.duration=40", "solver.dt=0.1", "output.transient=0",
-                      "waves.period=10"])
+    case = load_case(
+        cases_dir / "platform_regular.yaml",
+        ["solver.duration=40", "solver.dt=0.1", "output.transient=0", "waves.period=10"],
+    )
     model = build_platform_model(case)
     fast = simulate(model, "state_space")
     slow = simulate_numpy(model)

@@ -274,8 +274,22 @@ def test_allocation_free_hydro_loads_match_the_vectorised_ones():
     diameter = np.full(n + 1, 0.5334)
     wet = np.full(n + 1, 25.0)
     wet[-1] = 0.0
-    ref_x, ref_z = hydro_loads(x, z, vx, vz, fluid[:, 0], fluid[:, 1], fluid[:, 2],
-                               fluid[:, 3], diameter, wet, 1.2, 1.0, 0.008, 1025.0)
+    ref_x, ref_z = hydro_loads(
+        x,
+        z,
+        vx,
+        vz,
+        fluid[:, 0],
+        fluid[:, 1],
+        fluid[:, 2],
+        fluid[:, 3],
+        diameter,
+        wet,
+        1.2,
+        1.0,
+        0.008,
+        1025.0,
+    )
     fx, fz = np.zeros(n + 1), np.zeros(n + 1)
     hydro_loads_into(x, z, vx, vz, fluid, diameter, wet, 1.2, 1.0, 0.008, 1025.0, fx, fz)
     np.testing.assert_allclose(fx, ref_x, rtol=1e-12, atol=1e-9)

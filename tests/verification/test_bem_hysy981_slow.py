@@ -18,7 +18,12 @@ def test_tensim_hydro_reproduces_shipped_database(cases_dir, tmp_path):
     shutil.copy(cases_dir / "hull" / "hysy981.yaml", hull / "hysy981.yaml")
     path = run_hydro(hull / "hysy981.yaml", [])
     new, shipped = load_database(path), load_database(cases_dir / "hydro" / "hysy981.nc")
-    for name in ("added_mass", "radiation_damping", "excitation", "added_mass_infinite",
-                 "hydrostatic_stiffness"):
+    for name in (
+        "added_mass",
+        "radiation_damping",
+        "excitation",
+        "added_mass_infinite",
+        "hydrostatic_stiffness",
+    ):
         a, b = getattr(new, name), getattr(shipped, name)
         assert np.allclose(a, b, rtol=1e-6, atol=1e-9 * np.max(np.abs(b))), name

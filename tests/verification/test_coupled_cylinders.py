@@ -38,13 +38,21 @@ def test_strokes_follow_the_platform_rotation(offset_run):
 
 def test_energy_balance_with_offset_cylinders(offset_run):
     s = offset_run.summary
-    net = (s["work_excitation"] + s["work_radiation"] + s["work_hull_drag"]
-           + s["work_riser_hydro"] - s["work_structural_damping"] - s["work_friction"])
+    net = (
+        s["work_excitation"]
+        + s["work_radiation"]
+        + s["work_hull_drag"]
+        + s["work_riser_hydro"]
+        - s["work_structural_damping"]
+        - s["work_friction"]
+    )
     assert abs(net) < 0.02 * s["work_excitation"]
 
 
 def test_radius_zero_gives_one_stroke(cases_dir):
-    r = tensim.run(tensim.load_case(cases_dir / "regular1.yaml",
-                                    ["solver.duration=30", "output.transient=0"]))
-    np.testing.assert_allclose(r["cylinder_stroke"], np.repeat(r["stroke"][:, None], 3, 1),
-                               atol=1e-12)
+    r = tensim.run(
+        tensim.load_case(cases_dir / "regular1.yaml", ["solver.duration=30", "output.transient=0"])
+    )
+    np.testing.assert_allclose(
+        r["cylinder_stroke"], np.repeat(r["stroke"][:, None], 3, 1), atol=1e-12
+    )
