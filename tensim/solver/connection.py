@@ -195,38 +195,51 @@ def riser_top_step(
 
 
 @njit(cache=True)
-def _ring_residual(
-    u,
-    mass,
-    dt,
-    v_free,
-    v_conn,
-    active,
-    skip,
-    fs,
-    fc,
-    vl,
-    kv,
-    av,
-    stribeck,  # noqa: ANN001, ANN202
-    viscous,
-    pressure,
-):
-    """``G(u) = m (u - v_free) / dt - sum_k F_k(v_conn_k - u)`` over active cylinders that are
-    not ``skip``-ped (the slip law of one cylinder; F(0) = 0), and ``dG/du``."""
+def _ring_residual(u, mass, dt, v_free, v_conn, active, skip, law):  # noqa: ANN001, ANN202
+    """``G(u) = m (u - v_free) / dt - sum_k F_k(v_conn_k - u)`` and ``dG/du``.
+
+    The sum runs over the active cylinders not ``skip``-ped, each with the slip law of one
+    cylinder (``law`` = (fs, fc, vl, kv, av, stribeck, viscous, pressure); F(0) = 0).
+    """
     value = mass * (u - v_free) / dt
     slope = mass / dt
     for k in range(v_conn.size):
-        if not active[k] or skip[k]:
-            continue
         v = v_conn[k] - u
-        if v != 0.0:
-            force, d_force = slip_friction_raw(
-                v, 1.0, fs, fc, vl, kv, av, stribeck, viscous, pressure
-            )
+        if active[k] and not skip[k] and v != 0.0:
+            force, d_force = slip_friction_raw(v, 1.0, *law)
             value -= force
             slope += d_force
     return value, slope
+
+
+@njit(cache=True)
+def _outward(u, direction, mass, dt, v_free, v_conn, active, skip, law):  # noqa: ANN001, ANN202
+    """A point beyond ``u`` in ``direction`` (-1 or +1) where G has that direction's sign."""
+    step = max(abs(v_free - u), 1e-3)
+    point = u + direction * step
+    while _ring_residual(point, mass, dt, v_free, v_conn, active, skip, law)[0] * direction < 0:
+        step *= 2.0
+        point += direction * step
+    return point
+
+
+@njit(cache=True)
+def _root(lo, hi, mass, dt, v_free, v_conn, active, skip, law):  # noqa: ANN001, ANN202
+    """Root of the smooth G on (lo, hi) (G(lo) < 0 < G(hi)): Newton safeguarded by bisection."""
+    u = 0.5 * (lo + hi)
+    for _ in range(_MAX_ITERATIONS):
+        g, dg = _ring_residual(u, mass, dt, v_free, v_conn, active, skip, law)
+        if g > 0.0:
+            hi = u
+        else:
+            lo = u
+        candidate = u - g / dg
+        if not lo < candidate < hi:
+            candidate = 0.5 * (lo + hi)
+        if abs(candidate - u) <= 1e-15 + 1e-13 * abs(u) or hi - lo <= 1e-15 + 1e-13 * abs(u):
+            return candidate
+        u = candidate
+    return u
 
 
 @njit(cache=True)
@@ -264,22 +277,17 @@ def ring_step(  # noqa: PLR0913
     :func:`connection_is_monotone`) and jumps up by ``2 B1`` per cylinder where u crosses a
     ``v_conn_k``: the solution is either such a breakpoint, where that group of cylinders
     sticks and takes the friction that closes the balance (shared equally), or the root of
-    the smooth G between two breakpoints (all slipping), found by Newton's method
-    safeguarded by bisection. With all cylinders at one point this is exactly
-    :func:`riser_top_step` with ``n`` cylinders. Writes ``friction``, ``rate`` and ``stuck``
-    (per cylinder) and returns the ring's velocity at the end of the step; ``work`` (n,) is
-    scratch. Inactive (failed) cylinders get zeros.
+    the smooth G between two breakpoints (all slipping). With all cylinders at one point
+    this is exactly :func:`riser_top_step` with ``n`` cylinders. Writes ``friction``,
+    ``rate`` and ``stuck`` (per cylinder) and returns the ring's velocity at the end of the
+    step; ``work`` (n,) is scratch. Inactive (failed) cylinders get zeros.
     """
+    law = (fs, fc, vl, kv, av, stribeck, viscous, pressure)
     n = v_conn.size
-    total = other_force
-    for k in range(n):
-        if active[k]:
-            total += hydraulic[k]
-    v_free = ring_velocity + dt * total / mass
+    v_free = ring_velocity + dt * (other_force + np.sum(hydraulic * active)) / mass
     bound = (fs if stribeck else 0.0) + (fs if pressure else 0.0)
-    skip = np.zeros(n, dtype=np.bool_)
-    # breakpoints in increasing order (insertion sort of the active connection velocities)
-    count = 0
+    group = np.zeros(n, dtype=np.bool_)
+    count = 0  # breakpoints in increasing order (insertion sort)
     for k in range(n):
         if active[k]:
             j = count
@@ -289,151 +297,62 @@ def ring_step(  # noqa: PLR0913
             work[j] = v_conn[k]
             count += 1
     lower = -np.inf
-    solution = np.nan
+    solution = np.inf
+    share = 0.0
     for i in range(count + 1):
-        upper = work[i] if i < count else np.inf
-        if i < count and (i > 0 and work[i] == work[i - 1]):
+        if i == count:  # beyond the last breakpoint
+            solution = np.inf
+            break
+        if i > 0 and work[i] == work[i - 1]:
             continue
-        # is the root in (lower, upper)?  G(upper-) > 0 (or upper = inf) and G(lower+) < 0
-        if i < count:
-            for k in range(n):
-                skip[k] = active[k] and v_conn[k] == upper
-            g_mid, _ = _ring_residual(
-                upper,
-                mass,
-                dt,
-                v_free,
-                v_conn,
-                active,
-                skip,
-                fs,
-                fc,
-                vl,
-                kv,
-                av,
-                stribeck,
-                viscous,
-                pressure,
-            )
-            group = 0
-            for k in range(n):
-                if skip[k]:
-                    group += 1
-            g_left, g_right = g_mid - group * bound, g_mid + group * bound
-            if g_left <= 0.0 <= g_right and bound > 0.0:
-                solution = upper
-                share = g_mid / group  # the group's friction closes the balance
-                for k in range(n):
-                    friction[k] = 0.0
-                    rate[k] = 0.0
-                    stuck[k] = False
-                    if skip[k]:
-                        friction[k] = share
-                        stuck[k] = True
-                    elif active[k]:
-                        rate[k] = v_conn[k] - upper
-                        friction[k], _ = slip_friction_raw(
-                            rate[k], 1.0, fs, fc, vl, kv, av, stribeck, viscous, pressure
-                        )
-                return solution
-            if g_left <= 0.0:
-                lower = upper
-                continue
-        # root in (lower, upper): bracket the unbounded ends by doubling steps
+        point = work[i]
+        size = 0
         for k in range(n):
-            skip[k] = False
-        lo, hi = lower, upper
-        step = max(abs(v_free), 1e-3)
-        if lo == -np.inf:
-            lo = (hi if hi != np.inf else v_free) - step
-            while (
-                _ring_residual(
-                    lo,
-                    mass,
-                    dt,
-                    v_free,
-                    v_conn,
-                    active,
-                    skip,
-                    fs,
-                    fc,
-                    vl,
-                    kv,
-                    av,
-                    stribeck,
-                    viscous,
-                    pressure,
-                )[0]
-                > 0.0
-            ):
-                step *= 2.0
-                lo -= step
-        if hi == np.inf:
-            hi = lo + step
-            while (
-                _ring_residual(
-                    hi,
-                    mass,
-                    dt,
-                    v_free,
-                    v_conn,
-                    active,
-                    skip,
-                    fs,
-                    fc,
-                    vl,
-                    kv,
-                    av,
-                    stribeck,
-                    viscous,
-                    pressure,
-                )[0]
-                < 0.0
-            ):
-                step *= 2.0
-                hi += step
-        u = 0.5 * (lo + hi)
-        for _ in range(_MAX_ITERATIONS):
-            g, dg = _ring_residual(
-                u,
+            group[k] = active[k] and v_conn[k] == point
+            size += 1 if group[k] else 0
+        g_mid, _ = _ring_residual(point, mass, dt, v_free, v_conn, active, group, law)
+        if bound > 0.0 and g_mid - size * bound <= 0.0 <= g_mid + size * bound:
+            solution, share = point, g_mid / size  # the group sticks and closes the balance
+            break
+        if g_mid - size * bound > 0.0:  # G(point-) > 0: the root lies below this point
+            solution = -np.inf
+            break
+        lower = point
+    if not math.isfinite(solution):  # all slip: the root of the smooth G in (lower, upper)
+        group[:] = False
+        upper = work[i] if solution == -np.inf else np.inf
+        lo = (
+            lower
+            if lower > -np.inf
+            else _outward(
+                upper if upper < np.inf else v_free,
+                -1.0,
                 mass,
                 dt,
                 v_free,
                 v_conn,
                 active,
-                skip,
-                fs,
-                fc,
-                vl,
-                kv,
-                av,
-                stribeck,
-                viscous,
-                pressure,
+                group,
+                law,
             )
-            if g > 0.0:
-                hi = u
-            else:
-                lo = u
-            candidate = u - g / dg
-            if not (lo < candidate < hi):
-                candidate = 0.5 * (lo + hi)
-            if abs(candidate - u) <= 1e-15 + 1e-13 * abs(u) or hi - lo <= 1e-15 + 1e-13 * abs(u):
-                u = candidate
-                break
-            u = candidate
-        solution = u
-        break
+        )
+        hi = (
+            upper
+            if upper < np.inf
+            else _outward(lo, 1.0, mass, dt, v_free, v_conn, active, group, law)
+        )
+        solution = _root(lo, hi, mass, dt, v_free, v_conn, active, group, law)
     for k in range(n):
         friction[k] = 0.0
         rate[k] = 0.0
         stuck[k] = False
-        if active[k]:
+        if group[k]:
+            friction[k] = share
+            stuck[k] = True
+        elif active[k]:
             rate[k] = v_conn[k] - solution
             if rate[k] != 0.0:
-                friction[k], _ = slip_friction_raw(
-                    rate[k], 1.0, fs, fc, vl, kv, av, stribeck, viscous, pressure
-                )
+                friction[k], _ = slip_friction_raw(rate[k], 1.0, *law)
     return solution
 
 
