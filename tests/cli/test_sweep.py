@@ -228,3 +228,47 @@ def test_wave_period_sweep_of_the_regular_case_pool_and_dask_agree(tmp_path, cas
         }
     ranges = [float(r["tension_range"]) for r in a]
     assert ranges[-1] > ranges[0]  # longer waves, larger heave, larger tension range
+
+
+def test_sweep_plot_of_a_summary(tmp_path, cases_dir):
+    out = tmp_path / "sweep"
+    result = CliRunner().invoke(
+        app,
+        [
+            "sweep",
+            str(cases_dir / "tensioner_cyclic.yaml"),
+            "--param",
+            "stroke.period",
+            "--values",
+            "6,8,10",
+            "--workers",
+            "1",
+            "--out",
+            str(out),
+            "--quiet",
+            *SHORT,
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    target = tmp_path / "periods.png"
+    plotted = CliRunner().invoke(
+        app,
+        [
+            "plot",
+            str(out / "summary.csv"),
+            "--kind",
+            "sweep",
+            "--x",
+            "stroke.period",
+            "--y",
+            "tension_range",
+            "--out",
+            str(target),
+        ],
+    )
+    assert plotted.exit_code == 0, plotted.output
+    assert target.stat().st_size > 5000
+    missing = CliRunner().invoke(
+        app, ["plot", str(out / "summary.csv"), "--kind", "sweep", "--x", "nope", "--y", "x"]
+    )
+    assert missing.exit_code == 1 and "no column 'nope'" in missing.output
