@@ -374,10 +374,14 @@ def plot_case(runs, case: str, out: Path) -> list[str]:
 
 def coupled_section(out: Path, seeds: int) -> list[str]:
     runs = coupled_runs(seeds)
+    base = tensim.load_case(CASES / "regular1.yaml")
+    riser = base.riser
+    assert riser is not None
     lines = [
         "## Coupled cases (paper Sec. 4; SPEC Sec. 11)",
         "",
-        "Shipped cases, 1000 s, statistics over 800-1000 s on every solver step (dt 6.25 ms), "
+        "Shipped cases, 1000 s, statistics over 800-1000 s on every solver step "
+        f"(dt {base.solver.dt * 1e3:g} ms, riser {riser.n_elements} {riser.grading} elements), "
         f"3 cylinders at 6.17 MN (calibrated to the paper). Irregular: {seeds} seeds.",
         "",
         "### Tension targets",
