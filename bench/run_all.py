@@ -35,9 +35,8 @@ def bench_regular1_solver() -> str:
     import tensim
 
     case = tensim.load_case(CASES / "regular1.yaml")
-    tensim.run(
-        tensim.load_case(CASES / "regular1.yaml", ["solver.duration=10", "output.transient=0"])
-    )
+    warm = ["solver.duration=10", "output.transient=0", "waves.kind=none"]  # calm: no warning
+    tensim.run(tensim.load_case(CASES / "regular1.yaml", warm))
     factors = [tensim.run(case).summary["realtime_factor"] for _ in range(2)]
     return (
         f"regular1 solver time loop: {max(factors):.0f}x real time (1000 s at dt = "
