@@ -23,7 +23,7 @@ from tensim.physics.riser import wall_tension
 from tensim.post.stats import summary_defaults
 from tensim.result import Result
 from tensim.solver import coupled_kernel as kernel
-from tensim.solver.connection import friction_arguments
+from tensim.solver.connection import friction_arguments, gas_arguments
 from tensim.solver.coupled_model import CoupledModel, build_coupled_model
 
 LOG = logging.getLogger(__name__)
@@ -92,17 +92,7 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
     block_in = np.array([b[1] for b in blocks], dtype=np.int64)
     block_out = np.array([b[0] for b in blocks], dtype=np.int64)
     s0 = tensioner.operating_stroke
-    gas = np.array(
-        [
-            tensioner.rod_annulus_area,
-            tensioner.piston_area,
-            tensioner.hp_volume,
-            tensioner.hp_pressure,
-            tensioner.lp_volume,
-            tensioner.lp_pressure,
-            tensioner.gas_exponent,
-        ]
-    )
+    gas = np.array(gas_arguments(tensioner))
     n, fs, fc, vl, kv, av, stribeck, viscous, pressure = friction_arguments(tensioner)
     drag = p.drag
     return (

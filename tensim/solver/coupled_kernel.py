@@ -30,6 +30,7 @@ from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
 from tensim.physics.riser import hydro_loads_into, internal_forces_into
+from tensim.physics.tensioner import hydraulic_force_raw
 from tensim.solver.connection import ring_step
 from tensim.solver.platform_kernel import _loads
 
@@ -206,11 +207,16 @@ def _implicit_axial_damping(
         next_x, next_z = vx[i], vz[i]
 
 
+_hydraulic_force = njit(cache=True)(hydraulic_force_raw)
+
+
 @njit(cache=True)
-def _gas_force(s, ar, ap, va0, pa0, vb0, pb0, k, linear, f_lin, k_lin, s_lin):  # noqa: ANN001, ANN202
+def _gas_force(s, gas, linear, f_lin, k_lin, s_lin):  # noqa: ANN001, ANN202
+    """Gas force of one cylinder [N]: Eq. (7) (``gas`` = Ar, Ap, VA0, PA0, VB0, PB0, k), or
+    the tangent ``f_lin + k_lin (s - s_lin)`` of the ``linear`` model."""
     if linear:
         return f_lin + k_lin * (s - s_lin)
-    return pa0 * ar * (1.0 - ar * s / va0) ** (-k) - pb0 * ap * (1.0 + ap * s / vb0) ** (-k)
+    return _hydraulic_force(s, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6])
 
 
 @njit(cache=True)
@@ -385,20 +391,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     ring_work = np.zeros(n_cyl)
     for k in range(n_cyl):
         if active[k]:
-            hyd_cyl[k] = _gas_force(
-                s_cyl[k],
-                gas[0],
-                gas[1],
-                gas[2],
-                gas[3],
-                gas[4],
-                gas[5],
-                gas[6],
-                linear,
-                f_lin,
-                k_lin,
-                s_lin,
-            )
+            hyd_cyl[k] = _gas_force(s_cyl[k], gas, linear, f_lin, k_lin, s_lin)
             tens_cyl[k] = hyd_cyl[k]
     stroke = s_ref + (x[2] + x[3] * cy - x[4] * cx + cz - rz[top]) - rd_ref
     rate = 0.0
@@ -601,20 +594,9 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             vconn_cyl[k] = v[2] + v[3] * cyl_y[k] - v[4] * cyl_x[k]
             hyd_cyl[k] = 0.0
             if active[k]:
-                hyd_cyl[k] = _gas_force(
-                    s_cyl[k],
-                    gas[0],
-                    gas[1],
-                    gas[2],
-                    gas[3],
-                    gas[4],
-                    gas[5],
-                    gas[6],
-                    linear,
-                    f_lin,
-                    k_lin,
-                    s_lin,
-                ) + _end_stop(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
+                hyd_cyl[k] = _gas_force(s_cyl[k], gas, linear, f_lin, k_lin, s_lin) + _end_stop(
+                    s_cyl[k], rate_cyl[k], limit, es_k, es_c
+                )
                 hyd_force += hyd_cyl[k]
             prev_rate[k] = rate_cyl[k]
             prev_stuck[k] = stuck_cyl[k]
