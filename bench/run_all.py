@@ -88,17 +88,13 @@ def bench_sweep_scaling() -> str:
                 "--out",
                 out,
                 "--quiet",
-                "--set",
-                "solver.duration=300",
-                "--set",
-                "output.transient=200",
             ]
             started = time.perf_counter()
             subprocess.run(command, check=True, stdin=subprocess.DEVNULL)
             timings[workers] = time.perf_counter() - started
     rate = {w: 6 / t * 60 for w, t in timings.items()}
     return (
-        f"sweep of 6 points (300 s each): {rate[1]:.1f} points/min with 1 worker, "
+        f"sweep of 6 regular1 points (1000 s each): {rate[1]:.1f} points/min with 1 worker, "
         f"{rate[2]:.1f} with 2: speed-up {timings[1] / timings[2]:.2f}x (target >= 1.7x)"
     )
 
