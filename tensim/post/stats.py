@@ -40,17 +40,6 @@ def cyclic_work(time: np.ndarray, force: np.ndarray, rate: np.ndarray, period: f
     return float(np.trapezoid(power, time[i0:]) / cycles)
 
 
-def half_window_drift(values: np.ndarray) -> float:
-    """Relative change of the range between the first and second half of a window."""
-    half = values.size // 2
-    if half < 2:
-        return 0.0
-    first = float(np.ptp(values[:half]))
-    second = float(np.ptp(values[half:]))
-    scale = max(abs(first), abs(second), 1e-300)
-    return abs(second - first) / scale
-
-
 def summary_defaults() -> dict[str, Any]:
     """Every SPEC Sec. 9 summary column, NaN (or empty) until a run fills it."""
     nan = math.nan
