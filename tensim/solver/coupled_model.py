@@ -233,6 +233,45 @@ def _failed_state(
     )
 
 
+def _static_state(
+    platform: PlatformModel,
+    constant: np.ndarray,
+    mooring: MooringSystem | None,
+    riser: RiserModel,
+    tensioner: Tensioner,
+    intact_tension: float,
+    connection: np.ndarray,
+    d: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float, tuple[float, float]]:
+    """Static equilibrium: (platform offset, riser x, z, tension, stroke, (rd_ref, s_ref)).
+
+    Intact: the tension is ``n F_gas(s0)`` by definition of the operating point, so the
+    platform's equilibrium does not depend on the riser (whose horizontal top force vanishes
+    with the top above the wellhead) and each is solved once; that state defines the stroke
+    law's reference. With failed cylinders the remaining ones follow the intact stroke law,
+    iterated with the platform (their tension acts at the connection centre here).
+    """
+    tension = intact_tension
+    offset = _platform_equilibrium(platform, constant, mooring, tension, connection, np.zeros(6))
+    x, z, _ = riser_statics(riser, tension, connection_horizontal(offset, connection, d))
+    reference = (connection_height(offset, connection) - float(z[-1]), tensioner.operating_stroke)
+    stroke = tensioner.operating_stroke
+    if tensioner.n_failed:
+        for _ in range(STATIC_ITERATIONS):
+            x, z, tension, stroke = _failed_state(
+                riser,
+                tensioner,
+                connection_horizontal(offset, connection, d),
+                connection_height(offset, connection),
+                reference,
+            )
+            previous = offset.copy()
+            offset = _platform_equilibrium(platform, constant, mooring, tension, connection, offset)
+            if np.max(np.abs(offset - previous)) < 1e-8:
+                break
+    return offset, x, z, tension, stroke, reference
+
+
 def build_coupled_model(case: Case) -> CoupledModel:
     """All arrays of a coupled run, at static equilibrium (module docstring)."""
     assert case.platform is not None and case.tensioner is not None and case.riser is not None
@@ -259,30 +298,11 @@ def build_coupled_model(case: Case) -> CoupledModel:
     constant = np.zeros(6)
     constant[2] = platform.buoyancy - platform.mass * platform.database.g
 
-    # intact static state: the tension is n F_gas(s0) by definition of the operating point,
-    # so the platform's equilibrium does not depend on the riser (whose horizontal top force
-    # vanishes with the top above the wellhead) and each is solved once
-    tension = intact_tension
-    offset = _platform_equilibrium(platform, constant, mooring, tension, connection, np.zeros(6))
-    x, z, _ = riser_statics(riser, tension, connection_horizontal(offset, connection, d))
-    reference = (connection_height(offset, connection) - float(z[-1]), tensioner.operating_stroke)
-    stroke = tensioner.operating_stroke
-    if tensioner.n_failed:
-        for _ in range(STATIC_ITERATIONS):
-            x, z, tension, stroke = _failed_state(
-                riser,
-                tensioner,
-                connection_horizontal(offset, connection, d),
-                connection_height(offset, connection),
-                reference,
-            )
-            previous = offset.copy()
-            offset = _platform_equilibrium(platform, constant, mooring, tension, connection, offset)
-            if np.max(np.abs(offset - previous)) < 1e-8:
-                break
+    offset, x, z, tension, stroke, reference = _static_state(
+        platform, constant, mooring, riser, tensioner, intact_tension, connection, d
+    )
     rd = connection_height(offset, connection) - float(z[-1])
     riser = wetted(riser, z)
-    assert reference is not None
     LOG.info(
         "statics: tension %.4f MN, stroke %.4f m, relative displacement %.4f m, heave %.4f m",
         tension / 1e6,
