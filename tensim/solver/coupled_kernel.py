@@ -29,7 +29,7 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
-from tensim.physics.riser import hydro_loads_into, internal_forces_into
+from tensim.physics.riser import element_tension, hydro_loads_into, internal_forces_into
 from tensim.physics.tensioner import hydraulic_force_raw
 from tensim.solver.connection import ring_step
 from tensim.solver.platform_kernel import _loads
@@ -254,6 +254,47 @@ def _minmax(stats, i_min, value):  # noqa: ANN001, ANN202
         stats[i_min] = value
     if value > stats[i_min + 1]:
         stats[i_min + 1] = value
+
+
+@njit(cache=True)
+def _statistics(
+    stats,
+    first_half,
+    tension,
+    stroke,
+    rd,
+    top_t,
+    bottom_t,
+    moor_t,
+    flex_upper,  # noqa: ANN001, ANN202
+    flex_lower,
+    top_angle,
+    stuck_cyl,
+    active,
+    n_active,
+):
+    """Accumulate one step of the statistics window into ``stats`` (layout :data:`STATS`)."""
+    _minmax(stats, 0, tension)
+    stats[2] += tension
+    stats[3] += tension * tension
+    stats[4] += 1.0
+    _minmax(stats, 5, stroke)
+    _minmax(stats, 7, rd)
+    _minmax(stats, 9, top_t)
+    _minmax(stats, 11, bottom_t)
+    for m in range(moor_t.size):
+        stats[13] = max(stats[13], moor_t[m])
+    stats[14] = max(stats[14], abs(flex_upper))
+    stats[15] = max(stats[15], abs(flex_lower))
+    _minmax(stats, 16 if first_half else 18, tension)
+    n_stuck = 0.0
+    for k in range(active.size):
+        if active[k] and stuck_cyl[k]:
+            n_stuck += 1.0
+    stats[22] += n_stuck / n_active
+    stats[23] += stroke
+    stats[24] += stroke * stroke
+    _minmax(stats, 25, top_angle)
 
 
 @njit(cache=True)
@@ -503,38 +544,24 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             out_mooring[j] = moor_t
             for e in range(nn):
                 out_moment[j, e] = bend_stiffness[e] * theta[e]
-            for e in range(nn - 1):
-                ddx, ddz = rx[e + 1] - rx[e], rz[e + 1] - rz[e]
-                length = math.sqrt(ddx * ddx + ddz * ddz)
-                out_tension[j, e] = (
-                    ea[e] * (length - rest_length[e]) / rest_length[e]
-                    + axial_damping[e]
-                    * ((vx[e + 1] - vx[e]) * ddx + (vz[e + 1] - vz[e]) * ddz)
-                    / length
-                )
+            out_tension[j] = element_tension(rx, rz, vx, vz, rest_length, ea, axial_damping)
         if step >= i_stats:
-            _minmax(stats, 0, tension)
-            stats[2] += tension
-            stats[3] += tension * tension
-            stats[4] += 1.0
-            _minmax(stats, 5, stroke)
-            _minmax(stats, 7, rd)
-            _minmax(stats, 9, top_t)
-            _minmax(stats, 11, bottom_t)
-            for m in range(moor_t.size):
-                if moor_t[m] > stats[13]:
-                    stats[13] = moor_t[m]
-            stats[14] = max(stats[14], abs(flex_upper))
-            stats[15] = max(stats[15], abs(flex_lower))
-            _minmax(stats, 16 if step < i_half else 18, tension)
-            n_stuck = 0.0
-            for k in range(n_cyl):
-                if active[k] and stuck_cyl[k]:
-                    n_stuck += 1.0
-            stats[22] += n_stuck / n_active
-            stats[23] += stroke
-            stats[24] += stroke * stroke
-            _minmax(stats, 25, top_angle)
+            _statistics(
+                stats,
+                step < i_half,
+                tension,
+                stroke,
+                rd,
+                top_t,
+                bottom_t,
+                moor_t,
+                flex_upper,
+                flex_lower,
+                top_angle,
+                stuck_cyl,
+                active,
+                n_active,
+            )
         if step == n_steps:
             break
         # ---- platform step ----
