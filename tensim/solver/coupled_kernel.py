@@ -30,7 +30,12 @@ from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
 from tensim.physics.riser import element_tension, hydro_loads_into, internal_forces_into
-from tensim.physics.tensioner import hydraulic_force_raw
+from tensim.physics.tensioner import (
+    hydraulic_force_raw,
+    pressure_friction_raw,
+    stribeck_raw,
+    viscous_raw,
+)
 from tensim.solver.connection import ring_step
 from tensim.solver.platform_kernel import _loads
 
@@ -208,6 +213,9 @@ def _implicit_axial_damping(
 
 
 _hydraulic_force = njit(cache=True)(hydraulic_force_raw)
+_stribeck = njit(cache=True)(stribeck_raw)
+_viscous = njit(cache=True)(viscous_raw)
+_pressure_friction = njit(cache=True)(pressure_friction_raw)
 
 
 @njit(cache=True)
@@ -229,11 +237,12 @@ def _end_stop(s, v, limit, stiffness, damping):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _friction_parts(friction, v, stuck, n, fs, fc, vl, kv, av, stribeck, viscous, pressure):  # noqa: ANN001, ANN202
-    """(Stribeck, viscous, pressure) split of the friction of all cylinders [N].
+def _friction_parts(friction, v, stuck, fs, fc, vl, kv, av, stribeck, viscous, pressure):  # noqa: ANN001, ANN202
+    """(Stribeck, viscous, pressure) split of one cylinder's friction [N].
 
-    Slipping: each part of Eq. (5) at the stroke rate. Stuck: the constraint force split
-    between the rest parts that are on (Stribeck Fs and pressure Fs, equal shares).
+    Slipping: each part of Eq. (5) at the stroke rate (the laws of
+    :mod:`tensim.physics.tensioner`). Stuck: the constraint force split between the rest
+    parts that are on (Stribeck Fs and pressure Fs, equal shares).
     """
     if stuck:
         parts = (1.0 if stribeck else 0.0) + (1.0 if pressure else 0.0)
@@ -241,10 +250,9 @@ def _friction_parts(friction, v, stuck, n, fs, fc, vl, kv, av, stribeck, viscous
             return 0.0, 0.0, 0.0
         share = friction / parts
         return (share if stribeck else 0.0), 0.0, (share if pressure else 0.0)
-    sign = math.copysign(1.0, v) if v != 0.0 else 0.0
-    a = n * (fc + (fs - fc) * math.exp(-abs(v) / vl)) * sign if stribeck else 0.0
-    b = n * kv * abs(v) ** av * sign if viscous else 0.0
-    c = n * fs * sign if pressure else 0.0
+    a = _stribeck(v, fs, fc, vl) if stribeck else 0.0
+    b = _viscous(v, kv, av) if viscous else 0.0
+    c = _pressure_friction(v, fs) if pressure else 0.0
     return a, b, c
 
 
@@ -525,7 +533,6 @@ def run_kernel(  # noqa: PLR0913, PLR0915
                         fric_cyl[k],
                         rate_cyl[k],
                         stuck_cyl[k],
-                        1.0,
                         fs,
                         fc,
                         vl,

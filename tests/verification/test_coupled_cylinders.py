@@ -56,3 +56,14 @@ def test_radius_zero_gives_one_stroke(cases_dir):
     np.testing.assert_allclose(
         r["cylinder_stroke"], np.repeat(r["stroke"][:, None], 3, 1), atol=1e-12
     )
+
+
+def test_tension_channel_is_the_sum_of_its_parts(offset_run):
+    """tension = hydraulic_force + end_stop_force + the three friction parts, every sample
+    (stuck samples split the constraint force between the rest parts)."""
+    r = offset_run
+    parts = r["friction_stribeck"] + r["friction_viscous"] + r["friction_pressure"]
+    np.testing.assert_allclose(
+        r["tension"], r["hydraulic_force"] + r["end_stop_force"] + parts, rtol=0, atol=1e-6
+    )
+    assert np.any(r["friction_viscous"] != 0) and np.any(r["friction_stribeck"] != 0)
