@@ -175,17 +175,27 @@ def validate_points(case_path: Path, points: list[Point], overrides: list[str]) 
     return dicts
 
 
-def run_point(case_data: dict[str, Any]) -> tuple[dict[str, Any], Any]:
-    """Run one validated point (in a worker). Returns (summary row, Result or partial)."""
-    from tensim.api import failed_summary, run_case
+def run_point(case_data: dict[str, Any]) -> tuple[dict[str, Any], bytes | None]:
+    """Run one validated point (in a worker). Returns (summary row, HDF5 file bytes or None).
+
+    The file is built here, in the worker, and only written by the client: compression
+    stays off the client's core and no shared filesystem is needed.
+    """
+    from tensim.api import failed_summary, resolved_yaml, run_case
     from tensim.case.load import validate
+    from tensim.io.hdf5 import result_bytes
 
     case = validate(case_data, str(case_data.get("name", "point")))
     try:
         result = run_case(case)
     except RunError as error:
-        return failed_summary(case, error), error.partial
-    return dict(result.summary), result
+        partial = error.partial
+        if partial is None:
+            return failed_summary(case, error), None
+        partial.metadata["case_yaml"] = resolved_yaml(case)
+        partial.metadata["complete"] = False
+        return failed_summary(case, error), result_bytes(partial)
+    return dict(result.summary), result_bytes(result)
 
 
 def _pin_threads() -> None:
@@ -282,7 +292,7 @@ def run_sweep(
     progress: Callable[[int, int, int], None] | None = None,
 ) -> SweepReport:
     """Validate all points, run those without complete outputs, write files as they finish."""
-    from tensim.io.hdf5 import is_complete, write_result
+    from tensim.io.hdf5 import is_complete, write_bytes
     from tensim.io.summary import write_summary
 
     payloads = validate_points(case_path, points, overrides or [])
@@ -307,12 +317,12 @@ def run_sweep(
 
     if todo:
         submit = executor(workers or os.cpu_count() or 1, scheduler, local_cluster)
-        for j, (row, result) in submit([payloads[i] for i in todo]):
+        for j, (row, data) in submit([payloads[i] for i in todo]):
             i = todo[j]
             point = points[i]
             row = {**row, **point.values, **point.extra}
-            if result is not None:
-                write_result(result, out_dir / f"{point.name}.h5")
+            if data is not None:
+                write_bytes(data, out_dir / f"{point.name}.h5")
             if row.get("status") == "failed":
                 failed += 1
                 LOG.warning("point %s failed: %s", point.name, row.get("error"))

@@ -13,6 +13,7 @@ Readable with h5py or xarray without tensim. Written atomically.
 
 from __future__ import annotations
 
+import io
 import json
 import math
 from pathlib import Path
@@ -49,30 +50,50 @@ def _unjson(value: Any) -> Any:
     return value
 
 
+def _write(result: Result, target: Any) -> None:
+    """Write ``result`` into an HDF5 file at ``target`` (a path or a binary file object)."""
+    meta = result.metadata
+    with h5py.File(target, "w") as f:
+        f.attrs["tensim_version"] = __version__
+        f.attrs["case_yaml"] = str(meta.get("case_yaml", ""))
+        f.attrs["seed"] = int(meta.get("seed", -1))
+        f.attrs["wall_time"] = float(meta.get("wall_time", math.nan))
+        f.attrs["complete"] = bool(meta.get("complete", False))
+        group = f.create_group(result.name)
+        group.attrs["summary_json"] = json.dumps(_jsonable(result.summary))
+        rest = {k: v for k, v in meta.items() if k != "case_yaml"}
+        group.attrs["metadata_json"] = json.dumps(_jsonable(rest))
+        ds = group.create_dataset("time", data=result.time)
+        ds.attrs["units"], ds.attrs["long_name"] = describe("time")
+        for name, data in result.channels.items():
+            ds = group.create_dataset(name, data=data, compression="gzip", compression_opts=1)
+            ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+        if result.static:
+            static = group.create_group("static")
+            for name, data in result.static.items():
+                ds = static.create_dataset(name, data=data)
+                ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+
+
 def write_result(result: Result, path: Path) -> Path:
     """Write ``result`` to ``path`` atomically; returns the path."""
-    meta = result.metadata
     with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w") as f:
-            f.attrs["tensim_version"] = __version__
-            f.attrs["case_yaml"] = str(meta.get("case_yaml", ""))
-            f.attrs["seed"] = int(meta.get("seed", -1))
-            f.attrs["wall_time"] = float(meta.get("wall_time", math.nan))
-            f.attrs["complete"] = bool(meta.get("complete", False))
-            group = f.create_group(result.name)
-            group.attrs["summary_json"] = json.dumps(_jsonable(result.summary))
-            rest = {k: v for k, v in meta.items() if k != "case_yaml"}
-            group.attrs["metadata_json"] = json.dumps(_jsonable(rest))
-            ds = group.create_dataset("time", data=result.time)
-            ds.attrs["units"], ds.attrs["long_name"] = describe("time")
-            for name, data in result.channels.items():
-                ds = group.create_dataset(name, data=data, compression="gzip", compression_opts=1)
-                ds.attrs["units"], ds.attrs["long_name"] = describe(name)
-            if result.static:
-                static = group.create_group("static")
-                for name, data in result.static.items():
-                    ds = static.create_dataset(name, data=data)
-                    ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+        _write(result, tmp)
+    return path
+
+
+def result_bytes(result: Result) -> bytes:
+    """The HDF5 file of ``result`` as bytes (built where the run ran, e.g. a sweep worker,
+    so the client only writes them: :func:`write_bytes`)."""
+    buffer = io.BytesIO()
+    _write(result, buffer)
+    return buffer.getvalue()
+
+
+def write_bytes(data: bytes, path: Path) -> Path:
+    """Write the bytes of :func:`result_bytes` to ``path`` atomically; returns the path."""
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(data)
     return path
 
 

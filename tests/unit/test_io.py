@@ -68,3 +68,13 @@ def test_summary_csv_keeps_spec_columns_first(tmp_path):
     assert list(rows[0])[:3] == ["case", "model", "status"]
     assert rows[0]["waves.period"] == "10.0" and rows[1]["x"] == "1"
     assert rows[0]["tension_min"] == ""
+
+
+def test_bytes_built_elsewhere_write_the_same_file(tmp_path):
+    """A sweep worker builds the file as bytes; the client writes them (no shared disk)."""
+    from tensim.io.hdf5 import result_bytes, write_bytes
+
+    path = write_bytes(result_bytes(_result()), tmp_path / "w.h5")
+    back = read_result(path)
+    np.testing.assert_array_equal(back["stroke"], np.sin(back.time))
+    assert back.complete and back.summary["case"] == "demo"
