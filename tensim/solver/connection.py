@@ -43,9 +43,20 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from tensim.physics.tensioner import Tensioner, hydraulic_force_raw, hydraulic_stiffness_raw
+from tensim.physics.tensioner import (
+    Tensioner,
+    hydraulic_force_raw,
+    hydraulic_stiffness_raw,
+    pressure_friction_raw,
+    stribeck_raw,
+    viscous_raw,
+)
 
 _MAX_ITERATIONS = 100
+#: The friction part laws of :mod:`tensim.physics.tensioner`, compiled for the kernels.
+stribeck_friction = njit(cache=True)(stribeck_raw)
+viscous_friction = njit(cache=True)(viscous_raw)
+pressure_friction = njit(cache=True)(pressure_friction_raw)
 
 
 @njit(cache=True)
@@ -64,24 +75,24 @@ def slip_friction_raw(
     """Friction of ``n`` cylinders [N] on the slip branch at stroke rate v != 0 [m/s].
 
     ``n [(Fc + (Fs - Fc) exp(-|v|/vl)) + kv |v|^av + Fs] sgn v`` (paper Eq. 5), each part
-    switched by its flag. Returns (force [N], d force / d|v| [N s/m]).
+    switched by its flag and evaluated by the laws of :mod:`tensim.physics.tensioner`.
+    Returns (force [N], d force / d|v| [N s/m]) (the slope for Newton's method).
     """
     speed = abs(v)
     force = 0.0
     slope = 0.0
     if stribeck:
-        decay = math.exp(-speed / vl)
-        force += fc + (fs - fc) * decay
-        slope -= (fs - fc) / vl * decay
+        force += stribeck_friction(v, fs, fc, vl)
+        slope -= (fs - fc) / vl * math.exp(-speed / vl)
     if viscous:
-        force += kv * speed**av
+        force += viscous_friction(v, kv, av)
         if speed > 0.0:
             slope += kv * av * speed ** (av - 1.0)
         elif av == 1.0:
             slope += kv
     if pressure:
-        force += fs
-    return n * math.copysign(force, v), n * slope
+        force += pressure_friction(v, fs)
+    return n * force, n * slope
 
 
 @njit(cache=True)

@@ -30,13 +30,13 @@ from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
 from tensim.physics.riser import element_tension, hydro_loads_into, internal_forces_into
-from tensim.physics.tensioner import (
-    hydraulic_force_raw,
-    pressure_friction_raw,
-    stribeck_raw,
-    viscous_raw,
+from tensim.physics.tensioner import hydraulic_force_raw
+from tensim.solver.connection import (
+    pressure_friction,
+    ring_step,
+    stribeck_friction,
+    viscous_friction,
 )
-from tensim.solver.connection import ring_step
 from tensim.solver.platform_kernel import _loads
 
 # Sampled scalar channels (columns of ``scalars``), in this order.
@@ -213,9 +213,6 @@ def _implicit_axial_damping(
 
 
 _hydraulic_force = njit(cache=True)(hydraulic_force_raw)
-_stribeck = njit(cache=True)(stribeck_raw)
-_viscous = njit(cache=True)(viscous_raw)
-_pressure_friction = njit(cache=True)(pressure_friction_raw)
 
 
 @njit(cache=True)
@@ -250,9 +247,9 @@ def _friction_parts(friction, v, stuck, fs, fc, vl, kv, av, stribeck, viscous, p
             return 0.0, 0.0, 0.0
         share = friction / parts
         return (share if stribeck else 0.0), 0.0, (share if pressure else 0.0)
-    a = _stribeck(v, fs, fc, vl) if stribeck else 0.0
-    b = _viscous(v, kv, av) if viscous else 0.0
-    c = _pressure_friction(v, fs) if pressure else 0.0
+    a = stribeck_friction(v, fs, fc, vl) if stribeck else 0.0
+    b = viscous_friction(v, kv, av) if viscous else 0.0
+    c = pressure_friction(v, fs) if pressure else 0.0
     return a, b, c
 
 
