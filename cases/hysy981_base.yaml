@@ -47,8 +47,9 @@ riser:
   drag_coefficient: 1.2        # SPEC Sec. 5
   added_mass_coefficient: 1.0  # SPEC Sec. 5
 solver:
-  dt: 0.002                    # [s] below 90 % of the riser's stable step 2/omega_max = 2.64 ms
-                               # (checked at run time); 50 steps per output sample
+  integrator: imex             # riser axial part implicit (trapezoidal), docs/theory.md
+  dt: auto                     # [s] the integrator's own rule: 20 ms for imex (the reference
+                               # symplectic_euler takes 2.33 ms, below its axial limit 2.64 ms)
   duration: 1000.0             # [s] the paper's runs
 output:
   dt: 0.1                      # [s] stored samples; statistics use every step

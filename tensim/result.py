@@ -28,6 +28,9 @@ class Result:
     summary: dict[str, Any] = field(default_factory=dict)
     metadata: dict[str, Any] = field(default_factory=dict)
     static: dict[str, np.ndarray] = field(default_factory=dict)
+    #: Per-solver-step records of the statistics window (``time`` on the solver's step):
+    #: ``tension``, ``stroke``, ``probe_effective_tension``, ``probe_bending_moment``.
+    series: dict[str, np.ndarray] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         for name, data in self.channels.items():

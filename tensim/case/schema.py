@@ -45,19 +45,23 @@ class EnvironmentSection(StrictModel):
 
 
 class SolverSection(StrictModel):
-    """Fixed-step time integration [s]. ``ramp`` None: the default of SPEC Sec. 3.
+    """Fixed-step time integration [s]. ``ramp`` None: the default of ``docs/theory.md#waves``.
 
-    ``integrator`` names the coupled scheme: ``symplectic_euler`` (semi-implicit Euler with
-    the riser's axial dashpots and the tensioner friction implicit; dt below 90 % of the
-    highest axial mode's limit). A linearly implicit axial spring was tried and rejected:
-    it damps the axial modes numerically (bottom-tension range 3 % off at 6.25 ms).
-    Prescribed-stroke runs are exact; platform-only runs use RK4.
+    ``integrator`` names the coupled scheme (``docs/theory.md#coupled-integrator``):
+    ``imex`` (default: riser axial springs and dashpots implicit by the trapezoidal rule,
+    bending, Morison and the platform explicit, the tensioner friction a Moreau step on the
+    ring's Delassus scalar; a step of about 20 ms) or ``symplectic_euler`` (the reference:
+    semi-implicit Euler with the axial dashpots and the friction implicit, dt below 90 % of
+    the highest axial mode's explicit limit). ``dt: auto`` (default) takes each
+    integrator's step from its stability and accuracy rule (``tensim.solver.time_step``); a
+    given dt is checked against that rule. Prescribed-stroke runs are exact; platform-only
+    runs use RK4.
     """
 
-    dt: Positive[Time] = 1.0e-3
+    dt: Positive[Time] | Literal["auto"] = "auto"
     duration: Positive[Time] = 1000.0
     ramp: NonNegative[Time] | None = None
-    integrator: Literal["symplectic_euler"] = "symplectic_euler"
+    integrator: Literal["imex", "symplectic_euler"] = "imex"
 
 
 class OutputSection(StrictModel):
@@ -102,7 +106,7 @@ class Case(StrictModel):
                 f"output.transient must be < solver.duration (got {self.output.transient} s "
                 f">= {self.solver.duration} s)"
             )
-        if self.output.dt < self.solver.dt:
+        if self.solver.dt != "auto" and self.output.dt < self.solver.dt:
             raise ValueError(
                 f"output.dt must be >= solver.dt (got {self.output.dt} s < {self.solver.dt} s)"
             )

@@ -373,6 +373,77 @@ def turning_angles(
 
 
 @njit(cache=True)
+def axial_forces_into(
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    rest_length: np.ndarray,
+    ea: np.ndarray,
+    axial_damping: np.ndarray,
+    fx: np.ndarray,
+    fz: np.ndarray,
+    tangent_x: np.ndarray,
+    tangent_z: np.ndarray,
+    length: np.ndarray,
+    tension: np.ndarray,
+) -> None:
+    """Axial element forces added into ``fx``, ``fz`` (N+1,) [N].
+
+    ``T_j = EA_j (l_j - l0_j) / l0_j + c_j dl_j/dt`` along the unit tangent ``t_j``:
+    ``+T_j t_j`` on node j, ``-T_j t_j`` on node j+1. Leaves each element's tangent,
+    length [m] and effective tension [N] in the (N,) work arrays.
+    """
+    for j in range(x.size - 1):
+        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+        l_j = math.sqrt(dx * dx + dz * dz)
+        tx, tz = dx / l_j, dz / l_j
+        stretch_rate = (vx[j + 1] - vx[j]) * tx + (vz[j + 1] - vz[j]) * tz
+        t_j = ea[j] * (l_j - rest_length[j]) / rest_length[j] + axial_damping[j] * stretch_rate
+        tangent_x[j], tangent_z[j], length[j], tension[j] = tx, tz, l_j, t_j
+        fx[j] += t_j * tx
+        fz[j] += t_j * tz
+        fx[j + 1] -= t_j * tx
+        fz[j + 1] -= t_j * tz
+
+
+@njit(cache=True)
+def bending_forces_into(
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray,
+    bottom_axis: float,
+    top_axis: float,
+    fx: np.ndarray,
+    fz: np.ndarray,
+    theta: np.ndarray,
+    rate: np.ndarray,
+) -> None:
+    """Bending-spring and bending-dashpot node forces added into ``fx``, ``fz`` (N+1,) [N].
+
+    Moments ``M_i = k_i theta_i + c_i dtheta_i/dt`` (:func:`turning_angles`); with
+    ``Q_j = M_{j+1} - M_j`` the generalised force on element angle ``phi_j``
+    (``-dU/dphi_j``) and ``dphi_j/dr_{j+1} = (-dz_j, dx_j) / l_j^2 = -dphi_j/dr_j``.
+    ``theta``, ``rate`` (N+1,) are left holding the turning angles and their rates.
+    """
+    turning_angles_into(x, z, vx, vz, bottom_axis, top_axis, theta, rate)
+    for j in range(x.size - 1):
+        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+        l2 = dx * dx + dz * dz
+        q = (bend_stiffness[j + 1] * theta[j + 1] + bend_damping[j + 1] * rate[j + 1]) - (
+            bend_stiffness[j] * theta[j] + bend_damping[j] * rate[j]
+        )
+        gx, gz = -dz / l2 * q, dx / l2 * q
+        fx[j] -= gx
+        fz[j] -= gz
+        fx[j + 1] += gx
+        fz[j + 1] += gz
+
+
+@njit(cache=True)
 def internal_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -393,26 +464,16 @@ def internal_forces_into(
     """:func:`internal_forces` written into ``fx``, ``fz`` (N+1,); ``theta``, ``rate`` are
     work arrays (N+1,) left holding the turning angles and rates (no allocation)."""
     n = x.size - 1
-    turning_angles_into(x, z, vx, vz, bottom_axis, top_axis, theta, rate)
     for i in range(n + 1):
         fx[i] = 0.0
         fz[i] = 0.0
-    for j in range(n):
-        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
-        l2 = dx * dx + dz * dz
-        length = math.sqrt(l2)
-        tx, tz = dx / length, dz / length
-        stretch_rate = (vx[j + 1] - vx[j]) * tx + (vz[j + 1] - vz[j]) * tz
-        tension = ea[j] * (length - rest_length[j]) / rest_length[j]
-        tension += axial_damping[j] * stretch_rate
-        q = (bend_stiffness[j + 1] * theta[j + 1] + bend_damping[j + 1] * rate[j + 1]) - (
-            bend_stiffness[j] * theta[j] + bend_damping[j] * rate[j]
-        )
-        gx, gz = -dz / l2 * q, dx / l2 * q
-        fx[j] += tension * tx - gx
-        fz[j] += tension * tz - gz
-        fx[j + 1] += -tension * tx + gx
-        fz[j + 1] += -tension * tz + gz
+    work = np.empty((4, n))
+    axial_forces_into(
+        x, z, vx, vz, rest_length, ea, axial_damping, fx, fz, work[0], work[1], work[2], work[3]
+    )
+    bending_forces_into(
+        x, z, vx, vz, bend_stiffness, bend_damping, bottom_axis, top_axis, fx, fz, theta, rate
+    )
 
 
 @njit(cache=True)

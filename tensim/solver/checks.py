@@ -26,11 +26,14 @@ def check_case(case: Case, source: str) -> None:
         tensioner = tensioner_from_section(case.tensioner, source)
     from tensim.solver.prescribed import output_stride
 
-    try:
-        output_stride(case.solver.dt, case.output.dt)
-    except RunError as exc:
-        raise CaseError(f"{source}: output.dt: {exc}") from None
     if case.kind == "coupled" and tensioner is not None:
-        from tensim.solver.coupled_model import check_time_step, coupled_riser
+        from tensim.solver.coupled_model import coupled_riser, time_step_and_stride
 
-        check_time_step(case, coupled_riser(case, tensioner))
+        time_step_and_stride(case, coupled_riser(case, tensioner), tensioner)
+    else:
+        from tensim.solver.time_step import fixed_time_step
+
+        try:
+            output_stride(fixed_time_step(case), case.output.dt)
+        except RunError as exc:
+            raise CaseError(f"{source}: output.dt: {exc}") from None

@@ -13,6 +13,7 @@ from __future__ import annotations
 import logging
 import math
 import time as wallclock
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -27,6 +28,12 @@ from tensim.solver.connection import friction_arguments, gas_arguments
 from tensim.solver.coupled_model import CoupledModel, build_coupled_model
 
 LOG = logging.getLogger(__name__)
+
+#: Simulated time per chunk of the imex loop [s] (progress and interruption points).
+CHUNK_TIME = 20.0
+#: Status of a run stopped by Ctrl-C.
+INTERRUPTED = 99
+Progress = Callable[[int, int, float], None]
 
 MAX_STICK_EVENTS = 20000
 MAX_STOP_EVENTS = 1000
@@ -204,9 +211,12 @@ def _buffers(model: CoupledModel) -> dict[str, np.ndarray]:
 
 
 def simulate(
-    model: CoupledModel, compiled: bool = True
+    model: CoupledModel, compiled: bool = True, progress: Progress | None = None
 ) -> tuple[dict[str, np.ndarray], int, int, float, float]:
-    """Run the loop; returns (buffers, status, steps done, detail, wall time [s])."""
+    """Run the loop of the case's integrator; returns (buffers, status, steps done, detail,
+    wall time [s]). ``progress(steps, n_steps, wall)`` is called between chunks (imex)."""
+    if model.case.solver.integrator == "imex":
+        return simulate_imex(model, compiled, progress)
     buffers = _buffers(model)
     arguments = _arguments(model, buffers)
     function = kernel.run_kernel if compiled else kernel.run_kernel.py_func
@@ -216,7 +226,52 @@ def simulate(
     return buffers, int(status), int(steps), float(detail), wall
 
 
+def simulate_imex(
+    model: CoupledModel, compiled: bool = True, progress: Progress | None = None
+) -> tuple[dict[str, np.ndarray], int, int, float, float]:
+    """The imex loop in chunks of ``CHUNK_TIME`` simulated seconds over a resumable state.
+
+    Ctrl-C between or inside a chunk stops the run cleanly: the status is ``INTERRUPTED``
+    and the buffers hold everything up to the last finished chunk.
+    """
+    from tensim.solver import imex_inputs as inputs
+    from tensim.solver import imex_kernel
+
+    win = inputs.window(model)
+    probes = model.probes
+    ten = inputs.tensioner_inputs(model)
+    args = (
+        win,
+        inputs.platform_inputs(model),
+        inputs.mooring_inputs(model),
+        inputs.riser_inputs(model, probes),
+        ten,
+        inputs.initial_state(model, ten),
+        inputs.workspace(model, ten.cyl_x.size),
+        inputs.outputs(model, win, probes[0].size),
+    )
+    function = imex_kernel.run_imex if compiled else imex_kernel.run_imex.py_func
+    chunk = max(1, int(round(CHUNK_TIME / model.dt)))
+    step, status, detail = 0, kernel.OK, 0.0
+    started = wallclock.perf_counter()
+    try:
+        while step < model.n_steps and status == kernel.OK:
+            stop = min(step + chunk, model.n_steps)
+            status, step, detail = function(*args, step, stop)
+            if progress is not None:
+                progress(step, model.n_steps, wallclock.perf_counter() - started)
+    except KeyboardInterrupt:
+        status = INTERRUPTED
+    wall = wallclock.perf_counter() - started
+    out = args[-1]
+    buffers = dict(out._asdict())
+    buffers["moment_max"] = np.array([out.stats[imex_kernel.STAT_MOMENT_MAX]])
+    buffers["stats"] = out.stats[: len(kernel.STATS)]
+    return buffers, int(status), int(step), float(detail), wall
+
+
 _FAILURES = {
+    INTERRUPTED: "interrupted (Ctrl-C)",
     kernel.NOT_FINITE: "the solution diverged (not a finite number)",
     kernel.GAS_VOLUME: "a tensioner gas volume reached zero",
     kernel.END_STOP_TRAVEL: "stroke past the end stop's travel",
@@ -359,16 +414,32 @@ def _summary(
     return summary
 
 
-def run_coupled(case: Case) -> Result:
+def _series(model: CoupledModel, buffers: dict[str, np.ndarray], steps: int) -> dict[str, Any]:
+    """Per-step records of the statistics window (time on the solver's step)."""
+    i_stats = int(math.ceil(model.transient / model.dt - 1e-9))
+    n = max(steps - i_stats + 1, 0)
+    return {
+        "time": model.dt * (i_stats + np.arange(n)),
+        "tension": buffers["series_tension"][:n],
+        "stroke": buffers["series_stroke"][:n],
+        "probe_effective_tension": buffers["probe_tension"][:n],
+        "probe_bending_moment": buffers["probe_moment"][:n],
+    }
+
+
+def run_coupled(case: Case, progress: Progress | None = None) -> Result:
     """Run a coupled ``platform`` + ``tensioner`` + ``riser`` (+ ``mooring``) case."""
     model = build_coupled_model(case)
-    buffers, status, steps, detail, wall = simulate(model)
+    buffers, status, steps, detail, wall = simulate(model, progress=progress)
     n_out = steps // model.stride + 1
     time, channels = _channels(model, buffers, n_out)
     channels["riser_bending_moment"] = buffers["moment"][:n_out]
     summary = _summary(model, buffers, wall, steps)
     keep = time >= model.transient - 1e-9
     summary.update(_riser_envelopes(model, channels, keep))
+    if "moment_max" in buffers:  # every-step envelope of the imex loop
+        summary["riser_bending_moment_max"] = float(buffers["moment_max"][0])
+    summary["solver_dt"] = model.dt
     n_events = int(summary["stick_events"])
     metadata: dict[str, Any] = {
         "complete": status == kernel.OK,
@@ -378,6 +449,12 @@ def run_coupled(case: Case) -> Result:
     }
     static = {"riser_node_z": model.riser_z.copy()}
     result = Result(case.name, time, channels, summary, metadata, static)
+    if "series_tension" in buffers:
+        result.series = _series(model, buffers, steps)
+        static["probe_elevation"] = model.probe_elevation.copy()
+        node, weight = model.probes
+        z = model.riser_z
+        static["probe_z"] = (1 - weight) * z[node] + weight * z[np.minimum(node + 1, z.size - 1)]
     if status != kernel.OK:
         t_fail = steps * model.dt
         if status == kernel.MOORING_TABLE:

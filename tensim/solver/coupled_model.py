@@ -36,18 +36,17 @@ from tensim.errors import CaseError
 from tensim.physics.current import current_velocity
 from tensim.physics.mooring import MooringSystem, build_mooring
 from tensim.physics.riser import RiserModel, build_riser, wetted
-from tensim.physics.riser_statics import riser_statics, stable_time_step
+from tensim.physics.riser_statics import riser_statics
 from tensim.physics.tensioner import Tensioner
 from tensim.physics.waves import WaveField, build_wave_field, ramp_factor, sampled_kinematics
 from tensim.solver.operating_point import tensioner_from_section
 from tensim.solver.platform import PlatformModel, build_platform_model
+from tensim.solver.time_step import coupled_time_step
 
 LOG = logging.getLogger(__name__)
 
 #: Sampling interval of wave loads and kinematics [s] (interpolated linearly in the loop).
 LOAD_DT = 0.1
-#: Safety factor on the riser's explicit stability limit (SPEC Sec. 7 time-step rule).
-TIME_STEP_SAFETY = 0.9
 #: Static iterations between platform and riser (the coupling is weak: 3-4 suffice).
 STATIC_ITERATIONS = 8
 
@@ -86,6 +85,8 @@ class CoupledModel:
     riser_fluid: np.ndarray  # (n_load, N+1, 4): u, w, du/dt, dw/dt at the nodes
     wave_elevation: np.ndarray  # (n_load,) at the platform origin, ramp applied
     platform_constant_force: np.ndarray  # (6,) buoyancy - weight (no stand-in load)
+    probes: tuple[np.ndarray, np.ndarray]  # riser probes: (lower node, weight of the upper)
+    probe_elevation: np.ndarray  # (k,) [m] above the wellhead, unstretched
 
     @property
     def duration(self) -> float:
@@ -142,16 +143,16 @@ def _cycle_period(case: Case) -> float:
     return float(spectrum_of(waves).tz())
 
 
-def check_time_step(case: Case, riser: RiserModel) -> None:
-    """Refuse a ``solver.dt`` above the riser's stable step (SPEC Sec. 7 time-step rule)."""
-    limit = TIME_STEP_SAFETY * stable_time_step(riser, implicit_damping=True)
-    if case.solver.dt > limit:
+def time_step_and_stride(case: Case, riser: RiserModel, tensioner: Tensioner) -> tuple[float, int]:
+    """The coupled step [s] (``tensim.solver.time_step``) and the output stride in steps."""
+    dt = coupled_time_step(case, riser, tensioner)
+    stride = max(1, int(round(case.output.dt / dt)))
+    if abs(stride * dt - case.output.dt) > 1e-9 * case.output.dt:
         raise CaseError(
-            f"{case.source}: solver.dt: must be <= {limit:.5g} s for this riser mesh "
-            f"({riser.n_elements} elements, shortest {riser.rest_length.min():.2f} m: "
-            f"{TIME_STEP_SAFETY:.0%} of the explicit limit 2/omega_max of the highest axial "
-            f"mode; the axial dashpots are implicit) (got {case.solver.dt} s)"
+            f"{case.source}: output.dt: must be a whole multiple of the solver step "
+            f"{dt:.6g} s (got {case.output.dt} s)"
         )
+    return dt, stride
 
 
 def _riser_fluid(
@@ -187,6 +188,23 @@ def _riser_fluid(
         out[..., 0] += flow[:, 0] * d[0] + flow[:, 1] * d[1]
     out[:, z > 0.0, :] = 0.0  # nodes in air
     return out
+
+
+def probe_nodes(arc_length: np.ndarray, elevation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(lower node, weight of the node above) [-] of each elevation [m] along the unstretched
+    riser (``arc_length`` of the nodes from the wellhead): linear interpolation."""
+    elevation = np.asarray(elevation, dtype=float)
+    node = np.clip(np.searchsorted(arc_length, elevation, side="right") - 1, 0, arc_length.size - 2)
+    weight = (elevation - arc_length[node]) / (arc_length[node + 1] - arc_length[node])
+    return node.astype(np.int64), np.clip(weight, 0.0, 1.0)
+
+
+def _probe_elevations(case: Case) -> np.ndarray:
+    """Elevations [m] of the riser probes: the fatigue locations of the case, if any."""
+    fatigue = getattr(case, "fatigue", None)
+    if fatigue is None:
+        return np.zeros(0)
+    return np.array([location.elevation for location in fatigue.locations], dtype=float)
 
 
 def _mooring(case: Case) -> MooringSystem | None:
@@ -278,7 +296,7 @@ def build_coupled_model(case: Case) -> CoupledModel:
     env = case.environment
     tensioner = tensioner_from_section(case.tensioner, case.source)
     riser = coupled_riser(case, tensioner)
-    check_time_step(case, riser)
+    dt, stride = time_step_and_stride(case, riser, tensioner)
     mooring = _mooring(case)
     connection = np.array(case.tensioner.platform_connection, dtype=float)
     d = _heading_vector(case)
@@ -311,8 +329,7 @@ def build_coupled_model(case: Case) -> CoupledModel:
         offset[2],
     )
     solver = case.solver
-    n_steps = int(round(solver.duration / solver.dt))
-    stride = max(1, int(round(case.output.dt / solver.dt)))
+    n_steps = int(round(solver.duration / dt))
     field_ = build_wave_field(
         case.waves, env.water_depth, env.gravity, solver.duration, solver.ramp, env.water_density
     )
@@ -322,7 +339,7 @@ def build_coupled_model(case: Case) -> CoupledModel:
     eta = eta * np.asarray(ramp_factor(LOAD_DT * np.arange(n_load), field_.ramp_duration))
     return CoupledModel(
         case=case,
-        dt=solver.dt,
+        dt=dt,
         n_steps=n_steps,
         stride=stride,
         transient=case.output.transient,
@@ -348,6 +365,8 @@ def build_coupled_model(case: Case) -> CoupledModel:
         riser_fluid=fluid,
         wave_elevation=eta,
         platform_constant_force=constant,
+        probes=probe_nodes(riser.arc_length, _probe_elevations(case)),
+        probe_elevation=_probe_elevations(case),
     )
 
 

@@ -38,6 +38,7 @@ from tensim.physics.hydro import DOF_NAMES, HydroDatabase
 from tensim.physics.radiation import RadiationStateSpace, fit_state_space, impulse_response
 from tensim.physics.waves import WaveField, build_wave_field, ramp_factor, sampled_kinematics
 from tensim.result import Result
+from tensim.solver.time_step import fixed_time_step
 
 LOG = logging.getLogger(__name__)
 
@@ -191,7 +192,7 @@ def build_platform_model(
     )
     props = mass_properties(platform, db, load)
     solver = case.solver
-    dt = solver.dt
+    dt = fixed_time_step(case)
     n_steps = int(round(solver.duration / dt))
     field_ = build_wave_field(
         case.waves, env.water_depth, env.gravity, solver.duration, solver.ramp, env.water_density

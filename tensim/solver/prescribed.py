@@ -21,6 +21,7 @@ from tensim.physics.tensioner import Tensioner
 from tensim.post.stats import channel_stats, cyclic_work, summary_defaults
 from tensim.result import Result
 from tensim.solver.events import end_stop_events
+from tensim.solver.time_step import fixed_time_step
 from tensim.solver.operating_point import tensioner_from_section
 
 LOG = logging.getLogger(__name__)
@@ -94,7 +95,7 @@ def run_prescribed_stroke(case: Case) -> Result:
     """Run a ``tensioner`` + ``stroke`` case; returns channels, summary and events."""
     assert case.tensioner is not None and case.stroke is not None
     tensioner = tensioner_from_section(case.tensioner, case.source)
-    dt, duration = case.solver.dt, case.solver.duration
+    dt, duration = fixed_time_step(case), case.solver.duration
     stride = output_stride(dt, case.output.dt)
     n_steps = int(round(duration / dt))
     started = wallclock.perf_counter()

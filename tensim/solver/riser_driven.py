@@ -51,7 +51,7 @@ from tensim.physics.riser import (
     node_mass_matrices,
 )
 from tensim.physics.riser_statics import riser_statics, stable_time_step
-from tensim.solver.coupled_model import TIME_STEP_SAFETY
+from tensim.solver.time_step import SAFETY as TIME_STEP_SAFETY
 
 VERTICAL = 0.5 * math.pi  # axis angle of the wellhead and platform axes [rad]
 CHANNELS = ("top_tension", "bottom_tension", "top_angle")  # columns of the output

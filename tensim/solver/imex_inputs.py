@@ -1,0 +1,414 @@
+"""Named inputs of the IMEX loop, one tuple per subsystem, built from a :class:`CoupledModel`.
+
+numba compiles named tuples field by field, so the loop reads ``riser.axial_stiffness``
+instead of the 40th positional argument. ``State`` is everything the loop needs to resume
+(it is advanced in place), ``Work`` scratch arrays, ``Outputs`` samples, statistics, events
+and per-step series.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from tensim.solver import coupled_kernel as reference
+from tensim.solver import imex_kernel as kernel
+from tensim.solver.connection import friction_arguments, gas_arguments
+from tensim.solver.coupled_model import CoupledModel
+
+MAX_STICK_EVENTS = 20000
+MAX_STOP_EVENTS = 1000
+
+
+class Window(NamedTuple):
+    dt: float  # [s]
+    n_steps: int
+    stride: int  # output sample every ``stride`` steps
+    i_stats: int  # first step of the statistics window
+    i_energy: int  # first step of the whole-cycle energy window
+    i_half: int  # first step of the second half of the statistics window
+
+
+class Platform(NamedTuple):
+    inv: np.ndarray  # (M + A_inf)^-1
+    stiffness: np.ndarray
+    fconst: np.ndarray
+    blin: np.ndarray
+    bquad: np.ndarray
+    pos: np.ndarray
+    area: np.ndarray
+    cd: np.ndarray
+    mask: np.ndarray
+    rho: float
+    phi: np.ndarray  # radiation zero-order-hold transition over the step
+    gamma: np.ndarray
+    cr: np.ndarray
+    block_start: np.ndarray
+    block_in: np.ndarray
+    block_out: np.ndarray
+    exc: np.ndarray  # excitation on the load grid (half the platform model's dt)
+    ufl: np.ndarray  # hull-drag fluid velocity on the same grid
+    half_dt: float
+    connection: np.ndarray  # (3,) body frame [m]
+    d: np.ndarray  # (2,) heading vector of the riser plane
+
+
+class Mooring(NamedTuple):
+    has: bool
+    fairleads: np.ndarray
+    anchors: np.ndarray
+    type_index: np.ndarray
+    knots_x: np.ndarray
+    knots_z: np.ndarray
+    coef_h: np.ndarray
+    coef_v: np.ndarray
+    bounds: np.ndarray
+
+
+class Riser(NamedTuple):
+    rest_length: np.ndarray
+    axial_stiffness: np.ndarray  # EA per element [N]
+    axial_spring: np.ndarray  # EA / l0 per element [N/m]
+    axial_damping: np.ndarray
+    bend_stiffness: np.ndarray
+    bend_damping: np.ndarray
+    added_mass: np.ndarray
+    node_mass: np.ndarray
+    node_weight: np.ndarray
+    diameter: np.ndarray
+    wet_length: np.ndarray
+    cd: float
+    ca: float
+    cdax: float
+    rho: float
+    fluid: np.ndarray  # (n_load, N+1, 4) kinematics on the load grid
+    load_dt: float
+    probe_node: np.ndarray  # (k,) lower node of each probe
+    probe_weight: np.ndarray  # (k,) linear weight of the node above
+
+
+class Tensioner(NamedTuple):
+    gas: np.ndarray  # Ar, Ap, VA0, PA0, VB0, PB0, k
+    linear: bool
+    f_lin: float
+    k_lin: float
+    s_lin: float
+    n_active: float
+    fs: float
+    fc: float
+    vl: float
+    kv: float
+    av: float
+    stribeck: bool
+    viscous: bool
+    pressure: bool
+    limit: float
+    es_k: float
+    es_c: float
+    travel: float
+    s_ref: float
+    rd_ref: float
+    cyl_x: np.ndarray
+    cyl_y: np.ndarray
+    active: np.ndarray
+    rd_ref_cyl: np.ndarray
+
+
+class State(NamedTuple):
+    x: np.ndarray
+    v: np.ndarray
+    zr: np.ndarray
+    rx: np.ndarray
+    rz: np.ndarray
+    vx: np.ndarray
+    vz: np.ndarray
+    s_cyl: np.ndarray
+    rate_cyl: np.ndarray
+    stuck_cyl: np.ndarray
+    fric_cyl: np.ndarray
+    hyd_cyl: np.ndarray
+    tens_cyl: np.ndarray
+    scalar: np.ndarray  # named slots of :mod:`tensim.solver.imex_kernel`
+
+
+class Work(NamedTuple):
+    fx: np.ndarray
+    fz: np.ndarray
+    gx: np.ndarray
+    gz: np.ndarray
+    hx: np.ndarray
+    hz: np.ndarray
+    mx: np.ndarray
+    mz: np.ndarray
+    vx_old: np.ndarray
+    vz_old: np.ndarray
+    scratch_x: np.ndarray
+    scratch_z: np.ndarray
+    theta: np.ndarray
+    theta_rate: np.ndarray
+    theta_out: np.ndarray
+    theta_rate_out: np.ndarray
+    tangent_x: np.ndarray
+    tangent_z: np.ndarray
+    length: np.ndarray
+    tension: np.ndarray
+    rhs_x: np.ndarray
+    rhs_z: np.ndarray
+    dvx: np.ndarray
+    dvz: np.ndarray
+    unit_x: np.ndarray
+    unit_z: np.ndarray
+    thomas: np.ndarray
+    kin: np.ndarray
+    fexc: np.ndarray
+    uhull: np.ndarray
+    f_moor: np.ndarray
+    moor_t: np.ndarray
+    spline: np.ndarray
+    f_hull: np.ndarray
+    f_rad: np.ndarray
+    zwork: np.ndarray
+    v_old: np.ndarray
+    vconn_cyl: np.ndarray
+    prev_rate: np.ndarray
+    prev_stuck: np.ndarray
+    zero: np.ndarray
+    ring: np.ndarray
+
+
+class Outputs(NamedTuple):
+    platform: np.ndarray
+    scalars: np.ndarray
+    mooring: np.ndarray
+    tension: np.ndarray
+    moment: np.ndarray
+    cylinder: np.ndarray
+    stats: np.ndarray
+    events: np.ndarray
+    stops: np.ndarray
+    series_tension: np.ndarray
+    series_stroke: np.ndarray
+    probe_tension: np.ndarray
+    probe_moment: np.ndarray
+
+
+def window(model: CoupledModel) -> Window:
+    """Step counts of the statistics and energy windows (whole wave cycles for energy)."""
+    i_stats = int(math.ceil(model.transient / model.dt - 1e-9))
+    i_half = (i_stats + model.n_steps) // 2
+    i_energy = i_stats
+    period = model.cycle_period
+    if math.isfinite(period):
+        span = (model.n_steps - i_stats) * model.dt
+        cycles = max(1, math.floor(span / period + 1e-9))
+        i_energy = max(model.n_steps - int(round(cycles * period / model.dt)), i_stats)
+    return Window(model.dt, model.n_steps, model.stride, i_stats, i_energy, i_half)
+
+
+def platform_inputs(model: CoupledModel) -> Platform:
+    p = model.platform
+    phi, gamma = p.radiation.discretized(model.dt)
+    blocks = p.radiation.blocks
+    drag = p.drag
+    return Platform(
+        np.linalg.inv(p.inertia),
+        p.stiffness,
+        model.platform_constant_force,
+        p.linear_damping,
+        p.quadratic_damping,
+        drag.positions,
+        drag.areas,
+        drag.cd,
+        drag.speed_mask,
+        float(p.rho),
+        np.ascontiguousarray(phi),
+        np.ascontiguousarray(gamma),
+        np.ascontiguousarray(p.radiation.c),
+        np.concatenate([[0], np.cumsum([b[2] for b in blocks])]).astype(np.int64),
+        np.array([b[1] for b in blocks], dtype=np.int64),
+        np.array([b[0] for b in blocks], dtype=np.int64),
+        p.wave_load(),
+        p.fluid_velocity,
+        p.dt / 2.0,
+        np.asarray(model.connection, dtype=float),
+        np.asarray(model.heading_vector, dtype=float),
+    )
+
+
+def mooring_inputs(model: CoupledModel) -> Mooring:
+    if model.mooring is None:
+        return Mooring(
+            False,
+            np.zeros((0, 3)),
+            np.zeros((0, 3)),
+            np.zeros(0, dtype=np.int64),
+            np.zeros((1, 4)),
+            np.zeros((1, 4)),
+            np.zeros((1, 1)),
+            np.zeros((1, 1)),
+            np.zeros((1, 4)),
+        )
+    return Mooring(True, *model.mooring.kernel_arrays())
+
+
+def riser_inputs(model: CoupledModel, probes: tuple[np.ndarray, np.ndarray]) -> Riser:
+    r = model.riser
+    return Riser(
+        r.rest_length,
+        r.axial_stiffness,
+        r.axial_stiffness / r.rest_length,
+        r.axial_damping,
+        r.bend_stiffness,
+        r.bend_damping,
+        r.added_mass,
+        r.node_mass,
+        r.node_weight,
+        r.hydro_diameter,
+        r.hydro_length,
+        float(r.drag_coefficient),
+        float(r.added_mass_coefficient),
+        float(r.axial_drag_coefficient),
+        float(model.platform.rho),
+        model.riser_fluid,
+        float(model.load_dt),
+        probes[0].astype(np.int64),
+        probes[1].astype(float),
+    )
+
+
+def tensioner_inputs(model: CoupledModel) -> Tensioner:
+    from tensim.solver.coupled import _cylinder_arguments
+
+    t = model.tensioner
+    s0 = t.operating_stroke
+    n, fs, fc, vl, kv, av, stribeck, viscous, pressure = friction_arguments(t)
+    cyl_x, cyl_y, active, rd_ref, _ = _cylinder_arguments(model)
+    return Tensioner(
+        np.array(gas_arguments(t)),
+        t.model == "linear",
+        float(t.gas_force(s0)),
+        float(t.gas_stiffness(s0)),
+        float(s0),
+        float(n),
+        float(fs),
+        float(fc),
+        float(vl),
+        float(kv),
+        float(av),
+        bool(stribeck),
+        bool(viscous),
+        bool(pressure),
+        float(t.stroke_limit),
+        float(t.end_stop_stiffness),
+        float(t.end_stop_damping),
+        float(t.end_stop_travel),
+        float(s0),
+        float(model.reference_relative_displacement),
+        cyl_x,
+        cyl_y,
+        active,
+        rd_ref,
+    )
+
+
+def initial_state(model: CoupledModel, ten: Tensioner) -> State:
+    """The static state: platform offset, riser shape, strokes at the operating point."""
+    nn = model.riser_x.size
+    n_cyl = ten.cyl_x.size
+    s_cyl = np.full(n_cyl, model.static_stroke)
+    hyd = np.zeros(n_cyl)
+    for k in range(n_cyl):
+        if ten.active[k]:
+            hyd[k] = kernel._hydraulic(ten, s_cyl[k], 0.0)
+    scalar = np.zeros(kernel.N_SCALARS)
+    x = model.platform_offset.copy()
+    cx, cy, cz = model.connection
+    z_conn = x[2] + x[3] * cy - x[4] * cx + cz
+    scalar[kernel.STROKE] = ten.s_ref + (z_conn - model.riser_z[-1]) - ten.rd_ref
+    scalar[kernel.TENSION] = scalar[kernel.HYD_FORCE] = hyd.sum()
+    return State(
+        x,
+        np.zeros(6),
+        np.zeros(model.platform.radiation.a.shape[0]),
+        model.riser_x.copy(),
+        model.riser_z.copy(),
+        np.zeros(nn),
+        np.zeros(nn),
+        s_cyl,
+        np.zeros(n_cyl),
+        np.zeros(n_cyl, dtype=np.bool_),
+        np.zeros(n_cyl),
+        hyd.copy(),
+        hyd.copy(),
+        scalar,
+    )
+
+
+def workspace(model: CoupledModel, n_cyl: int) -> Work:
+    nn = model.riser_x.size
+    ne = nn - 1
+    lines = model.mooring.n_lines if model.mooring is not None else 0
+    strips = model.platform.fluid_velocity.shape[1]
+    n_rad = model.platform.radiation.a.shape[0]
+
+    def node() -> np.ndarray:
+        return np.zeros(nn)
+
+    def element() -> np.ndarray:
+        return np.zeros(ne)
+
+    return Work(
+        *(node() for _ in range(16)),
+        *(element() for _ in range(4)),
+        *(node() for _ in range(6)),
+        np.zeros((nn, 12)),
+        np.zeros((nn, 4)),
+        np.zeros(6),
+        np.zeros((strips, 3)),
+        np.zeros(6),
+        np.zeros(lines),
+        np.zeros((9, 4)),
+        np.zeros(6),
+        np.zeros(6),
+        np.zeros(n_rad),
+        np.zeros(6),
+        np.zeros(n_cyl),
+        np.zeros(n_cyl),
+        np.zeros(n_cyl, dtype=np.bool_),
+        np.zeros(n_cyl),
+        np.zeros(n_cyl),
+    )
+
+
+def outputs(model: CoupledModel, win: Window, n_probes: int) -> Outputs:
+    n_out = model.n_steps // model.stride + 1
+    nn = model.riser_x.size
+    lines = model.mooring.n_lines if model.mooring is not None else 0
+    stats = np.zeros(len(reference.STATS) + 1)
+    for name in reference.STATS:
+        if name.endswith("_min"):
+            stats[reference.STAT[name]] = np.inf
+        elif name.endswith("_max") and name not in (
+            "flex_upper_max",
+            "flex_lower_max",
+            "mooring_tension_max",
+        ):
+            stats[reference.STAT[name]] = -np.inf
+    n_series = max(model.n_steps - win.i_stats + 1, 0)
+    return Outputs(
+        np.full((n_out, 6), np.nan),
+        np.full((n_out, len(reference.SCALARS)), np.nan),
+        np.full((n_out, lines), np.nan),
+        np.full((n_out, nn - 1), np.nan),
+        np.full((n_out, nn), np.nan),
+        np.full((n_out, model.tensioner.n_cylinders), np.nan),
+        stats,
+        np.zeros((MAX_STICK_EVENTS, 4)),
+        np.zeros((MAX_STOP_EVENTS, 3)),
+        np.full(n_series, np.nan),
+        np.full(n_series, np.nan),
+        np.full((n_series, n_probes), np.nan),
+        np.full((n_series, n_probes), np.nan),
+    )

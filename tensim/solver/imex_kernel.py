@@ -1,0 +1,618 @@
+"""Compiled IMEX time loop of the coupled system (the default integrator, ``imex``).
+
+See ``docs/theory.md#coupled-integrator``. One step ``H`` (about 20 ms, set by
+:func:`tensim.solver.time_step.imex_time_step`, not by the shortest riser element):
+
+1. riser axial state at ``t_n`` (:func:`tensim.physics.riser.axial_forces_into`): element
+   tangents, lengths, effective tensions and node forces; observables of the state;
+2. slow riser loads (bending springs and dashpots, Morison with relative velocity, submerged
+   weight) explicit, at the predicted mid-step state ``r + (H/2) v``, ``t + H/2``;
+3. platform: mooring and loads at ``t_n`` (with the tensioner's tension and the riser's
+   horizontal force at the connection), semi-implicit Euler, radiation states by the exact
+   zero-order-hold step over ``H``;
+4. riser: the axial part trapezoidal and implicit (:mod:`tensim.solver.imex_axial`), the top
+   node moved horizontally with the platform's connection point and vertically by the
+   Moreau stick/slip step on the Delassus scalar of the same factorisation
+   (:func:`tensim.solver.connection.ring_step`); the cylinders' gas and end stops at the
+   predicted mid-step stroke;
+5. statistics of every step (with the continuous-time tension extreme
+   ``n F_hyd(s) +- B`` at each stick onset), per-step series in the statistics window,
+   samples every ``stride`` steps.
+
+The loop advances ``state`` from ``start`` to ``stop`` and can be resumed from it (runs in
+chunks for progress and interruption). Inputs are named tuples per subsystem
+(:mod:`tensim.solver.imex_inputs`). The same function runs uncompiled (``.py_func``) as the
+plain-Python path of the tests.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from tensim.physics.mooring import mooring_force_into
+from tensim.physics.riser import axial_forces_into, bending_forces_into, hydro_loads_into
+from tensim.solver.connection import ring_step
+from tensim.solver.coupled_kernel import (
+    END_STOP_TRAVEL,
+    GAS_VOLUME,
+    MOORING_TABLE,
+    NOT_FINITE,
+    OK,
+    _end_stop,
+    _friction_parts,
+    _gas_force,
+    _interp_into,
+    _minmax,
+    _radiation_step,
+    _statistics,
+)
+from tensim.solver.imex_axial import implicit_axial_solve
+from tensim.solver.platform_kernel import _loads
+
+# Scalars of the resumable state (``state.scalar``).
+TENSION, STROKE, RATE, HYD_FORCE, ANY_STUCK, N_EVENTS, N_STOP, IN_CONTACT = range(8)
+ONSET_TENSION, ONSET_TIME, LAST_STUCK_TENSION, TOP_TENSION, FRICTION = range(8, 13)
+N_SCALARS = 13
+# Statistics slots added by this integrator after the reference layout (``STATS``).
+STAT_MOMENT_MAX = 35
+
+
+@njit(cache=True)
+def _tilt(x, d):  # noqa: ANN001, ANN202
+    return x[4] * d[0] - x[3] * d[1]
+
+
+@njit(cache=True)
+def _cylinder_strokes(x, top_z, ten, connection, s_cyl):  # noqa: ANN001, ANN202
+    """Stroke of each cylinder [m]; returns the stroke and relative displacement [m] at the
+    moonpool centre."""
+    cz = connection[2]
+    for k in range(s_cyl.size):
+        s_cyl[k] = (
+            ten.s_ref
+            + (x[2] + x[3] * ten.cyl_y[k] - x[4] * ten.cyl_x[k] + cz - top_z)
+            - ten.rd_ref_cyl[k]
+        )
+    z_conn = x[2] + x[3] * connection[1] - x[4] * connection[0] + cz
+    return ten.s_ref + (z_conn - top_z) - ten.rd_ref, z_conn - top_z
+
+
+@njit(cache=True)
+def _hydraulic(ten, s, v):  # noqa: ANN001, ANN202
+    """Gas plus end-stop force of one cylinder [N] at stroke s [m], stroke rate v [m/s]."""
+    return _gas_force(s, ten.gas, ten.linear, ten.f_lin, ten.k_lin, ten.s_lin) + _end_stop(
+        s, v, ten.limit, ten.es_k, ten.es_c
+    )
+
+
+@njit(cache=True)
+def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):  # noqa: ANN001, ANN202
+    """Bending, Morison and weight at the predicted mid-step state into ``wk.gx``, ``wk.gz``."""
+    nn = st.rx.size
+    for i in range(nn):
+        wk.mx[i] = st.rx[i] + 0.5 * h * st.vx[i]
+        wk.mz[i] = st.rz[i] + 0.5 * h * st.vz[i]
+        wk.gx[i] = 0.0
+        wk.gz[i] = -rs.node_weight[i]
+    bending_forces_into(
+        wk.mx,
+        wk.mz,
+        st.vx,
+        st.vz,
+        rs.bend_stiffness,
+        rs.bend_damping,
+        0.5 * math.pi,
+        top_axis,
+        wk.gx,
+        wk.gz,
+        wk.theta,
+        wk.theta_rate,
+    )
+    for i in range(nn):
+        wk.hx[i] = -wk.gx[i]
+        wk.hz[i] = -wk.gz[i]
+    _interp_into(rs.fluid, t_mid / rs.load_dt, wk.kin)
+    hydro_loads_into(
+        wk.mx,
+        wk.mz,
+        st.vx,
+        st.vz,
+        wk.kin,
+        rs.diameter,
+        rs.wet_length,
+        rs.cd,
+        rs.ca,
+        rs.cdax,
+        rs.rho,
+        wk.gx,
+        wk.gz,
+    )
+    for i in range(nn):  # the Morison part alone, for its work
+        wk.hx[i] += wk.gx[i]
+        wk.hz[i] += wk.gz[i]
+
+
+@njit(cache=True)
+def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):  # noqa: ANN001, ANN202
+    """Semi-implicit Euler step of the platform; returns the mooring status (-1: ok)."""
+    x, v = st.x, st.v
+    status = -1
+    if mo.has:
+        status = mooring_force_into(
+            x,
+            mo.fairleads,
+            mo.anchors,
+            mo.type_index,
+            mo.knots_x,
+            mo.knots_z,
+            mo.coef_h,
+            mo.coef_v,
+            mo.bounds,
+            wk.f_moor,
+            wk.moor_t,
+            wk.spline,
+        )
+        if status >= 0:
+            return status
+    hh = t / pl.half_dt
+    _interp_into(pl.exc, hh, wk.fexc)
+    _interp_into(pl.ufl, hh, wk.uhull)
+    f = _loads(
+        x,
+        v,
+        wk.fexc,
+        wk.uhull,
+        pl.stiffness,
+        pl.fconst,
+        pl.blin,
+        pl.bquad,
+        pl.pos,
+        pl.area,
+        pl.cd,
+        pl.mask,
+        pl.rho,
+    )
+    for k in range(6):
+        restoring = 0.0
+        for m in range(6):
+            restoring += pl.stiffness[k, m] * x[m]
+        wk.f_hull[k] = f[k] - wk.fexc[k] - pl.fconst[k] + restoring
+        f[k] += wk.f_moor[k]
+    d = pl.d
+    cx, cy = pl.connection[0], pl.connection[1]
+    fxp, fyp = horizontal * d[0], horizontal * d[1]
+    f[0] += fxp
+    f[1] += fyp
+    f[2] -= tension
+    f[3] += -cz * fyp
+    f[4] += cz * fxp
+    for k in range(st.tens_cyl.size):
+        f[3] -= st.tens_cyl[k] * ten.cyl_y[k]
+        f[4] += st.tens_cyl[k] * ten.cyl_x[k]
+    f[5] += cx * fyp - cy * fxp
+    for k in range(6):
+        wk.f_rad[k] = -f[k]
+    _radiation_step(
+        pl.phi, pl.gamma, pl.cr, pl.block_start, pl.block_in, pl.block_out, st.zr, wk.zwork, v, f
+    )
+    for k in range(6):
+        wk.f_rad[k] += f[k]
+        wk.v_old[k] = v[k]
+    for k in range(6):
+        acc = 0.0
+        for m in range(6):
+            acc += pl.inv[k, m] * f[m]
+        v[k] += h * acc
+    for k in range(6):
+        x[k] += h * v[k]
+    return status
+
+
+@njit(cache=True)
+def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):  # noqa: ANN001, ANN202
+    """Output sample j of the state at the start of the step."""
+    out.platform[j] = st.x
+    es, fa, fb, fcp = 0.0, 0.0, 0.0, 0.0
+    for k in range(st.s_cyl.size):
+        out.cylinder[j, k] = st.s_cyl[k] if ten.active[k] else np.nan
+        if ten.active[k]:
+            es += _end_stop(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
+            a, b, c = _friction_parts(
+                st.fric_cyl[k],
+                st.rate_cyl[k],
+                st.stuck_cyl[k],
+                ten.fs,
+                ten.fc,
+                ten.vl,
+                ten.kv,
+                ten.av,
+                ten.stribeck,
+                ten.viscous,
+                ten.pressure,
+            )
+            fa, fb, fcp = fa + a, fb + b, fcp + c
+    sc = st.scalar
+    row = out.scalars[j]
+    row[0], row[1], row[2], row[3] = sc[STROKE], sc[RATE], sc[TENSION], sc[TOP_TENSION]
+    row[4], row[5], row[6], row[7] = sc[HYD_FORCE] - es, fa, fb, fcp
+    row[8], row[9], row[10], row[11] = es, rd, st.rz[-1], bottom_t
+    row[12], row[13] = flex_upper, flex_lower
+    out.mooring[j] = wk.moor_t
+    out.tension[j] = wk.tension
+    # moments of the state at t (not the mid-step state the loads use)
+    bending_forces_into(
+        st.rx,
+        st.rz,
+        st.vx,
+        st.vz,
+        rs.bend_stiffness,
+        rs.bend_damping,
+        0.5 * math.pi,
+        top_axis,
+        wk.scratch_x,
+        wk.scratch_z,
+        wk.theta_out,
+        wk.theta_rate_out,
+    )
+    for e in range(st.rx.size):
+        out.moment[j, e] = rs.bend_stiffness[e] * wk.theta_out[e]
+
+
+@njit(cache=True)
+def _series(i, st, wk, rs, out):  # noqa: ANN001, ANN202
+    """Per-step records of the statistics window (tension, stroke, riser probes)."""
+    out.series_tension[i] = st.scalar[TENSION]
+    out.series_stroke[i] = st.scalar[STROKE]
+    for p in range(rs.probe_node.size):
+        a, w = rs.probe_node[p], rs.probe_weight[p]
+        b = min(a + 1, st.rx.size - 1)
+        out.probe_tension[i, p] = (1.0 - w) * _node_tension(wk.tension, a) + w * _node_tension(
+            wk.tension, b
+        )
+        moment_a = rs.bend_stiffness[a] * wk.theta[a]
+        moment_b = rs.bend_stiffness[b] * wk.theta[b]
+        out.probe_moment[i, p] = (1.0 - w) * moment_a + w * moment_b
+
+
+@njit(cache=True)
+def _node_tension(tension, node):  # noqa: ANN001, ANN202
+    """Effective tension at a node [N]: the mean of its elements' (one at the ends)."""
+    if node == 0:
+        return tension[0]
+    if node >= tension.size:
+        return tension[-1]
+    return 0.5 * (tension[node - 1] + tension[node])
+
+
+@njit(cache=True)
+def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):  # noqa: ANN001, ANN202
+    """Implicit axial solve and the stick/slip step of the ring; updates the riser state.
+
+    Returns the friction of all cylinders [N] over the step."""
+    nn = st.rx.size
+    top = nn - 1
+    for i in range(nn):
+        wk.rhs_x[i] = h * (wk.gx[i] + wk.fx[i])
+        wk.rhs_z[i] = h * (wk.gz[i] + wk.fz[i])
+    hyd = 0.0
+    for k in range(st.s_cyl.size):
+        wk.prev_rate[k] = st.rate_cyl[k]
+        wk.prev_stuck[k] = st.stuck_cyl[k]
+        wk.zero[k] = 0.0
+        st.hyd_cyl[k] = 0.0
+        if ten.active[k]:
+            s_mid = st.s_cyl[k] + 0.5 * h * st.rate_cyl[k]
+            st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
+            hyd += st.hyd_cyl[k]
+    wk.rhs_z[top] += h * hyd
+    w = implicit_axial_solve(
+        h,
+        st.vx,
+        st.vz,
+        wk.tangent_x,
+        wk.tangent_z,
+        wk.length,
+        wk.tension,
+        rs.axial_spring,
+        rs.axial_damping,
+        rs.node_mass,
+        rs.added_mass,
+        wk.rhs_x,
+        wk.rhs_z,
+        top_dx,
+        top_dvx,
+        wk.dvx,
+        wk.dvz,
+        wk.unit_x,
+        wk.unit_z,
+        wk.thomas,
+    )
+    u_free = st.vz[top] + wk.dvz[top]
+    u = ring_step(
+        1.0 / w,
+        h,
+        u_free,
+        wk.vconn_cyl,
+        0.0,
+        wk.zero,
+        ten.active,
+        ten.fs,
+        ten.fc,
+        ten.vl,
+        ten.kv,
+        ten.av,
+        ten.stribeck,
+        ten.viscous,
+        ten.pressure,
+        st.fric_cyl,
+        st.rate_cyl,
+        st.stuck_cyl,
+        wk.ring,
+    )
+    friction = 0.0
+    for k in range(st.s_cyl.size):
+        friction += st.fric_cyl[k]
+    impulse = h * friction
+    for i in range(1, top):
+        dvx = wk.dvx[i] + impulse * wk.unit_x[i]
+        dvz = wk.dvz[i] + impulse * wk.unit_z[i]
+        st.rx[i] += h * (st.vx[i] + 0.5 * dvx)
+        st.rz[i] += h * (st.vz[i] + 0.5 * dvz)
+        st.vx[i] += dvx
+        st.vz[i] += dvz
+    st.rz[top] += 0.5 * h * (st.vz[top] + u)
+    st.vz[top] = u
+    st.rx[top] += top_dx
+    st.vx[top] += top_dvx
+    return friction
+
+
+@njit(cache=True)
+def _observe(step, win, pl, mo, rs, ten, st, wk, out):  # noqa: ANN001, ANN202
+    """Axial state and slow loads of the state at step ``step``; its sample and statistics."""
+    h = win.dt
+    nn = st.rx.size
+    top = nn - 1
+    d = pl.d
+    cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
+    sc = st.scalar
+    for i in range(nn):
+        wk.fx[i] = 0.0
+        wk.fz[i] = 0.0
+    axial_forces_into(
+        st.rx,
+        st.rz,
+        st.vx,
+        st.vz,
+        rs.rest_length,
+        rs.axial_stiffness,
+        rs.axial_damping,
+        wk.fx,
+        wk.fz,
+        wk.tangent_x,
+        wk.tangent_z,
+        wk.length,
+        wk.tension,
+    )
+    sc[TOP_TENSION] = wk.tension[top - 1]
+    bottom_t = wk.tension[0]
+    tilt = _tilt(st.x, d)
+    flex_lower = math.atan2(wk.tangent_x[0], wk.tangent_z[0])
+    top_angle = math.atan2(wk.tangent_x[top - 1], wk.tangent_z[top - 1])
+    flex_upper = top_angle - tilt
+    rd = st.x[2] + st.x[3] * cy - st.x[4] * cx + cz - st.rz[top]
+    mid_tilt = tilt + 0.5 * h * (st.v[4] * d[0] - st.v[3] * d[1])
+    _slow_riser_loads(rs, st, wk, (step + 0.5) * h, h, 0.5 * math.pi - mid_tilt)
+    if step % win.stride == 0:
+        _sample(
+            step // win.stride,
+            st,
+            wk,
+            rs,
+            ten,
+            out,
+            0.5 * math.pi - tilt,
+            rd,
+            flex_upper,
+            flex_lower,
+            bottom_t,
+        )
+    if step >= win.i_stats:
+        stats = out.stats
+        _statistics(
+            stats,
+            step < win.i_half,
+            sc[TENSION],
+            sc[STROKE],
+            rd,
+            sc[TOP_TENSION],
+            bottom_t,
+            wk.moor_t,
+            flex_upper,
+            flex_lower,
+            top_angle,
+            st.stuck_cyl,
+            ten.active,
+            ten.n_active,
+        )
+        for e in range(nn):
+            moment = abs(rs.bend_stiffness[e] * wk.theta[e])
+            if moment > stats[STAT_MOMENT_MAX]:
+                stats[STAT_MOMENT_MAX] = moment
+        _series(step - win.i_stats, st, wk, rs, out)
+
+
+@njit(cache=True)
+def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):  # noqa: ANN001, ANN202
+    """Strokes, tension, stick onsets and stick/slip events at the end of a step."""
+    h = win.dt
+    t = step * h
+    top = st.rx.size - 1
+    x, v = st.x, st.v
+    cx, cy = pl.connection[0], pl.connection[1]
+    bound = (ten.fs if ten.stribeck else 0.0) + (ten.fs if ten.pressure else 0.0)
+    sc = st.scalar
+    stats = out.stats
+    stroke, _ = _cylinder_strokes(x, st.rz[top], ten, pl.connection, st.s_cyl)
+    hyd_force = 0.0
+    any_stuck = False
+    onset_shift = 0.0
+    newly_stuck = False
+    for k in range(st.s_cyl.size):
+        hyd_k = 0.0
+        if ten.active[k]:
+            hyd_k = _hydraulic(ten, st.s_cyl[k], st.rate_cyl[k])
+            if st.stuck_cyl[k]:
+                any_stuck = True
+                if not wk.prev_stuck[k] and wk.prev_rate[k] != 0.0:
+                    # continuous-time limit at the onset: this cylinder's friction at +-B1
+                    newly_stuck = True
+                    onset_shift += math.copysign(bound, wk.prev_rate[k]) - st.fric_cyl[k]
+        hyd_force += hyd_k
+        st.tens_cyl[k] = hyd_k + st.fric_cyl[k] if ten.active[k] else 0.0
+    tension = hyd_force + friction
+    v_conn = v[2] + v[3] * cy - v[4] * cx
+    sc[TENSION], sc[STROKE], sc[RATE] = tension, stroke, v_conn - st.vz[top]
+    sc[HYD_FORCE], sc[FRICTION] = hyd_force, friction
+    sc[ANY_STUCK] = 1.0 if any_stuck else 0.0
+    if step + 1 >= win.i_stats:  # step k -> k+1 belongs to the window if k+1 >= i_stats
+        if newly_stuck:
+            sc[ONSET_TENSION] = tension + onset_shift
+            sc[ONSET_TIME] = t + h
+            _minmax(stats, 0, sc[ONSET_TENSION])
+            _minmax(stats, 16 if step + 1 < win.i_half else 18, sc[ONSET_TENSION])
+            stats[28] += 1.0
+        n_events = int(sc[N_EVENTS])
+        if was_stuck and not any_stuck and n_events < out.events.shape[0]:
+            if sc[ONSET_TIME] > 0.0:
+                out.events[n_events, 0] = sc[ONSET_TIME]
+                out.events[n_events, 1] = sc[ONSET_TENSION]
+                out.events[n_events, 2] = t
+                out.events[n_events, 3] = sc[LAST_STUCK_TENSION]
+                sc[N_EVENTS] += 1.0
+        if any_stuck:
+            sc[LAST_STUCK_TENSION] = tension
+
+
+@njit(cache=True)
+def _failure(st, ten):  # noqa: ANN001, ANN202
+    """(status, detail) of the state after a step: finite, gas volumes, end-stop travel."""
+    top = st.rx.size - 1
+    extreme = 0.0
+    for k in range(st.s_cyl.size):
+        if ten.active[k] and abs(st.s_cyl[k]) > abs(extreme):
+            extreme = st.s_cyl[k]
+    stroke = st.scalar[STROKE]
+    if not (math.isfinite(stroke) and math.isfinite(st.x[2]) and math.isfinite(st.rz[top // 2])):
+        return NOT_FINITE, stroke
+    gas = ten.gas
+    if 1.0 - gas[0] * extreme / gas[2] <= 0.0 or 1.0 + gas[1] * extreme / gas[4] <= 0.0:
+        return GAS_VOLUME, extreme
+    if abs(extreme) > ten.limit + ten.travel:
+        return END_STOP_TRAVEL, extreme
+    return OK, 0.0
+
+
+@njit(cache=True)
+def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):  # noqa: ANN001, ANN201
+    """Advance the coupled state from step ``start`` to ``stop`` (module docstring).
+
+    Each step observes the state (sample, statistics) and advances it; the state at
+    ``stop`` is observed only when it is the last step of the run, so chunks resume without
+    counting a step twice. Returns (status, step reached, detail), the reference kernel's
+    status codes.
+    """
+    h = win.dt
+    top = st.rx.size - 1
+    d = pl.d
+    cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
+    for step in range(start, stop):
+        t = step * h
+        _observe(step, win, pl, mo, rs, ten, st, wk, out)
+        horizontal = wk.fx[top] + wk.gx[top]
+        status = _platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal, cz)
+        if status >= 0:
+            return MOORING_TABLE, step, float(status)
+        x, v = st.x, st.v
+        gxp = x[0] + x[4] * cz - x[5] * cy + cx
+        gyp = x[1] + x[5] * cx - x[3] * cz + cy
+        new_top_x = d[0] * gxp + d[1] * gyp
+        v_conn_x = d[0] * (v[0] + v[4] * cz - v[5] * cy) + d[1] * (v[1] + v[5] * cx - v[3] * cz)
+        for k in range(st.s_cyl.size):
+            wk.vconn_cyl[k] = v[2] + v[3] * ten.cyl_y[k] - v[4] * ten.cyl_x[k]
+        for i in range(top + 1):
+            wk.vx_old[i] = st.vx[i]
+            wk.vz_old[i] = st.vz[i]
+        was_stuck = st.scalar[ANY_STUCK] > 0.0
+        friction = _ring_update(st, wk, rs, ten, h, new_top_x - st.rx[top], v_conn_x - st.vx[top])
+        _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck)
+        if step + 1 > win.i_energy:
+            _energy(out.stats, st, wk, rs, h)
+        _end_stop_events(out.stats, st, ten, out, t + h)
+        status, detail = _failure(st, ten)
+        if status != OK:
+            return status, step + 1, detail
+    if stop == win.n_steps:
+        _observe(stop, win, pl, mo, rs, ten, st, wk, out)
+    return OK, stop, 0.0
+
+
+@njit(cache=True)
+def _energy(stats, st, wk, rs, h):  # noqa: ANN001, ANN202
+    """Work of each load over one step with the mid-step velocities (second-order rule)."""
+    for k in range(st.tens_cyl.size):
+        stats[20] += st.tens_cyl[k] * st.rate_cyl[k] * h
+        stats[21] += st.fric_cyl[k] * st.rate_cyl[k] * h
+    stats[27] += h
+    for k in range(6):
+        mid = 0.5 * (st.v[k] + wk.v_old[k]) * h
+        stats[30] += wk.fexc[k] * mid
+        stats[31] += wk.f_rad[k] * mid
+        stats[32] += wk.f_hull[k] * mid
+    nn = st.rx.size
+    for i in range(1, nn):
+        stats[33] += (
+            0.5 * (wk.hx[i] * (st.vx[i] + wk.vx_old[i]) + wk.hz[i] * (st.vz[i] + wk.vz_old[i])) * h
+        )
+    power = 0.0
+    for e in range(nn - 1):
+        tx, tz = wk.tangent_x[e], wk.tangent_z[e]
+        rate = 0.5 * (
+            (st.vx[e + 1] + wk.vx_old[e + 1] - st.vx[e] - wk.vx_old[e]) * tx
+            + (st.vz[e + 1] + wk.vz_old[e + 1] - st.vz[e] - wk.vz_old[e]) * tz
+        )
+        power += rs.axial_damping[e] * rate * rate
+    for e in range(nn):
+        power += rs.bend_damping[e] * wk.theta_rate[e] * wk.theta_rate[e]
+    stats[34] += power * h
+
+
+@njit(cache=True)
+def _end_stop_events(stats, st, ten, out, t):  # noqa: ANN001, ANN202
+    """End-stop contacts: one event per contact with its largest stroke and force."""
+    extreme = 0.0
+    for k in range(st.s_cyl.size):
+        if ten.active[k] and abs(st.s_cyl[k]) > abs(extreme):
+            extreme = st.s_cyl[k]
+    contact = abs(extreme) > ten.limit
+    force = 0.0
+    for k in range(st.s_cyl.size):
+        if ten.active[k]:
+            force += _end_stop(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
+    sc = st.scalar
+    n_stop = int(sc[N_STOP])
+    if contact and sc[IN_CONTACT] == 0.0 and n_stop < out.stops.shape[0]:
+        out.stops[n_stop, 0] = t
+        out.stops[n_stop, 1] = extreme
+        out.stops[n_stop, 2] = force
+        sc[N_STOP] += 1.0
+        stats[29] += 1.0
+    elif contact and n_stop > 0:
+        if abs(extreme) > abs(out.stops[n_stop - 1, 1]):
+            out.stops[n_stop - 1, 1] = extreme
+        if abs(force) > abs(out.stops[n_stop - 1, 2]):
+            out.stops[n_stop - 1, 2] = force
+    sc[IN_CONTACT] = 1.0 if contact else 0.0

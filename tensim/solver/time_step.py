@@ -1,0 +1,96 @@
+"""Time-step rules of the integrators (``solver.dt: auto`` and the check of a given dt).
+
+See ``docs/theory.md#time-step-rule``. Each integrator takes its step from the model only,
+never from ``output.dt``:
+
+- ``symplectic_euler`` (reference): 90 % of the explicit limit ``2 / omega_max`` of the
+  riser's highest axial mode (the axial dashpots are implicit);
+- ``imex`` (default): the axial part is implicit and unconditionally stable, so the step is
+  the accuracy step ``IMEX_ACCURACY_STEP`` (period error of the first axial mode
+  ``(omega H)^2 / 12``: 0.04 % at 20 ms), unless an explicit part is stiffer: 90 % of the
+  damped limit of the highest bending mode, and of the end stop on the tension ring.
+
+An automatic step is rounded down to ``SAMPLE_GRID / k`` (k whole), so that the usual
+output intervals (multiples of 0.1 s) fall on steps. Prescribed-stroke and platform-only
+runs take fixed defaults.
+"""
+
+from __future__ import annotations
+
+import math
+
+from tensim.case.schema import Case
+from tensim.errors import CaseError
+from tensim.physics.riser import RiserModel
+from tensim.physics.riser_statics import stable_time_step
+from tensim.physics.tensioner import Tensioner
+
+#: Safety factor on every explicit stability limit.
+SAFETY = 0.9
+#: Accuracy step of the IMEX integrator [s].
+IMEX_ACCURACY_STEP = 0.02
+#: Automatic steps divide this interval [s].
+SAMPLE_GRID = 0.1
+#: Automatic step of prescribed-stroke runs [s] (exact kinematics; sets the sampling).
+PRESCRIBED_STEP = 1.0e-3
+#: Automatic step of platform-only runs (RK4 on the Cummins equation) [s].
+PLATFORM_STEP = 0.05
+
+
+def on_grid(limit: float) -> float:
+    """Largest ``SAMPLE_GRID / k`` (k = 1, 2, ...) not above ``limit`` [s]."""
+    return SAMPLE_GRID / math.ceil(SAMPLE_GRID / limit - 1e-9)
+
+
+def imex_limits(riser: RiserModel, tensioner: Tensioner) -> dict[str, float]:
+    """Explicit limits [s] of the IMEX step: bending (damped) and the ring's end stop."""
+    from tensim.solver.imex_axial import element_omega_bound
+
+    omega, zeta = element_omega_bound(
+        riser.rest_length,
+        riser.bend_stiffness,
+        riser.bend_damping,
+        riser.node_mass,
+        riser.added_mass,
+    )
+    bending = 2.0 / omega * (math.sqrt(1.0 + zeta * zeta) - zeta) if omega > 0 else math.inf
+    ring_mass = float(riser.node_mass[-1])
+    end_stop = 2.0 / math.sqrt(tensioner.n_active * tensioner.end_stop_stiffness / ring_mass)
+    return {"bending": SAFETY * bending, "end stop": SAFETY * end_stop}
+
+
+def coupled_time_step(case: Case, riser: RiserModel, tensioner: Tensioner) -> float:
+    """The coupled step [s]: the automatic one, or the case's checked against the rule."""
+    solver = case.solver
+    if solver.integrator == "symplectic_euler":
+        limits = {"axial": SAFETY * stable_time_step(riser, implicit_damping=True)}
+        rule = (
+            f"{SAFETY:.0%} of the explicit limit 2/omega_max of the highest axial mode "
+            f"({riser.n_elements} elements, shortest {riser.rest_length.min():.2f} m; the "
+            "axial dashpots are implicit)"
+        )
+    else:
+        limits = imex_limits(riser, tensioner)
+        rule = (
+            f"{SAFETY:.0%} of the explicit limits of the imex step (bending "
+            f"{limits['bending']:.4g} s for {riser.n_elements} elements, shortest "
+            f"{riser.rest_length.min():.2f} m; end stop {limits['end stop']:.4g} s)"
+        )
+    limit = min(limits.values())
+    if solver.dt == "auto":
+        target = limit if solver.integrator == "symplectic_euler" else IMEX_ACCURACY_STEP
+        return on_grid(min(target, limit))
+    dt = float(solver.dt)
+    if dt > limit:
+        raise CaseError(
+            f"{case.source}: solver.dt: must be <= {limit:.5g} s for this riser mesh and "
+            f"integrator {solver.integrator} ({rule}) (got {dt} s)"
+        )
+    return dt
+
+
+def fixed_time_step(case: Case) -> float:
+    """The step [s] of a prescribed-stroke or platform-only run."""
+    if case.solver.dt != "auto":
+        return float(case.solver.dt)
+    return PRESCRIBED_STEP if case.kind == "prescribed_stroke" else PLATFORM_STEP

@@ -1,0 +1,102 @@
+"""The implicit axial solve of the imex step against a dense linear solve of the same system.
+
+Reference: the trapezoidal step of the linearised axial system assembled densely with numpy
+from the element stiffness ``k t t^T + (T/l)(I - t t^T)`` and damping ``c t t^T`` matrices
+(written here, independently of the block-tridiagonal elimination under test).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tensim.physics.riser import axial_forces_into
+from tensim.solver.imex_axial import implicit_axial_solve
+
+
+def _chain(n=6, seed=3):
+    rng = np.random.default_rng(seed)
+    rest = rng.uniform(5.0, 12.0, n)
+    z = np.concatenate([[0.0], np.cumsum(rest * 1.001)])
+    x = np.concatenate([[0.0], np.cumsum(rng.uniform(-0.3, 0.3, n))])
+    vx, vz = rng.normal(0, 0.2, n + 1), rng.normal(0, 0.2, n + 1)
+    vx[0] = vz[0] = 0.0
+    ea = rng.uniform(2e9, 5e9, n)
+    damping = rng.uniform(1e5, 1e6, n)
+    mass = rng.uniform(2e3, 8e3, n + 1)
+    added = rng.uniform(1e3, 3e3, n + 1)
+    return x, z, vx, vz, rest, ea, damping, mass, added
+
+
+def _dense_reference(h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx):
+    n = rest.size
+    dof = 2 * (n + 1)
+    K = np.zeros((dof, dof))
+    C = np.zeros((dof, dof))
+    M = np.zeros((dof, dof))
+    f = np.zeros(dof)
+    f[0::2], f[1::2] = force_x, force_z
+    node_t = np.zeros((n + 1, 2))
+    for j in range(n):
+        d = np.array([x[j + 1] - x[j], z[j + 1] - z[j]])
+        length = np.linalg.norm(d)
+        t = d / length
+        rate = (np.array([vx[j + 1] - vx[j], vz[j + 1] - vz[j]])) @ t
+        tension = ea[j] * (length - rest[j]) / rest[j] + c[j] * rate
+        a = ea[j] / rest[j] * np.outer(t, t) + tension / length * (np.eye(2) - np.outer(t, t))
+        dmp = c[j] * np.outer(t, t)
+        idx = [2 * j, 2 * j + 1, 2 * j + 2, 2 * j + 3]
+        K[np.ix_(idx, idx)] += np.block([[a, -a], [-a, a]])
+        C[np.ix_(idx, idx)] += np.block([[dmp, -dmp], [-dmp, dmp]])
+        node_t[j] += t
+        node_t[j + 1] += t
+    for i in range(n + 1):
+        tn = node_t[i] / np.linalg.norm(node_t[i])
+        M[2 * i : 2 * i + 2, 2 * i : 2 * i + 2] = mass[i] * np.eye(2) + added[i] * (
+            np.eye(2) - np.outer(tn, tn)
+        )
+    v = np.zeros(dof)
+    v[0::2], v[1::2] = vx, vz
+    dr0 = h * v
+    dv0 = np.zeros(dof)
+    top_x = 2 * n
+    dr0[top_x], dv0[top_x] = top_dx, top_dvx
+    dr0[0:2] = 0.0
+    free = [k for k in range(2, dof) if k != top_x]
+    S = M + 0.5 * h * C + 0.25 * h * h * K
+    rhs = h * f - 0.5 * h * (K @ dr0 + C @ dv0)
+    dv = np.zeros(dof)
+    dv[free] = np.linalg.solve(S[np.ix_(free, free)], rhs[free])
+    e = np.zeros(dof)
+    e[-1] = 1.0
+    unit = np.zeros(dof)
+    unit[free] = np.linalg.solve(S[np.ix_(free, free)], e[free])
+    return dv, unit
+
+
+@pytest.mark.parametrize("h", [0.001, 0.02])
+def test_block_solve_equals_dense_trapezoidal_step(h):
+    x, z, vx, vz, rest, ea, c, mass, added = _chain()
+    n = rest.size
+    fx, fz = np.zeros(n + 1), np.zeros(n + 1)
+    tx, tz, length, tension = (np.zeros(n) for _ in range(4))
+    axial_forces_into(x, z, vx, vz, rest, ea, c, fx, fz, tx, tz, length, tension)
+    rng = np.random.default_rng(7)
+    slow_x, slow_z = rng.normal(0, 1e4, n + 1), rng.normal(0, 1e4, n + 1)
+    force_x, force_z = fx + slow_x, fz + slow_z
+    top_dx, top_dvx = 0.01, 0.05
+    dv_ref, unit_ref = _dense_reference(
+        h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx
+    )
+    rhs_x, rhs_z = h * force_x, h * force_z
+    dvx, dvz, ux, uz = (np.zeros(n + 1) for _ in range(4))
+    w = implicit_axial_solve(
+        h, vx, vz, tx, tz, length, tension, ea / rest, c, mass, added, rhs_x, rhs_z,
+        top_dx, top_dvx, dvx, dvz, ux, uz, np.zeros((n + 1, 12)),
+    )
+    scale = np.abs(dv_ref).max()
+    assert np.abs(dvx - dv_ref[0::2]).max() < 1e-10 * scale
+    assert np.abs(dvz - dv_ref[1::2]).max() < 1e-10 * scale
+    assert w == pytest.approx(unit_ref[-1], rel=1e-10)
+    assert np.abs(uz - unit_ref[1::2]).max() < 1e-10 * abs(w)
+    assert np.abs(ux - unit_ref[0::2]).max() < 1e-10 * abs(w)
