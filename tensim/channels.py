@@ -35,6 +35,8 @@ CHANNELS: dict[str, tuple[str, str]] = {
     "riser_effective_tension": ("N", "riser effective tension (time x node)"),
     "riser_bending_moment": ("N m", "riser bending moment (time x node)"),
     "riser_node_z": ("m", "riser node elevation at rest"),
+    "probe_elevation": ("m", "riser probe elevation above the wellhead, unstretched"),
+    "probe_z": ("m", "riser probe elevation at rest"),
 }
 
 PREFIXED: dict[str, tuple[str, str]] = {

@@ -58,7 +58,7 @@ class SolverSection(StrictModel):
     runs use RK4.
     """
 
-    dt: Positive[Time] | Literal["auto"] = "auto"
+    dt: Literal["auto"] | Positive[Time] = Field("auto", union_mode="left_to_right")
     duration: Positive[Time] = 1000.0
     ramp: NonNegative[Time] | None = None
     integrator: Literal["imex", "symplectic_euler"] = "imex"

@@ -33,8 +33,10 @@ from numba import njit
 def _element_blocks(tx, tz, length, tension, k, c, h):  # noqa: ANN001, ANN202
     """(S block, A = stiffness, D = damping) entries (xx, xz, zz) of one element."""
     g = tension / length  # geometric (string) stiffness [N/m]
-    a_xx, a_xz, a_zz = k * tx * tx + g * (1.0 - tx * tx), (k - g) * tx * tz, k * tz * tz + g * (
-        1.0 - tz * tz
+    a_xx, a_xz, a_zz = (
+        k * tx * tx + g * (1.0 - tx * tx),
+        (k - g) * tx * tz,
+        k * tz * tz + g * (1.0 - tz * tz),
     )
     d_xx, d_xz, d_zz = c * tx * tx, c * tx * tz, c * tz * tz
     q = 0.25 * h * h
@@ -82,8 +84,9 @@ def implicit_axial_solve(  # noqa: PLR0913, PLR0915
     n = vx.size - 1
     # known-motion terms: dr0 = H v (free) / top_dx (top, horizontal); dv0 = top_dvx (top)
     for j in range(n):
-        s = _element_blocks(tangent_x[j], tangent_z[j], length[j], tension[j], stiffness[j],
-                            damping[j], h)
+        s = _element_blocks(
+            tangent_x[j], tangent_z[j], length[j], tension[j], stiffness[j], damping[j], h
+        )
         ax, axz, az, dx_, dxz, dz_ = s[3], s[4], s[5], s[6], s[7], s[8]
         r0x_a = 0.0 if j == 0 else h * vx[j]
         r0z_a = 0.0 if j == 0 else h * vz[j]
@@ -100,13 +103,21 @@ def implicit_axial_solve(  # noqa: PLR0913, PLR0915
     # block Thomas over nodes 1..n; work columns: 0-3 inverse of the reduced diagonal,
     # 4-7 upper block S_{i,i+1}, 8-9 reduced right side
     for i in range(1, n + 1):
-        below = _element_blocks(tangent_x[i - 1], tangent_z[i - 1], length[i - 1],
-                                tension[i - 1], stiffness[i - 1], damping[i - 1], h)
+        below = _element_blocks(
+            tangent_x[i - 1],
+            tangent_z[i - 1],
+            length[i - 1],
+            tension[i - 1],
+            stiffness[i - 1],
+            damping[i - 1],
+            h,
+        )
         tx = tangent_x[i - 1]
         tz = tangent_z[i - 1]
         if i < n:
-            above = _element_blocks(tangent_x[i], tangent_z[i], length[i], tension[i],
-                                    stiffness[i], damping[i], h)
+            above = _element_blocks(
+                tangent_x[i], tangent_z[i], length[i], tension[i], stiffness[i], damping[i], h
+            )
             tx += tangent_x[i]
             tz += tangent_z[i]
             sa_xx, sa_xz, sa_zz = above[0], above[1], above[2]
