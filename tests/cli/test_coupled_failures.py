@@ -95,12 +95,19 @@ def test_gas_volume_through_zero_is_refused_before_running(tmp_path):
 
 
 def test_too_large_dt_is_bad_input(tmp_path):
-    result = invoke("regular1", tmp_path, "solver.dt=0.01")
+    result = invoke("regular1", tmp_path, "solver.dt=0.01", "solver.integrator=symplectic_euler")
     assert result.exit_code == 1, result.output
     assert "solver.dt" in result.output
     assert re.search(r"must be <= 0\.0023\d* s", result.output), result.output
     assert "(got 0.01 s)" in result.output
     assert not (tmp_path / "regular1.h5").exists()
+
+
+def test_too_large_imex_dt_names_its_explicit_limits(tmp_path):
+    result = invoke("regular1", tmp_path, "solver.dt=0.05")
+    assert result.exit_code == 1, result.output
+    assert re.search(r"solver\.dt: must be <= 0\.026\d* s .*imex", result.output), result.output
+    assert "end stop" in result.output and "(got 0.05 s)" in result.output
 
 
 def test_n_minus_one_runs_with_lower_mean_tension(tmp_path):

@@ -1,13 +1,13 @@
-"""Convergence of the coupled regular-waves-1 run in dt and riser elements (SPEC Sec. 12).
+"""Convergence of the coupled regular-waves-1 run, and the imex default against the reference.
 
-SPEC Sec. 12 / issue 6: halving dt, or doubling the riser elements, changes the tension
-range, the riser top-angle range, the maximum bending moment and the bottom-tension range
-by less than 0.5 %. Runs: regular1 (hysteretic), 300 s with statistics over 200-300 s
-(steady: transient_drift ~ 4e-5 in every run here, asserted below).
+See ``docs/theory.md#coupled-integrator``. Runs: regular1 (hysteretic), 300 s with the
+statistics over 200-300 s (steady: ``transient_drift`` below 1e-3 in every run, asserted).
 
-- dt: the shipped 2 ms against 1 ms (60 graded elements, 9 m at the top).
-- elements: 120 against 60 graded elements, both at 1 ms (the stability rule refuses
-  2 ms for 120 graded elements: limit 1.19 ms, asserted below), so only the mesh changes.
+- step: the imex default (``solver.dt: auto``, 20 ms) against half its step (10 ms);
+- mesh: 120 against 60 graded elements (4.5 m against 9 m at the top; auto takes 12.5 ms);
+- scheme: the imex default against the reference ``symplectic_euler`` at its own automatic
+  step (2.33 ms), itself shown converged by halving that step.
+Tolerance 0.5 % throughout.
 """
 
 from __future__ import annotations
@@ -18,22 +18,30 @@ from coupled_runs import CASES, SHORT, coupled_run
 import tensim
 from tensim.errors import CaseError
 
-TOLERANCE = 0.005  # SPEC Sec. 12: < 0.5 %
-DT = 0.002  # [s] shipped solver.dt
+TOLERANCE = 0.005  # < 0.5 %
+REFERENCE = "solver.integrator=symplectic_euler"
 
 RUNS = {
-    "base": SHORT,
-    "half_dt": (*SHORT, f"solver.dt={DT / 2}"),
-    "double_elements": (*SHORT, f"solver.dt={DT / 2}", "riser.n_elements=120"),
+    "imex": SHORT,
+    "imex_half_dt": (*SHORT, "solver.dt=0.01"),
+    "imex_double_elements": (*SHORT, "riser.n_elements=120"),
+    "reference": (*SHORT, REFERENCE),
+    "reference_half_dt": (*SHORT, REFERENCE, "solver.dt=0.0011627906976744186"),
 }
 
 
 def quantities(name: str) -> dict[str, float]:
     s = coupled_run("regular1", *RUNS[name]).summary
     return {
+        "tension_min": float(s["tension_min"]),
+        "tension_max": float(s["tension_max"]),
         "tension_range": float(s["tension_range"]),
+        "stroke_range": float(s["stroke_range"]),
         "riser_top_angle_range": float(s["riser_top_angle_range"]),
         "riser_bending_moment_max": float(s["riser_bending_moment_max"]),
+        "riser_stress_max": float(s["riser_stress_max"]),
+        "flex_joint_angle_max": float(s["flex_joint_angle_max"]),
+        "top_tension_range": float(s["riser_top_tension_max"] - s["riser_top_tension_min"]),
         "bottom_tension_range": float(
             s["riser_bottom_tension_max"] - s["riser_bottom_tension_min"]
         ),
@@ -44,23 +52,6 @@ def change(name: str, reference: str, quantity: str) -> float:
     return quantities(name)[quantity] / quantities(reference)[quantity] - 1
 
 
-QUANTITIES = (
-    "tension_range",
-    "riser_top_angle_range",
-    "riser_bending_moment_max",
-    "bottom_tension_range",
-)
-
-MESH_XFAIL = {
-    "riser_top_angle_range": (
-        "60 -> 120 graded elements (9 m -> 4.5 m top elements) changes the top-angle range by "
-        "+3.1 % (7.73e-3 -> 7.97e-3 rad, measured): the top-element chord angle converges only "
-        "as the top element shortens against the ~5 m bending boundary layer; a one-sided "
-        "quadratic tangent over the top two elements was tried and is worse (-8.8 %)"
-    ),
-}
-
-
 def _check(name, reference, quantity, record_property):
     value = change(name, reference, quantity)
     record_property(f"{name}_vs_{reference}_{quantity}", value)
@@ -68,24 +59,72 @@ def _check(name, reference, quantity, record_property):
         f"{name} vs {reference}: {quantity} {quantities(reference)[quantity]:.6g} -> "
         f"{quantities(name)[quantity]:.6g} ({value:+.3%})"
     )
-    assert abs(value) < TOLERANCE  # SPEC Sec. 12: < 0.5 %
+    assert abs(value) < TOLERANCE
 
 
-@pytest.mark.parametrize("name", ["base", "half_dt", "double_elements"])
+MESH_XFAIL = {
+    "riser_top_angle_range": (
+        "60 -> 120 graded elements (9 m -> 4.5 m top elements) changes the top-element chord "
+        "angle range by +3.1 % (7.727e-3 -> 7.964e-3 rad, measured; 240 elements: about "
+        "8.05e-3): the chord converges only as the top element shortens against the 4.9 m "
+        "bending boundary layer. A tangent fitted to the pinned end's boundary-layer solution "
+        "over the top two chords was tried and over-corrects (8.536e-3 -> 8.188e-3, -4.1 %)"
+    ),
+    "flex_joint_angle_max": (
+        "the upper flex-joint angle is the same top-element chord less the platform tilt: "
+        "60 -> 120 elements moves its maximum by +0.8 % (0.050048 -> 0.050450 rad, measured)"
+    ),
+}
+
+
+@pytest.mark.parametrize("name", list(RUNS))
 def test_window_is_steady(name):
     assert coupled_run("regular1", *RUNS[name]).summary["transient_drift"] < 1e-3
 
 
-def test_double_elements_needs_half_dt():
-    """The stability rule refuses the shipped dt for 120 elements and names the limit."""
-    case = tensim.load_case(CASES / "regular1.yaml", overrides=[*SHORT, "riser.n_elements=120"])
+def test_automatic_steps():
+    assert coupled_run("regular1", *RUNS["imex"]).summary["solver_dt"] == pytest.approx(0.02)
+    step = coupled_run("regular1", *RUNS["reference"]).summary["solver_dt"]
+    assert step == pytest.approx(0.1 / 43)  # 90 % of the axial limit 2.64 ms, on the 0.1 s grid
+
+
+def test_reference_scheme_refuses_a_step_above_its_limit():
+    """The reference's stability rule refuses 2 ms for 120 elements and names the limit."""
+    case = tensim.load_case(
+        CASES / "regular1.yaml",
+        overrides=[*SHORT, REFERENCE, "solver.dt=0.002", "riser.n_elements=120"],
+    )
     with pytest.raises(CaseError, match=r"solver\.dt: must be <= 0\.0011\d* s .*120 elements"):
         tensim.run(case)
 
 
-@pytest.mark.parametrize("quantity", QUANTITIES)
-def test_halving_dt(quantity, record_property):
-    _check("half_dt", "base", quantity, record_property)
+ALL = (
+    "tension_min",
+    "tension_max",
+    "tension_range",
+    "stroke_range",
+    "riser_top_angle_range",
+    "riser_bending_moment_max",
+    "riser_stress_max",
+    "flex_joint_angle_max",
+    "top_tension_range",
+    "bottom_tension_range",
+)
+
+
+@pytest.mark.parametrize("quantity", ALL)
+def test_reference_is_converged_in_its_step(quantity, record_property):
+    _check("reference_half_dt", "reference", quantity, record_property)
+
+
+@pytest.mark.parametrize("quantity", ALL)
+def test_imex_default_agrees_with_the_reference(quantity, record_property):
+    _check("imex", "reference", quantity, record_property)
+
+
+@pytest.mark.parametrize("quantity", ALL)
+def test_halving_the_imex_step(quantity, record_property):
+    _check("imex_half_dt", "imex", quantity, record_property)
 
 
 @pytest.mark.parametrize(
@@ -94,8 +133,8 @@ def test_halving_dt(quantity, record_property):
         pytest.param(q, marks=pytest.mark.xfail(strict=True, reason=MESH_XFAIL[q]))
         if q in MESH_XFAIL
         else q
-        for q in QUANTITIES
+        for q in ALL
     ],
 )
 def test_doubling_elements(quantity, record_property):
-    _check("double_elements", "half_dt", quantity, record_property)
+    _check("imex_double_elements", "imex", quantity, record_property)

@@ -48,14 +48,22 @@ def test_dissipative_terms_have_their_sign(summary):
 
 
 def test_compiled_and_plain_python_kernels_agree(cases_dir):
-    """The numba kernel and its uncompiled Python function (the plain path) agree."""
-    case = tensim.load_case(
-        cases_dir / "regular1.yaml",
-        ["solver.duration=1.25", "output.transient=0", "output.dt=0.0625", "solver.ramp=1"],
-    )
-    model = build_coupled_model(case)
-    fast, status_fast, _, _, _ = coupled.simulate(model, compiled=True)
-    slow, status_slow, _, _, _ = coupled.simulate(model, compiled=False)
-    assert status_fast == status_slow == 0
-    for name in ("scalars", "platform", "tension"):
-        assert fast[name] == pytest.approx(slow[name], rel=1e-9, abs=1e-6)
+    """The numba kernels and their uncompiled Python functions (the plain path) agree."""
+    for integrator, dt in (("symplectic_euler", 0.0015625), ("imex", 0.0125)):
+        case = tensim.load_case(
+            cases_dir / "regular1.yaml",
+            [
+                "solver.duration=2.5",
+                "output.transient=0",
+                "output.dt=0.0625",
+                "solver.ramp=1",
+                f"solver.integrator={integrator}",
+                f"solver.dt={dt}",
+            ],
+        )
+        model = build_coupled_model(case)
+        fast, status_fast, _, _, _ = coupled.simulate(model, compiled=True)
+        slow, status_slow, _, _, _ = coupled.simulate(model, compiled=False)
+        assert status_fast == status_slow == 0
+        for name in ("scalars", "platform", "tension", "stats"):
+            assert fast[name] == pytest.approx(slow[name], rel=1e-9, abs=1e-6), integrator
