@@ -44,14 +44,17 @@ def _solver_for(case: Case) -> Any:
     )
 
 
-def run_case(case: Case) -> Result:
-    """Run a validated case. Raises :class:`RunError` (with ``partial``) when it fails."""
+def run_case(case: Case, progress: Any = None) -> Result:
+    """Run a validated case. Raises :class:`RunError` (with ``partial``) when it fails.
+
+    ``progress(simulated, duration, wall)`` [s] is called during a coupled run (between
+    chunks)."""
     from tensim.solver.checks import check_case
 
     check_case(case, case.source)
     solver = _solver_for(case)
     started = wallclock.perf_counter()
-    result: Result = solver(case)
+    result: Result = solver(case, progress=progress) if case.kind == "coupled" else solver(case)
     result.metadata.setdefault("wall_time", wallclock.perf_counter() - started)
     result.metadata["case_yaml"] = resolved_yaml(case)
     result.metadata["tensim_version"] = __version__
@@ -76,7 +79,9 @@ def failed_summary(case: Case, error: BaseException) -> dict[str, Any]:
     return row
 
 
-def run_and_write(case: Case, out_dir: Path | None = None) -> tuple[Result | None, list[Path]]:
+def run_and_write(
+    case: Case, out_dir: Path | None = None, progress: Any = None
+) -> tuple[Result | None, list[Path]]:
     """Run ``case`` and write ``<out>/<name>.h5`` and ``<out>/summary.csv``.
 
     On a run failure the partial result (if any) is written marked incomplete, the summary
@@ -89,7 +94,7 @@ def run_and_write(case: Case, out_dir: Path | None = None) -> tuple[Result | Non
     h5_path = out / f"{case.name}.h5"
     csv_path = out / "summary.csv"
     try:
-        result = run_case(case)
+        result = run_case(case, progress)
     except RunError as error:
         partial = error.partial
         if partial is not None:

@@ -89,6 +89,33 @@ def _load(case: Path, overrides: list[str] | None) -> Any:
     return load_case(case, overrides or [])
 
 
+#: Wall time [s] after which a coupled run shows its progress on a terminal.
+PROGRESS_AFTER = 2.0
+
+
+def _progress_printer() -> Any:
+    """A progress line on the terminal (stderr) for coupled runs longer than a few seconds:
+    simulated time, real-time factor, time left."""
+    import time
+
+    started = time.perf_counter()
+
+    def show(simulated: float, duration: float, wall: float) -> None:
+        if time.perf_counter() - started < PROGRESS_AFTER or wall <= 0 or simulated <= 0:
+            return
+        factor = simulated / wall
+        left = (duration - simulated) / factor
+        sys.stderr.write(
+            f"\r  t = {simulated:.0f} / {duration:.0f} s, {factor:.0f}x real time, "
+            f"{left:.0f} s left   "
+        )
+        if simulated >= duration:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    return show
+
+
 @app.command()
 def run(
     case: CaseArg,
@@ -104,7 +131,8 @@ def run(
         from tensim.api import run_and_write
 
         validated = _load(case, overrides)
-        result, paths = run_and_write(validated, out)
+        progress = _progress_printer() if not quiet and sys.stderr.isatty() else None
+        result, paths = run_and_write(validated, out, progress)
         assert result is not None
         if not quiet:
             s = result.summary

@@ -33,7 +33,7 @@ LOG = logging.getLogger(__name__)
 CHUNK_TIME = 20.0
 #: Status of a run stopped by Ctrl-C.
 INTERRUPTED = 99
-Progress = Callable[[int, int, float], None]
+Progress = Callable[[float, float, float], None]
 
 MAX_STICK_EVENTS = 20000
 MAX_STOP_EVENTS = 1000
@@ -214,7 +214,8 @@ def simulate(
     model: CoupledModel, compiled: bool = True, progress: Progress | None = None
 ) -> tuple[dict[str, np.ndarray], int, int, float, float]:
     """Run the loop of the case's integrator; returns (buffers, status, steps done, detail,
-    wall time [s]). ``progress(steps, n_steps, wall)`` is called between chunks (imex)."""
+    wall time [s]). ``progress(simulated, duration, wall)`` [s] is called between chunks
+    (imex)."""
     if model.case.solver.integrator == "imex":
         return simulate_imex(model, compiled, progress)
     buffers = _buffers(model)
@@ -259,7 +260,7 @@ def simulate_imex(
             stop = min(step + chunk, model.n_steps)
             status, step, detail = function(*args, step, stop)
             if progress is not None:
-                progress(step, model.n_steps, wallclock.perf_counter() - started)
+                progress(step * model.dt, model.duration, wallclock.perf_counter() - started)
     except KeyboardInterrupt:
         status = INTERRUPTED
     wall = wallclock.perf_counter() - started
