@@ -169,7 +169,7 @@ def _attr(value: object) -> object:
 
 def load_any(path: Path, rho: float, g: float, water_depth: float = math.inf) -> HydroDatabase:
     """A NetCDF database (``.nc``) or a WAMIT one given by its ``.1`` file."""
-    from tensim.physics.hydro import read_wamit
+    from tensim.io.wamit import read_wamit
 
     path = Path(path)
     if path.suffix == ".nc":

@@ -1,4 +1,4 @@
-"""Mean wave drift load on the hull (SPEC Sec. 4, optional): WAMIT ``.9`` reader and force model.
+"""Mean wave drift load on the hull (optional): the force model.
 
 Coefficients ``D_i(w, beta)`` [N/m2, N m/m2] are the mean (time-averaged, second-order) force
 and moment per unit wave amplitude squared in a regular wave of frequency ``w`` [rad/s] and
@@ -12,18 +12,8 @@ with ``r(t)`` the wave ramp. A regular wave of amplitude ``a`` gives ``a^2 D(w, 
 an irregular sea ``E|A_j|^2 = 2 S(w_j) dw`` so the expected value of (1) is
 ``2 int S(w) D(w, beta) dw`` (Newman's mean-drift approximation, slow drift not modelled).
 
-WAMIT ``.9`` (mean drift by pressure integration; ``.8`` holds the momentum-conservation
-result with the horizontal modes only), one row per period, heading pair and mode:
-``PER BETA1 BETA2 I Mod Pha Re Im``. Non-dimensional form (WAMIT manual, Ch. 5 "numeric
-output files"; the same scaling in the MSS toolbox's ``wamit2vessel.m``)
-
-    Dbar_i = D_i / (rho g L)      i = 1, 2, 3 (forces)
-    Dbar_i = D_i / (rho g L^2)    i = 4, 5, 6 (moments)
-
-per unit wave amplitude squared, ``L`` = ULEN. The coefficient is real: the ``Re`` column is
-read (``Im`` is round-off). Modes 1..6 are in the global frame; the negative modes -4, -5, -6
-(moments in the body-fixed frame) are skipped, as are rows with ``BETA1 != BETA2``
-(bidirectional pairs) and period -1 / 0 rows (the limits, as in ``.1``).
+The coefficients come from a WAMIT ``.9`` file (:mod:`tensim.io.wamit`), stored with the
+database (``HydroDatabase.mean_drift``).
 """
 
 from __future__ import annotations
@@ -31,76 +21,14 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from tensim.errors import CaseError
-from tensim.physics.hydro import DOF_NAMES, HydroDatabase, _interp_heading, _read_rows
+from tensim.physics.hydro import HydroDatabase, interp_heading
 from tensim.physics.waves import WaveComponents, ramp_factor
 
 LOG = logging.getLogger(__name__)
-
-#: Relative tolerance on the period and heading grids shared by ``.9`` and ``.1`` / ``.3``.
-GRID_RTOL = 1e-6
-
-
-def read_wamit_9(
-    path: Path, rho: float, g: float, ulen: float = 1.0
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Read a WAMIT ``.9`` file: (omega (nw,) ascending, heading (nh,) [rad], D (nw, nh, 6)).
-
-    ``D`` [N/m2, N m/m2] dimensional (module docstring: ``D = Dbar rho g L^(1 or 2)``).
-    Raises :class:`CaseError` on a missing mode or a heading/period pair without data.
-    """
-    path = Path(path)
-    table: dict[tuple[float, float], np.ndarray] = {}
-    seen: dict[tuple[float, float], set[int]] = {}
-    skipped = 0
-    for values in _read_rows(path, 8):
-        period, beta1, beta2, mode = values[0], values[1], values[2], int(values[3])
-        if period <= 0 or mode < 0 or abs(beta1 - beta2) > 1e-9:
-            skipped += 1
-            continue
-        if not 1 <= mode <= 6:
-            raise CaseError(f"{path}: mode index must be 1..6 or -4..-6 (got {mode})")
-        i = mode - 1
-        scale = rho * g * ulen ** (1 + (i >= 3))
-        key = (period, beta1 % 360.0)
-        table.setdefault(key, np.zeros(6))[i] = values[6] * scale
-        seen.setdefault(key, set()).add(i)
-    if not table:
-        raise CaseError(f"{path}: no unidirectional mean drift rows (BETA1 = BETA2, modes 1..6)")
-    for key, modes in seen.items():
-        if len(modes) != 6:
-            missing = [DOF_NAMES[m] for m in range(6) if m not in modes]
-            raise CaseError(
-                f"{path}: period {key[0]} s, heading {key[1]} deg lacks the modes {missing}"
-            )
-    periods = sorted({k[0] for k in table}, reverse=True)
-    betas = sorted({k[1] for k in table})
-    if len(table) != len(periods) * len(betas):
-        raise CaseError(f"{path}: not every period has every heading ({len(table)} pairs)")
-    d = np.zeros((len(periods), len(betas), 6))
-    for (period, beta), value in table.items():
-        d[periods.index(period), betas.index(beta)] = value
-    LOG.debug("%s: %d rows skipped (limits, body-frame moments, heading pairs)", path, skipped)
-    return 2 * np.pi / np.array(periods), np.radians(betas), d
-
-
-def check_drift_grid(
-    path: Path, omega: np.ndarray, heading: np.ndarray, db_omega: np.ndarray, db_heading: np.ndarray
-) -> None:
-    """Raise :class:`CaseError` unless the ``.9`` grid equals the database's (``.1``, ``.3``)."""
-    if omega.shape != db_omega.shape or not np.allclose(omega, db_omega, rtol=GRID_RTOL):
-        raise CaseError(
-            f"{path}: its {omega.size} periods differ from the {db_omega.size} of the .1 file"
-        )
-    if heading.shape != db_heading.shape or not np.allclose(heading, db_heading, atol=1e-9):
-        raise CaseError(
-            f"{path}: its headings {np.degrees(heading).round(1).tolist()} deg differ from "
-            f"those of the .3 file {np.degrees(db_heading).round(1).tolist()} deg"
-        )
 
 
 def drift_coefficients_at(db: HydroDatabase, omega: np.ndarray, heading: np.ndarray) -> np.ndarray:
@@ -118,7 +46,7 @@ def drift_coefficients_at(db: HydroDatabase, omega: np.ndarray, heading: np.ndar
     for ih in range(db.heading.size):
         for dof in range(6):
             per_heading[:, ih, dof] = np.interp(w, db.omega, db.mean_drift[:, ih, dof])
-    return _interp_heading(db.heading, per_heading.astype(complex), heading).real
+    return interp_heading(db.heading, per_heading.astype(complex), heading).real
 
 
 def mean_drift_force(db: HydroDatabase, components: WaveComponents) -> np.ndarray:

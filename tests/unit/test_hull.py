@@ -87,7 +87,7 @@ def test_mass_matrix_round_trip_and_parallel_axis():
 
 
 def test_mass_matrix_of_wamit_frc_gives_zg(reference_data):
-    from tensim.physics.hydro import read_wamit_frc
+    from tensim.io.wamit import read_wamit_frc
 
     matrix, xcg = read_wamit_frc(reference_data / "mss-semisub" / "semisub.frc")
     props = MassProperties.from_matrix(matrix)

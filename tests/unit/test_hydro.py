@@ -9,7 +9,7 @@ import pytest
 
 from tensim.errors import CaseError
 from tensim.io.hydro_db import load_database, save_database
-from tensim.physics.hydro import read_wamit
+from tensim.io.wamit import read_wamit
 
 RHO, G = 1025.0, 9.81
 

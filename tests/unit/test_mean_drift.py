@@ -20,8 +20,8 @@ import pytest
 from tensim.case.schema import Case
 from tensim.errors import CaseError
 from tensim.io.hydro_db import load_database, save_database
-from tensim.physics.drift import MeanDrift, mean_drift_force, read_wamit_9
-from tensim.physics.hydro import read_wamit
+from tensim.io.wamit import read_wamit, read_wamit_9
+from tensim.physics.drift import MeanDrift, mean_drift_force
 from tensim.physics.waves import ramp_factor, regular_components
 from tensim.solver.platform import build_platform_model, force_models
 

@@ -12,9 +12,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from tensim.io.wamit import read_wamit
 from tensim.physics.bem import BemSettings, run_bem
 from tensim.physics.hull import HullGeometry
-from tensim.physics.hydro import read_wamit
 
 RHO, G = 1025.0, 9.81
 PERIODS = np.array([5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 30.0])  # WAMIT grid points

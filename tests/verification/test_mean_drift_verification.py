@@ -28,8 +28,8 @@ import numpy as np
 import pytest
 
 from tensim.case.schema import Case
+from tensim.io.wamit import read_wamit
 from tensim.physics.drift import drift_coefficients_at, mean_drift_force
-from tensim.physics.hydro import read_wamit
 from tensim.physics.spectra import make_spectrum
 from tensim.physics.waves import irregular_components, repeat_period
 from tensim.solver.platform import build_platform_model, simulate, simulate_numpy

@@ -22,8 +22,8 @@ import pytest
 from scipy.optimize import least_squares
 
 from tensim.case.schema import Case
+from tensim.io.wamit import read_wamit
 from tensim.physics.excitation import response_amplitude
-from tensim.physics.hydro import read_wamit
 from tensim.solver.platform import build_platform_model, simulate
 
 RHO, G = 1025.0, 9.81

@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from tensim.physics.hydro import read_wamit
+from tensim.io.wamit import read_wamit
 from tensim.physics.radiation import (
     check_grid,
     fit_state_space,
