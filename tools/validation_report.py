@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 import tensim
+from tensim.io.atomic import atomic_path, write_text_atomic
 from tensim.result import Result
 
 LOG = logging.getLogger("validation_report")
@@ -178,7 +179,8 @@ def _plot_cyclic(results: dict[str, Result], path: Path) -> None:
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png", dpi=120)
     plt.close(fig)
 
 
@@ -350,7 +352,8 @@ def plot_case(runs, case: str, out: Path) -> list[str]:
         ax.grid(True, alpha=0.3)
         ax.legend(loc="upper right", fontsize=8)
     fig.tight_layout()
-    fig.savefig(out / f"{case}_timeseries.png", dpi=120)
+    with atomic_path(out / f"{case}_timeseries.png") as tmp:
+        fig.savefig(tmp, format="png", dpi=120)
     plt.close(fig)
     fig, ax = plt.subplots(figsize=(7, 5))
     for model, result in results.items():
@@ -362,7 +365,8 @@ def plot_case(runs, case: str, out: Path) -> list[str]:
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(out / f"{case}_loops.png", dpi=120)
+    with atomic_path(out / f"{case}_loops.png") as tmp:
+        fig.savefig(tmp, format="png", dpi=120)
     plt.close(fig)
     return [
         f"![{case} time series]({case}_timeseries.png)",
@@ -444,9 +448,7 @@ def main(argv: list[str] | None = None) -> int:
         "",
     ]
     report = args.out / "report.md"
-    tmp = report.with_suffix(".md.tmp")
-    tmp.write_text("\n".join(header + lines) + "\n")
-    tmp.replace(report)
+    write_text_atomic(report, "\n".join(header + lines) + "\n")
     LOG.info("wrote %s", report)
     return 0
 

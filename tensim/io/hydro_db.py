@@ -11,12 +11,12 @@ optional variables: written when the database has them, None on loading a file w
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
 import numpy as np
 
 from tensim.errors import CaseError
+from tensim.io.atomic import atomic_path
 from tensim.physics.hydro import DOF_NAMES, HydroDatabase
 
 FORMAT_VERSION = 1
@@ -81,10 +81,8 @@ def save_database(db: HydroDatabase, path: Path) -> Path:
         if name in ds:
             ds[name].attrs.update(units=units, long_name=long_name)
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    ds.to_netcdf(tmp, engine="h5netcdf")
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")
     return path
 
 
