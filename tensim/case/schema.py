@@ -24,7 +24,7 @@ from tensim.case.types import (
     Time,
     Velocity,
 )
-from tensim.case.waves_schema import WavesSection, steepness_problem
+from tensim.case.waves_schema import WavesSection
 
 
 class Current(StrictModel):
@@ -92,11 +92,6 @@ class Case(StrictModel):
     def _runnable(self) -> Case:
         if self.stroke is not None and self.tensioner is None:
             raise ValueError("a prescribed 'stroke' needs a 'tensioner' section")
-        if self.waves is not None:
-            env = self.environment
-            problem = steepness_problem(self.waves, env.water_depth, env.gravity)
-            if problem:
-                raise ValueError(f"waves: {problem}")
         if self.output.transient >= self.solver.duration:
             raise ValueError(
                 f"output.transient must be < solver.duration (got {self.output.transient} s "

@@ -1,4 +1,4 @@
-"""Case section ``waves`` (SPEC Secs 3 and 8). Owned by the waves module.
+"""Case section ``waves`` (docs/user-guide.md#case-files, docs/theory.md#waves).
 
 ``kind``: ``airy`` | ``stokes2`` (regular: ``amplitude`` a [m] is the first-order amplitude,
 H = 2a; ``period`` [s]; ``phase_deg``: ``eta = a cos(omega t - k x + phase)``), ``pm`` |
@@ -7,7 +7,9 @@ untruncated spectrum; ``gamma`` for JONSWAP, the DNV-RP-C205 rule when absent; b
 ``f_min``-``f_max`` [Hz]; ``random_amplitudes``, ``seed``), ``none`` (calm; other keys are
 ignored, so ``--set waves.kind=none`` switches waves off). ``heading_deg``: direction the
 waves travel towards, 0 = +x. Keys of the other family (``hs`` on a regular wave, ``amplitude``
-on an irregular sea) are errors.
+on an irregular sea) are errors. The breaking limit needs the dispersion relation and the
+case's depth: :func:`tensim.model.waves.wave_problems`, run by ``tensim validate`` and before
+every run.
 """
 
 from __future__ import annotations
@@ -18,11 +20,13 @@ from typing import Literal
 from pydantic import Field, field_validator, model_validator
 
 from tensim.case.types import Frequency, Length, StrictModel, Time
-from tensim.physics.spectra import GAMMA_MAX, GAMMA_MIN
-from tensim.physics.waves import BREAKING_STEEPNESS, STANDARD_GRAVITY, breaking_limit, wavelength
 
 REGULAR_KINDS = ("airy", "stokes2")
 IRREGULAR_KINDS = ("pm", "jonswap")
+#: Accepted range of the JONSWAP peak-enhancement factor ``gamma`` [-] (1 is PM): the range
+#: of ``tensim.physics.spectra`` (the schema imports no physics; a unit test keeps them equal).
+GAMMA_MIN = 1.0
+GAMMA_MAX = 20.0
 #: Highest band edge accepted [Hz] (a 0.64 m wavelength; far beyond any sea state of a rig).
 F_MAX_LIMIT = 2.0
 _REGULAR_KEYS = ("amplitude", "period", "phase_deg")
@@ -115,9 +119,6 @@ class WavesSection(StrictModel):
                 f"a regular wave (kind {self.kind!r}) needs {' and '.join(missing)} "
                 "(amplitude a [m], first-order, H = 2a; period [s])"
             )
-        problem = steepness_problem(self, math.inf, STANDARD_GRAVITY)
-        if problem:
-            raise ValueError(problem)
 
     def _check_irregular(self) -> None:
         self._foreign_keys(_REGULAR_KEYS, "regular waves (airy, stokes2)")
@@ -135,26 +136,3 @@ class WavesSection(StrictModel):
             raise ValueError(
                 f"f_min must be < f_max (got f_min = {self.f_min} Hz, f_max = {self.f_max} Hz)"
             )
-
-
-def steepness_problem(waves: WavesSection, water_depth: float, gravity: float) -> str | None:
-    """Why a regular wave is steeper than Miche's breaking limit, or None if it is not.
-
-    ``H/L <= 0.142 tanh(kh)`` with H = 2 a and L the finite-depth wavelength (0.142 in deep
-    water). The section validator checks it in deep water (L is largest there, so this is
-    a necessary condition); the case validator should call it with the case's water depth.
-    """
-    if waves.kind not in REGULAR_KINDS or waves.amplitude is None or waves.period is None:
-        return None
-    length = wavelength(waves.period, water_depth, gravity)
-    steepness = 2.0 * waves.amplitude / length
-    limit = breaking_limit(waves.period, water_depth, gravity)
-    if steepness <= limit:
-        return None
-    where = "deep water" if math.isinf(water_depth) else f"depth {water_depth:g} m"
-    rule = f"{BREAKING_STEEPNESS}" + ("" if math.isinf(water_depth) else " tanh(kh)")
-    return (
-        f"regular wave too steep: H/L = {steepness:.4f} (H = 2 amplitude = "
-        f"{2 * waves.amplitude:g} m, L = {length:.2f} m, {where}) exceeds the breaking limit "
-        f"H/L <= {rule} = {limit:.4f}"
-    )

@@ -15,9 +15,9 @@ import numpy as np
 from tensim.case.load import load_case
 from tensim.errors import CaseError
 from tensim.io.hydro_db import save_database
+from tensim.model.platform import hull_geometry
 from tensim.physics.bem import BemSettings, run_bem
 from tensim.physics.hull import exact_hydrostatics
-from tensim.solver.platform import hull_geometry
 
 LOG = logging.getLogger(__name__)
 

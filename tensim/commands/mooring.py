@@ -17,37 +17,25 @@ from __future__ import annotations
 import csv
 import io
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from tensim.case.load import load_case
 from tensim.errors import CaseError, RunError
-from tensim.physics.mooring import MooringSystem, build_mooring
+from tensim.io.atomic import write_bytes_atomic, write_text_atomic
+from tensim.io.cache import case_cache_dir
+from tensim.model.mooring import build_mooring
+from tensim.physics.mooring import MooringSystem
 
 #: Points of the restoring curve, and the fraction of the table's horizontal margin spanned.
 CURVE_POINTS = 81
 CURVE_FRACTION = 0.8
 
 
-def mooring_cache_dir(case_path: Path) -> Path:
-    """Cache folder of a case: ``$TENSIM_CACHE`` if set, else ``.tensim-cache/`` beside it."""
-    value = os.environ.get("TENSIM_CACHE")
-    return Path(value) if value else Path(case_path).resolve().parent / ".tensim-cache"
-
-
-def _write_atomic(path: Path, write: object) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            write(stream)  # type: ignore[operator]
-        os.replace(temp, path)
-    except BaseException:
-        Path(temp).unlink(missing_ok=True)
-        raise
+#: Kept for tensim/solver/coupled_model.py, which imports it from here; the cache location
+#: is :func:`tensim.io.cache.case_cache_dir` (delete this alias when that import changes).
+mooring_cache_dir = case_cache_dir
 
 
 def _write_csv(path: Path, header: list[str], rows: list[list[object]]) -> None:
@@ -55,7 +43,7 @@ def _write_csv(path: Path, header: list[str], rows: list[list[object]]) -> None:
     writer = csv.writer(text, lineterminator="\n")
     writer.writerow(header)
     writer.writerows(rows)
-    _write_atomic(path, lambda stream: stream.write(text.getvalue().encode("utf-8")))
+    write_text_atomic(path, text.getvalue())
 
 
 def restoring_curve(system: MooringSystem, margin: float) -> dict[str, np.ndarray]:
@@ -120,7 +108,7 @@ def _plot(path: Path, curve: dict[str, np.ndarray], case_name: str) -> None:
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=120)
     plt.close(figure)
-    _write_atomic(path, lambda stream: stream.write(buffer.getvalue()))
+    write_bytes_atomic(path, buffer.getvalue())
 
 
 def write_mooring_curve(case_path: Path, out_dir: Path | None, overrides: list[str]) -> list[Path]:
@@ -139,7 +127,7 @@ def write_mooring_curve(case_path: Path, out_dir: Path | None, overrides: list[s
         env.water_depth,
         env.water_density,
         env.gravity,
-        mooring_cache_dir(case_path),
+        case_cache_dir(case_path),
     )
     curve = restoring_curve(system, case.mooring.table.horizontal_margin)
     if not all(math.isfinite(v) for v in curve["force_x"]):

@@ -1,4 +1,4 @@
-"""Quasi-static spread mooring of the platform: 6-DOF force from tabulated lines (SPEC Sec. 6).
+"""Quasi-static spread mooring of the platform: 6-DOF force from tabulated lines.
 
 Each line's fairlead force ``(H, V)`` comes from its line type's
 :class:`~tensim.physics.mooring_table.FairleadForceTable` (MoorPy solutions, bicubic
@@ -16,7 +16,8 @@ roll first, about the fixed axes x, y, z in that order, as in most seakeeping co
 therefore change the spans and heights and the lines' vertical stiffness is included.
 
 The same equations compiled with numba (:func:`mooring_force_kernel`) take the plain
-arrays of :meth:`MooringSystem.kernel_arrays`, for the coupled solver's time loop.
+arrays of :meth:`MooringSystem.kernel_arrays`, for the coupled solver's time loop. The system
+of a case is assembled by :func:`tensim.model.mooring.build_mooring` (docs/theory.md#mooring).
 """
 
 from __future__ import annotations
@@ -24,29 +25,14 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
-from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy as np
 from numba import njit
 
-from tensim.errors import CaseError, RunError
-from tensim.physics.mooring_line import (
-    LineSegment,
-    LineType,
-    anchor_uplift,
-    segment_top_tensions,
-    span_for_tension,
-)
-from tensim.physics.mooring_table import (
-    FairleadForceTable,
-    bicubic_pair_into,
-    cached_arrays,
-    load_or_tabulate,
-)
-
-if TYPE_CHECKING:
-    from tensim.case.mooring_schema import MooringSection
+from tensim.errors import RunError
+from tensim.physics.mooring_line import LineType, anchor_uplift, segment_top_tensions
+from tensim.physics.mooring_table import FairleadForceTable, bicubic_pair_into
 
 LOG = logging.getLogger(__name__)
 
@@ -337,181 +323,15 @@ def mooring_force_kernel(
     return force, tensions, status
 
 
-def line_type_from_spec(name: str, spec: object, water_density: float, gravity: float) -> LineType:
-    """A :class:`LineType` from a ``LineTypeSpec``; CaseError for a segment that floats."""
-    segments = []
-    for j, seg in enumerate(spec.segments):  # type: ignore[attr-defined]
-        if seg.submerged_weight is not None:
-            weight = seg.submerged_weight
-        else:
-            if seg.material_density <= water_density:
-                raise CaseError(
-                    f"mooring.line_types.{name}.segments.{j}.material_density: must exceed the "
-                    f"water density {water_density} kg/m3; buoyant segments are not supported "
-                    f"(got {seg.material_density} kg/m3)"
-                )
-            weight = seg.mass_per_length * gravity * (1.0 - water_density / seg.material_density)
-        if weight >= seg.mass_per_length * gravity:
-            raise CaseError(
-                f"mooring.line_types.{name}.segments.{j}.submerged_weight: must be below the "
-                f"weight in air {seg.mass_per_length * gravity:.6g} N/m (got {weight} N/m)"
-            )
-        segments.append(
-            LineSegment(
-                name=seg.name,
-                length=seg.length,
-                mass_per_length=seg.mass_per_length,
-                submerged_weight=weight,
-                axial_stiffness=seg.axial_stiffness,
-                mbl=seg.mbl,
-                diameter=seg.diameter,
-                hydrodynamic_diameter=seg.hydrodynamic_diameter or seg.diameter,
-            )
-        )
-    return LineType(name=name, segments=tuple(segments))
+# ----------------------------------------------------------------------------------------
+# Transition: tensim/solver/coupled_model.py still imports build_mooring from here. It moved
+# to tensim.model.mooring; delete this when that import changes (the architecture test lists
+# it in its allow-list).
+# ----------------------------------------------------------------------------------------
 
 
-def _fairleads(section: MooringSection) -> np.ndarray:
-    rows = []
-    for line in section.lines:
-        if line.fairlead is not None:
-            rows.append(line.fairlead)
-        else:
-            azimuth = math.radians(line.azimuth_deg)
-            radius = float(section.fairlead_radius)  # type: ignore[arg-type]
-            rows.append(
-                (radius * math.cos(azimuth), radius * math.sin(azimuth), section.fairlead_z)
-            )
-    return np.array(rows, dtype=float)
+def build_mooring(*args: Any, **kwargs: Any) -> MooringSystem:
+    """Moved: :func:`tensim.model.mooring.build_mooring`."""
+    from tensim.model.mooring import build_mooring as build
 
-
-def _pretension_span(
-    line_type: LineType,
-    height: float,
-    pretension: float,
-    water_density: float,
-    gravity: float,
-    cache_dir: Path | None,
-) -> float:
-    payload = {
-        "kind": "pretension_span",
-        "line_type": line_type,
-        "height": float(height),
-        "pretension": float(pretension),
-        "water_density": float(water_density),
-        "gravity": float(gravity),
-    }
-
-    def compute() -> dict[str, np.ndarray]:
-        try:
-            span = span_for_tension(line_type, height, pretension, water_density, gravity)
-        except ValueError as exc:
-            raise CaseError(f"mooring.pretension: {exc}") from None
-        return {"span": np.array([span])}
-
-    return float(cached_arrays(cache_dir, "mooring-span", payload, compute)["span"][0])
-
-
-def _anchors(
-    section: MooringSection,
-    fairleads: np.ndarray,
-    line_types: dict[str, LineType],
-    water_depth: float,
-    water_density: float,
-    gravity: float,
-    cache_dir: Path | None,
-) -> np.ndarray:
-    anchors = np.empty((len(section.lines), 3))
-    anchors[:, 2] = -water_depth
-    spans: dict[tuple[str, float], float] = {}
-    for i, line in enumerate(section.lines):
-        direction = np.array(
-            [math.cos(math.radians(line.azimuth_deg)), math.sin(math.radians(line.azimuth_deg))]
-        )
-        if line.anchor is not None:
-            anchors[i, :2] = line.anchor
-        elif section.anchor_radius is not None:
-            anchors[i, :2] = section.anchor_radius * direction
-        else:
-            height = float(fairleads[i, 2] + water_depth)
-            key = (line.line_type, height)
-            if key not in spans:
-                spans[key] = _pretension_span(
-                    line_types[line.line_type],
-                    height,
-                    float(section.pretension),  # type: ignore[arg-type]
-                    water_density,
-                    gravity,
-                    cache_dir,
-                )
-            anchors[i, :2] = fairleads[i, :2] + spans[key] * direction
-        if np.hypot(*(anchors[i, :2] - fairleads[i, :2])) <= 0.0:
-            raise CaseError(f"mooring.lines.{i}.anchor: anchor directly below its fairlead")
-    return anchors
-
-
-def build_mooring(
-    section: MooringSection,
-    water_depth: float,
-    water_density: float,
-    gravity: float,
-    cache_dir: Path | None,
-) -> MooringSystem:
-    """The mooring system of a case: fairleads, anchors and one table per line type.
-
-    Args:
-        section: the validated ``mooring`` case section (SI).
-        water_depth: [m]; the anchors lie on the seabed at ``z = -water_depth``.
-        water_density: [kg/m3]; gravity: [m/s2].
-        cache_dir: folder of the table cache (None: no cache, everything is recomputed).
-
-    Raises CaseError for input that only the environment shows to be wrong (a fairlead
-    below the seabed, a segment that floats, an unreachable pretension).
-    """
-    line_types = {
-        name: line_type_from_spec(name, spec, water_density, gravity)
-        for name, spec in section.line_types.items()
-    }
-    fairleads = _fairleads(section)
-    for i, z in enumerate(fairleads[:, 2]):
-        if not -water_depth < z < 0.0:
-            raise CaseError(
-                f"mooring.lines.{i}.fairlead: z must lie between the seabed "
-                f"(-{water_depth} m) and the surface (got {z} m)"
-            )
-    anchors = _anchors(
-        section, fairleads, line_types, water_depth, water_density, gravity, cache_dir
-    )
-    used = sorted({line.line_type for line in section.lines})
-    type_index = np.array([used.index(line.line_type) for line in section.lines], dtype=np.int64)
-    spans = np.hypot(*(anchors[:, :2] - fairleads[:, :2]).T)
-    heights = fairleads[:, 2] - anchors[:, 2]
-    grid = section.table
-    tables = []
-    for k, name in enumerate(used):
-        mine = type_index == k
-        span_grid = np.linspace(
-            max(spans[mine].min() - grid.horizontal_margin, 1.0),
-            spans[mine].max() + grid.horizontal_margin,
-            grid.span_points,
-        )
-        height_grid = np.linspace(
-            max(heights[mine].min() - grid.vertical_margin, 1.0),
-            heights[mine].max() + grid.vertical_margin,
-            grid.height_points,
-        )
-        tables.append(
-            load_or_tabulate(
-                line_types[name], span_grid, height_grid, water_density, gravity, cache_dir
-            )
-        )
-    system = MooringSystem(fairleads, anchors, type_index, tuple(tables))
-    LOG.info(
-        "mooring: %d lines, spans %.2f-%.2f m, fairlead tensions at zero offset %.4g-%.4g N",
-        system.n_lines,
-        spans.min(),
-        spans.max(),
-        system.fairlead_tensions(np.zeros(6)).min(),
-        system.fairlead_tensions(np.zeros(6)).max(),
-    )
-    return system
+    return build(*args, **kwargs)

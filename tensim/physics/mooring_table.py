@@ -1,4 +1,4 @@
-"""Tabulated fairlead force of a line type, interpolated by bicubic splines (SPEC Sec. 6).
+"""Tabulated fairlead force of a line type, interpolated by bicubic splines.
 
 For one :class:`~tensim.physics.mooring_line.LineType` the horizontal force ``H`` and the
 vertical force ``V`` [N] at the fairlead are solved with MoorPy on a rectangular grid of
@@ -12,21 +12,14 @@ For the compiled time loop the spline is available as plain arrays (knots, coeff
 and :func:`bicubic` evaluates it with its first derivatives under ``numba.njit`` (de Boor's
 recursion, Piegl & Tiller, *The NURBS Book*, algorithms A2.1-A2.3).
 
-Tables are cached on disk (``.npz``), keyed by a SHA-256 hash of everything that determines
-them (line type, grids, water density, gravity, MoorPy version, table format).
+Tables of a case are built once and cached on disk by :func:`tensim.model.mooring.line_table`
+(:mod:`tensim.io.cache`).
 """
 
 from __future__ import annotations
 
-import dataclasses
-import hashlib
-import json
 import logging
-import os
-import tempfile
-from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -36,7 +29,7 @@ from tensim.physics.mooring_line import LineType, MoorPyLine
 
 LOG = logging.getLogger(__name__)
 
-#: Bumped whenever the table contents or the cache layout change.
+#: Bumped whenever the table contents or the cache layout change (part of the cache key).
 TABLE_FORMAT = 1
 _DEGREE = 3
 
@@ -147,94 +140,6 @@ def tabulate(
         heights[-1],
     )
     return FairleadForceTable(line_type, spans, heights, horizontal, vertical)
-
-
-def cache_key(payload: dict[str, object]) -> str:
-    """SHA-256 of a JSON payload, with the table format and the MoorPy version included."""
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        moorpy_version = version("moorpy")
-    except PackageNotFoundError:  # pragma: no cover - MoorPy is a dependency
-        moorpy_version = "unknown"
-    data = {"format": TABLE_FORMAT, "moorpy": moorpy_version, **payload}
-    text = json.dumps(data, sort_keys=True, default=_jsonable)
-    return hashlib.sha256(text.encode("utf-8")).hexdigest()
-
-
-def _jsonable(value: object) -> object:
-    if isinstance(value, np.ndarray):
-        return [float(v).hex() for v in value.ravel()]
-    if isinstance(value, float):
-        return value.hex()
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return dataclasses.asdict(value)
-    raise TypeError(f"not serialisable in a cache key: {type(value).__name__}")
-
-
-def cached_arrays(
-    cache_dir: Path | None,
-    prefix: str,
-    payload: dict[str, object],
-    compute: Callable[[], dict[str, np.ndarray]],
-) -> dict[str, np.ndarray]:
-    """Arrays from ``<cache_dir>/<prefix>-<hash>.npz``, computed and stored when absent.
-
-    ``cache_dir`` None disables the cache. The file is written atomically (temporary file,
-    then rename); an unreadable file is recomputed.
-    """
-    if cache_dir is None:
-        return compute()
-    path = cache_dir / f"{prefix}-{cache_key(payload)[:20]}.npz"
-    if path.is_file():
-        try:
-            with np.load(path, allow_pickle=False) as stored:
-                return {name: stored[name] for name in stored.files}
-        except (OSError, ValueError) as exc:
-            LOG.warning("mooring cache %s unreadable (%s): recomputing", path, exc)
-    arrays = compute()
-    try:
-        cache_dir.mkdir(parents=True, exist_ok=True)
-        handle, temp = tempfile.mkstemp(dir=cache_dir, prefix=path.name, suffix=".tmp")
-        with os.fdopen(handle, "wb") as stream:
-            np.savez(stream, **arrays)  # type: ignore[arg-type]
-        os.replace(temp, path)
-    except OSError as exc:
-        LOG.warning("mooring cache %s not written (%s)", path, exc)
-    return arrays
-
-
-def load_or_tabulate(
-    line_type: LineType,
-    spans: np.ndarray,
-    heights: np.ndarray,
-    water_density: float,
-    gravity: float,
-    cache_dir: Path | None,
-) -> FairleadForceTable:
-    """:func:`tabulate`, through the on-disk cache of ``cache_dir`` (None: no cache)."""
-    payload = {
-        "kind": "fairlead_force_table",
-        "line_type": line_type,
-        "spans": np.asarray(spans, dtype=float),
-        "heights": np.asarray(heights, dtype=float),
-        "water_density": float(water_density),
-        "gravity": float(gravity),
-    }
-
-    def compute() -> dict[str, np.ndarray]:
-        table = tabulate(line_type, spans, heights, water_density, gravity)
-        return {"horizontal": table.horizontal, "vertical": table.vertical}
-
-    name = "".join(c if c.isalnum() or c in "-_" else "_" for c in line_type.name)
-    arrays = cached_arrays(cache_dir, f"mooring-table-{name}", payload, compute)
-    return FairleadForceTable(
-        line_type,
-        np.array(spans, dtype=float),  # copies: the table freezes its arrays
-        np.array(heights, dtype=float),
-        np.array(arrays["horizontal"], dtype=float),
-        np.array(arrays["vertical"], dtype=float),
-    )
 
 
 @njit(cache=True)

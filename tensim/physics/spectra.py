@@ -21,9 +21,10 @@ code uses the quadrature for both kinds and the tests compare it with these clos
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -145,10 +146,6 @@ class WaveSpectrum:
             s = np.where((f >= self.f_min) & (f <= self.f_max), s, 0.0)
         return s
 
-    def density_omega(self, omega: np.ndarray | float) -> np.ndarray:
-        """``S(omega) = S(f) / (2 pi)`` [m^2 s/rad] at angular frequencies [rad/s], untruncated."""
-        return self.density(np.asarray(omega) / (2.0 * math.pi)) / (2.0 * math.pi)
-
     def moment(self, order: int, truncated: bool = False) -> float:
         """Spectral moment ``m_n = int f^n S(f) df`` [m^2 Hz^n] (over the band if truncated)."""
         lower, upper = (self.f_min * self.tp, self.f_max * self.tp) if truncated else (0, math.inf)
@@ -222,3 +219,26 @@ def make_spectrum(
     """A :class:`WaveSpectrum` from ``hs`` [m] and one period [s] (see :func:`peak_period`)."""
     tp_value, gamma_value = peak_period(kind, hs, tp=tp, tz=tz, t1=t1, gamma=gamma)
     return WaveSpectrum(kind, hs, tp_value, gamma_value, f_min, f_max)
+
+
+def spectrum_from_parameters(parameters: Mapping[str, Any]) -> WaveSpectrum:
+    """The spectrum of an irregular sea described by plain numbers.
+
+    ``parameters``: ``kind`` (``pm`` or ``jonswap``), ``hs`` [m], one of ``tp`` / ``tz`` /
+    ``t1`` [s] (the others absent or None), optional ``gamma``, ``f_min``, ``f_max`` [Hz]:
+    the keys of a ``waves`` case section, or of the ``"waves"`` metadata of a result.
+    Raises ValueError for any other kind.
+    """
+    kind = parameters.get("kind")
+    if kind not in ("pm", "jonswap") or parameters.get("hs") is None:
+        raise ValueError(f"waves of kind {kind!r} have no spectrum (need pm or jonswap)")
+    return make_spectrum(
+        kind,
+        float(parameters["hs"]),
+        tp=parameters.get("tp"),
+        tz=parameters.get("tz"),
+        t1=parameters.get("t1"),
+        gamma=parameters.get("gamma"),
+        f_min=float(parameters.get("f_min", F_MIN_DEFAULT)),
+        f_max=float(parameters.get("f_max", F_MAX_DEFAULT)),
+    )

@@ -42,15 +42,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy as np
 
 from tensim.physics import waves_synthesis as synthesis
-from tensim.physics.spectra import WaveSpectrum, make_spectrum
-
-if TYPE_CHECKING:
-    from tensim.case.waves_schema import WavesSection
+from tensim.physics.spectra import WaveSpectrum
 
 STANDARD_GRAVITY = 9.80665  # [m/s2]
 SEAWATER_DENSITY = 1025.0  # [kg/m3]
@@ -468,81 +465,22 @@ def sampled_kinematics(
     return velocity, accel
 
 
-def default_ramp(waves: WavesSection | None) -> float:
-    """SPEC Sec. 3 default ramp [s]: 10 periods (regular), 100 s (irregular), 0 (calm)."""
-    if waves is None or waves.kind == "none":
-        return 0.0
-    if waves.kind in ("airy", "stokes2"):
-        assert waves.period is not None
-        return RAMP_PERIODS_REGULAR * waves.period
-    return RAMP_IRREGULAR
+# ----------------------------------------------------------------------------------------
+# Transition: tensim/solver/coupled_model.py still imports these two builders from here.
+# They moved to tensim.model.waves; delete both when that import changes (the architecture
+# test lists them in its allow-list).
+# ----------------------------------------------------------------------------------------
 
 
-def spectrum_of(waves: WavesSection) -> WaveSpectrum:
-    """The :class:`WaveSpectrum` of an irregular (``pm`` or ``jonswap``) waves section."""
-    if waves.kind not in ("pm", "jonswap") or waves.hs is None:
-        raise ValueError(f"waves of kind {waves.kind!r} have no spectrum (need pm or jonswap)")
-    return make_spectrum(
-        waves.kind,
-        waves.hs,
-        tp=waves.tp,
-        tz=waves.tz,
-        t1=waves.t1,
-        gamma=waves.gamma,
-        f_min=waves.f_min,
-        f_max=waves.f_max,
-    )
+def build_wave_field(*args: Any, **kwargs: Any) -> WaveField:
+    """Moved: :func:`tensim.model.waves.build_wave_field`."""
+    from tensim.model.waves import build_wave_field as build
+
+    return build(*args, **kwargs)
 
 
-def build_wave_field(
-    waves: WavesSection | None,
-    water_depth: float,
-    gravity: float,
-    duration: float,
-    ramp: float | None,
-    water_density: float = SEAWATER_DENSITY,
-) -> WaveField:
-    """The :class:`WaveField` of a case's ``waves`` section [SI].
+def spectrum_of(waves: Any) -> WaveSpectrum:
+    """Moved: :func:`tensim.model.waves.spectrum_of`."""
+    from tensim.model.waves import spectrum_of as spectrum
 
-    waves None or kind ``none``: calm water. ramp None: :func:`default_ramp`. duration [s]
-    sets the synthesis grid of irregular seas (repeat period longer than the duration).
-    """
-    ramp_duration = default_ramp(waves) if ramp is None else float(ramp)
-    if waves is None or waves.kind == "none":
-        return WaveField(
-            calm_components(water_depth),
-            ramp_duration,
-            gravity=gravity,
-            water_density=water_density,
-        )
-    heading = math.radians(waves.heading_deg)
-    if waves.kind in ("airy", "stokes2"):
-        if waves.amplitude is None or waves.period is None:
-            raise ValueError("a regular wave needs amplitude and period")
-        components = regular_components(
-            waves.amplitude,
-            waves.period,
-            heading,
-            math.radians(waves.phase_deg),
-            water_depth,
-            gravity,
-        )
-        return WaveField(
-            components,
-            ramp_duration,
-            second_order=waves.kind == "stokes2",
-            gravity=gravity,
-            water_density=water_density,
-        )
-    components = irregular_components(
-        spectrum_of(waves),
-        heading,
-        water_depth,
-        duration,
-        waves.seed,
-        waves.random_amplitudes,
-        gravity,
-    )
-    return WaveField(
-        components, ramp_duration, stretching=True, gravity=gravity, water_density=water_density
-    )
+    return spectrum(waves)

@@ -19,6 +19,12 @@ def check_case(case: Case, source: str) -> None:
             f"{source}: nothing to run: give 'tensioner' + 'stroke' (prescribed stroke), "
             "'platform' (+ 'waves'), or 'platform' + 'tensioner' + 'riser' (coupled)"
         )
+    from tensim.model.waves import wave_problems
+
+    env = case.environment
+    problem = wave_problems(case.waves, env.water_depth, env.gravity)
+    if problem:
+        raise CaseError(f"{source}: waves: {problem}")
     tensioner = None
     if case.tensioner is not None:
         from tensim.solver.operating_point import tensioner_from_section

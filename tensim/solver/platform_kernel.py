@@ -20,7 +20,7 @@ import numba
 import numpy as np
 
 if TYPE_CHECKING:
-    from tensim.solver.platform import PlatformModel
+    from tensim.model.platform import PlatformModel
 
 
 @numba.njit(cache=True)

@@ -10,8 +10,9 @@ import pytest
 from typer.testing import CliRunner
 
 from tensim.cli import app
-from tensim.commands.mooring import mooring_cache_dir, write_mooring_curve
+from tensim.commands.mooring import write_mooring_curve
 from tensim.errors import CaseError
+from tensim.io.cache import case_cache_dir
 
 
 @pytest.fixture()
@@ -82,6 +83,6 @@ def test_case_without_mooring_is_a_case_error(tmp_path):
 
 def test_cache_dir_default_and_environment(tmp_path, monkeypatch):
     monkeypatch.delenv("TENSIM_CACHE", raising=False)
-    assert mooring_cache_dir(tmp_path / "c.yaml") == tmp_path.resolve() / ".tensim-cache"
+    assert case_cache_dir(tmp_path / "c.yaml") == tmp_path.resolve() / ".tensim-cache"
     monkeypatch.setenv("TENSIM_CACHE", str(tmp_path / "elsewhere"))
-    assert mooring_cache_dir(tmp_path / "c.yaml") == tmp_path / "elsewhere"
+    assert case_cache_dir(tmp_path / "c.yaml") == tmp_path / "elsewhere"

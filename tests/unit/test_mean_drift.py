@@ -21,9 +21,10 @@ from tensim.case.schema import Case
 from tensim.errors import CaseError
 from tensim.io.hydro_db import load_database, save_database
 from tensim.io.wamit import read_wamit, read_wamit_9
+from tensim.model.platform import build_platform_model
 from tensim.physics.drift import MeanDrift, mean_drift_force
 from tensim.physics.waves import ramp_factor, regular_components
-from tensim.solver.platform import build_platform_model, force_models
+from tensim.solver.platform import force_models
 
 RHO, G = 1025.0, 9.81
 DEPTH = 1.0e4

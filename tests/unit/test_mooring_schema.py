@@ -8,7 +8,7 @@ import pytest
 
 from tensim.case.load import case_dict, validate
 from tensim.errors import CaseError
-from tensim.physics.mooring import build_mooring
+from tensim.model.mooring import build_mooring
 
 
 @pytest.fixture(scope="module")

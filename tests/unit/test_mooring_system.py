@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from tensim.case.load import load_case
-from tensim.physics.mooring import build_mooring, rotation_matrix
+from tensim.model.mooring import build_mooring
+from tensim.physics.mooring import rotation_matrix
 
 
 @pytest.fixture(scope="module")

@@ -9,10 +9,11 @@ import pytest
 
 from tensim.case.load import load_case
 from tensim.errors import RunError
-from tensim.physics import mooring_table
-from tensim.physics.mooring import build_mooring, mooring_force_kernel
+from tensim.model import mooring as mooring_model
+from tensim.model.mooring import build_mooring, load_or_tabulate
+from tensim.physics.mooring import mooring_force_kernel
 from tensim.physics.mooring_line import MoorPyLine
-from tensim.physics.mooring_table import bicubic, load_or_tabulate
+from tensim.physics.mooring_table import bicubic
 
 
 @pytest.fixture(scope="module")
@@ -98,7 +99,7 @@ def test_table_cache_reused_and_keyed_by_inputs(hysy981, tmp_path, monkeypatch):
     def refuse(*args, **kwargs):
         raise AssertionError("the cached table should have been read")
 
-    monkeypatch.setattr(mooring_table, "tabulate", refuse)
+    monkeypatch.setattr(mooring_model, "tabulate", refuse)
     again = load_or_tabulate(table.line_type, spans, heights, 1025.0, 9.80665, tmp_path)
     assert np.array_equal(again.horizontal, built.horizontal)
     with pytest.raises(AssertionError, match="cached table"):  # another density, another key

@@ -7,7 +7,8 @@ import pytest
 
 from tensim.case.load import load_case
 from tensim.errors import CaseError
-from tensim.solver.platform import build_platform_model, simulate, simulate_numpy
+from tensim.model.platform import build_platform_model
+from tensim.solver.platform import simulate, simulate_numpy
 
 
 def test_kernel_matches_numpy_path_with_drag_and_waves(cases_dir):

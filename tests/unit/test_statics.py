@@ -9,7 +9,7 @@ import pytest
 
 from tensim.case.load import load_case
 from tensim.errors import RunError
-from tensim.physics.mooring import build_mooring
+from tensim.model.mooring import build_mooring
 from tensim.solver.statics import equilibrium_residual, solve_platform_equilibrium
 
 RHO = 1025.0

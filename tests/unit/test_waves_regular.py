@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from tensim.case.waves_schema import WavesSection
+from tensim.model.waves import build_wave_field
 from tensim.physics.waves import (
     STANDARD_GRAVITY,
     WaveField,
-    build_wave_field,
     ramp_factor,
     regular_components,
     wavenumber,

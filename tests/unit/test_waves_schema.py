@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import pytest
 
+from tensim.case import waves_schema
 from tensim.case.load import load_case, validate
-from tensim.case.waves_schema import WavesSection, steepness_problem
+from tensim.case.waves_schema import WavesSection
 from tensim.errors import CaseError
+from tensim.model.waves import steepness_problem, wave_problems
+from tensim.physics import spectra
 
 
 def check(waves: dict) -> WavesSection:
@@ -41,10 +45,6 @@ def check(waves: dict) -> WavesSection:
             r"waves\.gamma: must be in \[1, 20\] \(got 0\.9\)",
         ),
         ({"kind": "pm", "hs": 5, "tp": 10, "gamma": 2}, r"gamma applies to kind 'jonswap' only"),
-        (
-            {"kind": "stokes2", "amplitude": 5, "period": 4},
-            r"regular wave too steep: H/L = 0\.40\d+ .* exceeds the breaking limit H/L <= 0\.142",
-        ),
         ({"kind": "airy", "period": 10}, r"a regular wave \(kind 'airy'\) needs amplitude"),
         ({"kind": "stokes2"}, r"needs amplitude and period"),
         ({"kind": "pm", "tz": 10}, r"an irregular sea \(kind 'pm'\) needs hs \[m\]"),
@@ -73,6 +73,24 @@ def test_valid_sections_with_units_and_the_off_switch() -> None:
     sea = check({"kind": "jonswap", "hs": 5, "t1": 9.0, "tz": None, "f_max": "0.6 Hz"})
     assert sea.t1 == 9.0 and sea.gamma is None and sea.f_max == pytest.approx(0.6)
     assert check({"kind": "none", "amplitude": 5, "hs": 3}).kind == "none"
+
+
+def test_too_steep_regular_wave() -> None:
+    # the section validates; the breaking check needs the dispersion relation (model layer)
+    waves = check({"kind": "stokes2", "amplitude": 5, "period": 4})
+    problem = wave_problems(waves, 1500.0, 9.80665)
+    assert problem is not None
+    assert re.match(
+        r"regular wave too steep: H/L = 0\.40\d+ .* exceeds the breaking limit H/L <= 0\.142",
+        problem,
+    )
+
+
+def test_gamma_range_is_the_spectrum_model_range() -> None:
+    assert (waves_schema.GAMMA_MIN, waves_schema.GAMMA_MAX) == (
+        spectra.GAMMA_MIN,
+        spectra.GAMMA_MAX,
+    )
 
 
 def test_finite_depth_breaking_limit() -> None:

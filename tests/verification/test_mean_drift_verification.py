@@ -29,10 +29,11 @@ import pytest
 
 from tensim.case.schema import Case
 from tensim.io.wamit import read_wamit
+from tensim.model.platform import build_platform_model
 from tensim.physics.drift import drift_coefficients_at, mean_drift_force
 from tensim.physics.spectra import make_spectrum
 from tensim.physics.waves import irregular_components, repeat_period
-from tensim.solver.platform import build_platform_model, simulate, simulate_numpy
+from tensim.solver.platform import simulate, simulate_numpy
 
 RHO, G = 1025.0, 9.81
 DEPTH = 1.0e4

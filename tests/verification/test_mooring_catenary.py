@@ -18,7 +18,7 @@ import pytest
 from scipy.optimize import fsolve
 
 from tensim.case.load import load_case
-from tensim.physics.mooring import build_mooring
+from tensim.model.mooring import build_mooring
 from tensim.physics.mooring_line import (
     LineSegment,
     LineType,

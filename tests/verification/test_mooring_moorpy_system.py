@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from tensim.case.load import load_case
-from tensim.physics.mooring import build_mooring
+from tensim.model.mooring import build_mooring
 
 
 @pytest.fixture(scope="module")

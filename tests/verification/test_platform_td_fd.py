@@ -23,8 +23,9 @@ from scipy.optimize import least_squares
 
 from tensim.case.schema import Case
 from tensim.io.wamit import read_wamit
+from tensim.model.platform import build_platform_model
 from tensim.physics.excitation import response_amplitude
-from tensim.solver.platform import build_platform_model, simulate
+from tensim.solver.platform import simulate
 
 RHO, G = 1025.0, 9.81
 AMPLITUDE = 0.5
