@@ -46,6 +46,7 @@ def _solver_for(case: Case) -> Any:
 
 def run_case(case: Case) -> Result:
     """Run a validated case. Raises :class:`RunError` (with ``partial``) when it fails."""
+    from tensim.model.waves import wave_metadata
     from tensim.solver.checks import check_case
 
     check_case(case, case.source)
@@ -56,6 +57,7 @@ def run_case(case: Case) -> Result:
     result.metadata["case_yaml"] = resolved_yaml(case)
     result.metadata["tensim_version"] = __version__
     result.metadata.setdefault("seed", case.waves.seed if case.waves is not None else -1)
+    result.metadata.setdefault("waves", wave_metadata(case.waves))
     result.metadata.setdefault("complete", True)
     return result
 

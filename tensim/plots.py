@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from tensim.errors import CaseError
+from tensim.io.atomic import atomic_path
 from tensim.result import Result
 
 MN = 1e6
@@ -115,22 +116,16 @@ def _timeseries(plt: Any, results: list[Result], channels: list[str]) -> Any:
     return fig
 
 
-def _case_waves(result: Result) -> Any:
-    """The waves section of the case stored with a result (None if absent)."""
-    import yaml
-
-    from tensim.case.load import validate
-
-    text = result.metadata.get("case_yaml", "")
-    if not text:
-        return None
-    return validate(yaml.safe_load(text), result.name).waves
-
-
 def _spectrum(plt: Any, results: list[Result]) -> Any:
     result = results[0]
     _need(result, ["wave_elevation"], "spectrum")
-    from tensim.post.spectrum import has_spectrum, regular_line, target_spectrum, welch_spectrum
+    from tensim.post.spectrum import (
+        has_spectrum,
+        is_regular,
+        regular_line,
+        target_spectrum,
+        welch_spectrum,
+    )
 
     transient = float(result.summary.get("transient", 0.0) or 0.0)
     keep = result.time >= transient
@@ -138,11 +133,11 @@ def _spectrum(plt: Any, results: list[Result]) -> Any:
     f_est, s_est = welch_spectrum(result["wave_elevation"][keep], dt)
     fig, ax = plt.subplots(figsize=(7, 5))
     ax.plot(f_est, s_est, lw=1.0, label="estimated from wave_elevation (Welch)")
-    waves = _case_waves(result)
+    waves = result.metadata.get("waves") or {}  # tensim.model.waves.wave_metadata
     if has_spectrum(waves):
         f = np.linspace(0.005, 0.6, 600)
         ax.plot(f, target_spectrum(waves, f), "k--", lw=1.2, label="target spectrum (truncated)")
-    elif waves is not None and waves.kind in ("airy", "stokes2"):
+    elif is_regular(waves):
         f_line, variance = regular_line(waves)
         ax.axvline(
             f_line, color="k", ls="--", lw=1.0, label=f"regular wave, a^2/2 = {variance:.2f} m2"
@@ -219,7 +214,7 @@ def make_plot(
     target = out if out is not None else source.with_name(f"{source.stem}_{kind}.{fmt}")
     if target.suffix.lstrip(".") != fmt and out is None:
         target = target.with_suffix(f".{fmt}")
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(target, format=fmt, dpi=120)
+    with atomic_path(target) as tmp:
+        fig.savefig(tmp, format=fmt, dpi=120)
     plt.close(fig)
     return target

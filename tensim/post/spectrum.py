@@ -1,5 +1,7 @@
-"""Wave spectra for plots: the case's target spectrum and a Welch estimate from a record.
+"""Wave spectra for plots: the run's target spectrum and a Welch estimate from a record.
 
+``waves`` below is the sea state stored with a result (``result.metadata["waves"]``, written
+by :func:`tensim.model.waves.wave_metadata`): plain numbers, never the case schema.
 ``target_spectrum(waves, f)`` is the one-sided variance density [m^2/Hz] the synthesis
 draws from (zero outside ``f_min``-``f_max`` unless ``truncated=False``);
 ``welch_spectrum(signal, dt)`` estimates the one-sided density [units^2/Hz] of a sampled
@@ -10,38 +12,48 @@ integral of the estimate is the record's variance).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 from scipy import signal as sps
 
-from tensim.case.waves_schema import WavesSection
-from tensim.physics.waves import spectrum_of
+from tensim.physics.spectra import spectrum_from_parameters
 
 #: Default Welch segment length [s]: frequency resolution 1/600 s = 0.0017 Hz.
 WELCH_SEGMENT = 600.0
 
 
-def has_spectrum(waves: WavesSection | None) -> bool:
+Waves = Mapping[str, Any]
+
+
+def has_spectrum(waves: Waves | None) -> bool:
     """True when the waves are irregular (``pm`` or ``jonswap``) and so have a spectrum."""
-    return waves is not None and waves.kind in ("pm", "jonswap")
+    return waves is not None and waves.get("kind") in ("pm", "jonswap")
 
 
-def target_spectrum(
-    waves: WavesSection, frequency: np.ndarray, truncated: bool = True
-) -> np.ndarray:
-    """``S(f)`` [m^2/Hz] of the case's irregular sea at ``frequency`` [Hz].
+def is_regular(waves: Waves | None) -> bool:
+    """True for a regular wave (``airy`` or ``stokes2``): a line spectrum."""
+    return waves is not None and waves.get("kind") in ("airy", "stokes2")
+
+
+def target_spectrum(waves: Waves, frequency: np.ndarray, truncated: bool = True) -> np.ndarray:
+    """``S(f)`` [m^2/Hz] of the run's irregular sea at ``frequency`` [Hz].
 
     Raises ValueError for regular waves or calm water (a line spectrum, see
     :func:`regular_line`).
     """
-    return spectrum_of(waves).density(np.asarray(frequency, dtype=float), truncated=truncated)
+    return spectrum_from_parameters(waves).density(
+        np.asarray(frequency, dtype=float), truncated=truncated
+    )
 
 
-def regular_line(waves: WavesSection) -> tuple[float, float]:
+def regular_line(waves: Waves) -> tuple[float, float]:
     """``(frequency [Hz], variance [m^2])`` of a regular wave's first-order line, ``a^2/2``."""
-    if waves.kind not in ("airy", "stokes2") or waves.period is None or waves.amplitude is None:
-        raise ValueError(f"waves of kind {waves.kind!r} are not a regular wave")
-    return 1.0 / waves.period, 0.5 * waves.amplitude**2
+    period, amplitude = waves.get("period"), waves.get("amplitude")
+    if not is_regular(waves) or period is None or amplitude is None:
+        raise ValueError(f"waves of kind {waves.get('kind')!r} are not a regular wave")
+    return 1.0 / float(period), 0.5 * float(amplitude) ** 2
 
 
 def welch_spectrum(

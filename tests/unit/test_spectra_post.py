@@ -5,21 +5,20 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tensim.case.waves_schema import WavesSection
 from tensim.physics.spectra import make_spectrum
 from tensim.physics.waves import irregular_components
 from tensim.post.spectrum import has_spectrum, regular_line, target_spectrum, welch_spectrum
 
 
 def test_target_spectrum_is_the_case_spectrum() -> None:
-    waves = WavesSection(kind="pm", hs=5.0, tz=10.0)
+    waves = {"kind": "pm", "hs": 5.0, "tz": 10.0}
     f = np.array([0.01, 0.07104, 0.6])
     density = target_spectrum(waves, f)
     assert density[0] == 0.0 and density[2] == 0.0
     assert density[1] == pytest.approx(31.51, rel=5e-4)
     assert target_spectrum(waves, f, truncated=False)[2] > 0.0
     assert has_spectrum(waves) and not has_spectrum(None)
-    regular = WavesSection(kind="airy", amplitude=2.0, period=8.0)
+    regular = {"kind": "airy", "amplitude": 2.0, "period": 8.0}
     assert regular_line(regular) == (0.125, 2.0)
     with pytest.raises(ValueError, match="waves of kind 'airy' have no spectrum"):
         target_spectrum(regular, f)
