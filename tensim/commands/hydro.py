@@ -17,7 +17,7 @@ from tensim.errors import CaseError
 from tensim.io.hydro_db import save_database
 from tensim.model.platform import hull_geometry
 from tensim.physics.bem import BemSettings, run_bem
-from tensim.physics.hull import exact_hydrostatics
+from tensim.physics.hull_hydrostatics import exact_hydrostatics
 
 LOG = logging.getLogger(__name__)
 

@@ -22,8 +22,9 @@ from tensim.io.hydro_db import load_any
 from tensim.model.waves import build_wave_field
 from tensim.physics.drift import MeanDrift, mean_drift_force
 from tensim.physics.excitation import excitation_series
-from tensim.physics.hull import HullGeometry, MassProperties, balanced_mass
+from tensim.physics.hull import HullGeometry
 from tensim.physics.hull_drag import DragElements, hull_drag_elements
+from tensim.physics.hull_mass import MassProperties, balanced_mass
 from tensim.physics.hydro import HydroDatabase
 from tensim.physics.radiation import RadiationStateSpace, fit_state_space, impulse_response
 from tensim.physics.waves import WaveField, ramp_factor, sampled_kinematics

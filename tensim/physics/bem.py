@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tensim.physics.hull import HullGeometry, build_quarter_mesh, mesh_hydrostatics, mirror_to_full
+from tensim.physics.hull import HullGeometry, build_quarter_mesh, mirror_to_full
+from tensim.physics.hull_hydrostatics import mesh_hydrostatics
 from tensim.physics.hydro import DOF_NAMES, HydroDatabase
 
 LOG = logging.getLogger(__name__)

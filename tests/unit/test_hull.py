@@ -6,41 +6,21 @@ import numpy as np
 import pytest
 
 from tensim.errors import CaseError
-from tensim.physics.hull import (
-    HullGeometry,
-    MassProperties,
-    balanced_mass,
-    build_quarter_mesh,
-    exact_hydrostatics,
-    mesh_hydrostatics,
-    mirror_to_full,
-    panel_geometry,
-)
-
-MSS = dict(
-    draft=21.0,
-    pontoon_length=115.0,
-    pontoon_width=18.0,
-    pontoon_height=10.0,
-    pontoon_spacing=62.0,
-    pontoon_end_radius=9.0,
-    column_length=17.6,
-    column_width=17.6,
-    column_corner_radius=8.8,
-    column_spacing_x=62.0,
-)
+from tensim.physics.hull import HullGeometry, build_quarter_mesh, mirror_to_full
+from tensim.physics.hull_hydrostatics import exact_hydrostatics, mesh_hydrostatics, panel_geometry
+from tensim.physics.hull_mass import MassProperties, balanced_mass
 
 
-def test_exact_hydrostatics_of_mss_semisub():
+def test_exact_hydrostatics_of_mss_semisub(mss_hull_parameters):
     """WAMIT's semisub: volume 50,710 m3 (.out), waterplane 973.14 m2 (.hst C33)."""
-    h = exact_hydrostatics(HullGeometry(**MSS))
+    h = exact_hydrostatics(HullGeometry(**mss_hull_parameters))
     assert h.volume == pytest.approx(50712.0, rel=2e-4)
     assert h.waterplane_area == pytest.approx(973.1387, rel=1e-5)
 
 
 @pytest.mark.parametrize("shape", ["circular", "rounded_square"])
-def test_mesh_hydrostatics_converge_to_exact(shape):
-    params = dict(MSS)
+def test_mesh_hydrostatics_converge_to_exact(shape, mss_hull_parameters):
+    params = dict(mss_hull_parameters)
     if shape == "rounded_square":
         params.update(
             column_length=16.0, column_width=15.0, column_corner_radius=3.0, pontoon_end_radius=0.0
@@ -61,8 +41,8 @@ def test_mesh_hydrostatics_converge_to_exact(shape):
     assert np.allclose(total, [0.0, 0.0, -exact.waterplane_area], atol=1e-6 * exact.volume)
 
 
-def test_lid_covers_the_column_waterplanes_with_normals_down():
-    geom = HullGeometry(**MSS)
+def test_lid_covers_the_column_waterplanes_with_normals_down(mss_hull_parameters):
+    geom = HullGeometry(**mss_hull_parameters)
     q = build_quarter_mesh(geom, 3.0)
     _, normals, areas = panel_geometry(q.lid_vertices, q.lid_faces)
     assert np.all(normals[:, 2] < -0.999)
@@ -70,8 +50,10 @@ def test_lid_covers_the_column_waterplanes_with_normals_down():
     assert np.allclose(q.lid_vertices[:, 2], 0.0)
 
 
-def test_column_wider_than_pontoon_is_a_case_error():
-    params = dict(MSS, column_width=19.0, column_length=19.0, column_corner_radius=9.5)
+def test_column_wider_than_pontoon_is_a_case_error(mss_hull_parameters):
+    params = dict(
+        mss_hull_parameters, column_width=19.0, column_length=19.0, column_corner_radius=9.5
+    )
     with pytest.raises(CaseError, match="must fit on the pontoons"):
         HullGeometry(**params)
 

@@ -17,7 +17,7 @@ import pytest
 from tensim.case.load import load_case
 from tensim.model.platform import build_platform_model, hull_geometry
 from tensim.physics.excitation import response_amplitude
-from tensim.physics.hull import exact_hydrostatics
+from tensim.physics.hull_hydrostatics import exact_hydrostatics
 from tensim.solver.platform import run_platform
 
 
