@@ -14,31 +14,26 @@ from tensim.io.wamit import read_wamit
 RHO, G = 1025.0, 9.81
 
 
-@pytest.fixture(scope="module")
-def wamit(reference_data):
-    return read_wamit(reference_data / "mss-semisub" / "semisub.1", RHO, G)
-
-
-def test_wamit_dimensionalisation(wamit):
+def test_wamit_dimensionalisation(wamit_mss):
     """Hand check against rows of semisub.1, .3 and .hst (ULEN = 1)."""
-    k10 = int(np.argmin(np.abs(wamit.periods - 10.0)))
+    k10 = int(np.argmin(np.abs(wamit_mss.periods - 10.0)))
     w = 2 * np.pi / 10.0
-    assert wamit.added_mass[k10, 2, 2] == pytest.approx(5.961171e4 * RHO)
-    assert wamit.radiation_damping[k10, 2, 2] == pytest.approx(4.913216e3 * RHO * w)
-    assert wamit.added_mass_infinite[2, 2] == pytest.approx(5.784468e4 * RHO)
+    assert wamit_mss.added_mass[k10, 2, 2] == pytest.approx(5.961171e4 * RHO)
+    assert wamit_mss.radiation_damping[k10, 2, 2] == pytest.approx(4.913216e3 * RHO * w)
+    assert wamit_mss.added_mass_infinite[2, 2] == pytest.approx(5.784468e4 * RHO)
     # .3 row: 10 s, 0 deg, mode 3: Re -5.266772E+02, Im 3.776315E+02 (exp(+iwt), kept)
-    assert wamit.excitation[k10, 0, 2] == pytest.approx((-526.6772 + 377.6315j) * RHO * G)
-    assert wamit.hydrostatic_stiffness[2, 2] == pytest.approx(973.1387 * RHO * G)
+    assert wamit_mss.excitation[k10, 0, 2] == pytest.approx((-526.6772 + 377.6315j) * RHO * G)
+    assert wamit_mss.hydrostatic_stiffness[2, 2] == pytest.approx(973.1387 * RHO * G)
     # weight term removed: C44 buoyancy = .hst C44 + rho g V zg, zg = -0.5 m
-    assert wamit.hydrostatic_stiffness[3, 3] == pytest.approx(
+    assert wamit_mss.hydrostatic_stiffness[3, 3] == pytest.approx(
         (2.803592e5 - 50712.0 * 0.5) * RHO * G
     )
-    assert wamit.volume == pytest.approx(51979800.0 / RHO)
-    assert np.degrees(wamit.heading).tolist() == pytest.approx(list(range(0, 190, 10)))
+    assert wamit_mss.volume == pytest.approx(51979800.0 / RHO)
+    assert np.degrees(wamit_mss.heading).tolist() == pytest.approx(list(range(0, 190, 10)))
 
 
-def test_netcdf_round_trip(wamit, tmp_path):
-    path = save_database(wamit, tmp_path / "db.nc")
+def test_netcdf_round_trip(wamit_mss, tmp_path):
+    path = save_database(wamit_mss, tmp_path / "db.nc")
     back = load_database(path)
     for name in (
         "omega",
@@ -50,8 +45,8 @@ def test_netcdf_round_trip(wamit, tmp_path):
         "added_mass_infinite",
         "mass_matrix",
     ):
-        assert np.array_equal(getattr(back, name), getattr(wamit, name)), name
-    assert back.volume == wamit.volume
+        assert np.array_equal(getattr(back, name), getattr(wamit_mss, name)), name
+    assert back.volume == wamit_mss.volume
 
 
 def _copy(reference_data, tmp_path):
@@ -86,10 +81,10 @@ def test_missing_degree_of_freedom_is_a_case_error(reference_data, tmp_path):
         read_wamit(path, RHO, G)
 
 
-def test_nan_in_netcdf_is_a_case_error(wamit, tmp_path):
+def test_nan_in_netcdf_is_a_case_error(wamit_mss, tmp_path):
     import xarray as xr
 
-    path = save_database(wamit, tmp_path / "db.nc")
+    path = save_database(wamit_mss, tmp_path / "db.nc")
     with xr.open_dataset(path, engine="h5netcdf") as ds:
         ds = ds.load()
     ds["added_mass"][3, 2, 2] = np.nan

@@ -30,11 +30,6 @@ RHO, G = 1025.0, 9.81
 DEPTH = 1.0e4
 
 
-@pytest.fixture(scope="module")
-def wamit(reference_data):
-    return read_wamit(reference_data / "mss-semisub" / "semisub.1", RHO, G)
-
-
 def _index(db, period: float, heading_deg: float) -> tuple[int, int]:
     k = int(np.argmin(np.abs(db.periods - period)))
     h = int(np.argmin(np.abs(np.degrees(db.heading) - heading_deg)))
@@ -54,11 +49,11 @@ ROWS = [
 
 
 @pytest.mark.parametrize(("period", "heading", "mode", "dbar"), ROWS)
-def test_wamit_9_dimensionalisation(wamit, period, heading, mode, dbar):
-    k, h = _index(wamit, period, heading)
+def test_wamit_9_dimensionalisation(wamit_mss, period, heading, mode, dbar):
+    k, h = _index(wamit_mss, period, heading)
     ulen = 1.0
     scale = RHO * G * (ulen if mode <= 3 else ulen**2)
-    assert wamit.mean_drift[k, h, mode - 1] == pytest.approx(dbar * scale, rel=1e-6)
+    assert wamit_mss.mean_drift[k, h, mode - 1] == pytest.approx(dbar * scale, rel=1e-6)
 
 
 def test_wamit_9_length_unit(reference_data):
@@ -70,39 +65,41 @@ def test_wamit_9_length_unit(reference_data):
     np.testing.assert_allclose(d2[..., 3:], 4 * d1[..., 3:], rtol=1e-12)
 
 
-def test_regular_wave_force_is_a_squared_times_coefficient(wamit):
+def test_regular_wave_force_is_a_squared_times_coefficient(wamit_mss):
     """a = 2 m: F = 4 D(omega) on the grid; linear in omega between grid points."""
-    k, h = _index(wamit, 10.0, 0.0)
+    k, h = _index(wamit_mss, 10.0, 0.0)
     c = regular_components(2.0, 10.0, 0.0, 0.7, DEPTH, G)
-    np.testing.assert_allclose(mean_drift_force(wamit, c), 4 * wamit.mean_drift[k, h], rtol=1e-12)
-    k1, _ = _index(wamit, 8.5, 0.0)
-    k2, _ = _index(wamit, 8.0, 0.0)
-    w, w1, w2 = 2 * math.pi / 8.25, wamit.omega[k1], wamit.omega[k2]
+    np.testing.assert_allclose(
+        mean_drift_force(wamit_mss, c), 4 * wamit_mss.mean_drift[k, h], rtol=1e-12
+    )
+    k1, _ = _index(wamit_mss, 8.5, 0.0)
+    k2, _ = _index(wamit_mss, 8.0, 0.0)
+    w, w1, w2 = 2 * math.pi / 8.25, wamit_mss.omega[k1], wamit_mss.omega[k2]
     f = (w - w1) / (w2 - w1)
-    expected = 4 * ((1 - f) * wamit.mean_drift[k1, 0] + f * wamit.mean_drift[k2, 0])
+    expected = 4 * ((1 - f) * wamit_mss.mean_drift[k1, 0] + f * wamit_mss.mean_drift[k2, 0])
     c = regular_components(2.0, 8.25, 0.0, 0.0, DEPTH, G)
-    np.testing.assert_allclose(mean_drift_force(wamit, c), expected, rtol=1e-12)
+    np.testing.assert_allclose(mean_drift_force(wamit_mss, c), expected, rtol=1e-12)
 
 
-def test_heading_is_interpolated(wamit):
-    k, _ = _index(wamit, 10.0, 0.0)
+def test_heading_is_interpolated(wamit_mss):
+    k, _ = _index(wamit_mss, 10.0, 0.0)
     c = regular_components(1.0, 10.0, math.radians(5.0), 0.0, DEPTH, G)
-    expected = 0.5 * (wamit.mean_drift[k, 0] + wamit.mean_drift[k, 1])
-    np.testing.assert_allclose(mean_drift_force(wamit, c), expected, rtol=1e-12)
+    expected = 0.5 * (wamit_mss.mean_drift[k, 0] + wamit_mss.mean_drift[k, 1])
+    np.testing.assert_allclose(mean_drift_force(wamit_mss, c), expected, rtol=1e-12)
 
 
 @pytest.mark.parametrize(("period", "end_period"), [(3.0, 4.5), (200.0, 100.0)])
-def test_outside_the_band_holds_the_end_value_and_warns(wamit, caplog, period, end_period):
-    k, h = _index(wamit, end_period, 0.0)
+def test_outside_the_band_holds_the_end_value_and_warns(wamit_mss, caplog, period, end_period):
+    k, h = _index(wamit_mss, end_period, 0.0)
     c = regular_components(2.0, period, 0.0, 0.0, DEPTH, G)
     with caplog.at_level(logging.WARNING, logger="tensim.physics.drift"):
-        force = mean_drift_force(wamit, c)
-    np.testing.assert_allclose(force, 4 * wamit.mean_drift[k, h], rtol=1e-12)
+        force = mean_drift_force(wamit_mss, c)
+    np.testing.assert_allclose(force, 4 * wamit_mss.mean_drift[k, h], rtol=1e-12)
     assert "mean drift tabulated for 0.06283..1.396 rad/s (periods 4.5..100 s)" in caplog.text
     assert "100.00 % of sum |A|^2" in caplog.text
 
 
-def test_force_model_is_ramped_and_constant_after(wamit):
+def test_force_model_is_ramped_and_constant_after(wamit_mss):
     value = np.arange(1.0, 7.0)
     model = MeanDrift(value, ramp_duration=40.0)
     x = v = np.zeros(6)
@@ -112,11 +109,11 @@ def test_force_model_is_ramped_and_constant_after(wamit):
     np.testing.assert_allclose(model.series(0.0, 10.0, 6)[1], model.force(10.0, x, v))
 
 
-def test_netcdf_round_trip_and_files_without_drift(wamit, tmp_path):
-    back = load_database(save_database(wamit, tmp_path / "db.nc"))
-    assert np.array_equal(back.mean_drift, wamit.mean_drift)
+def test_netcdf_round_trip_and_files_without_drift(wamit_mss, tmp_path):
+    back = load_database(save_database(wamit_mss, tmp_path / "db.nc"))
+    assert np.array_equal(back.mean_drift, wamit_mss.mean_drift)
     old = load_database(
-        save_database(dataclasses.replace(wamit, mean_drift=None), tmp_path / "o.nc")
+        save_database(dataclasses.replace(wamit_mss, mean_drift=None), tmp_path / "o.nc")
     )
     assert old.mean_drift is None
 
@@ -142,18 +139,18 @@ def _case(mean_drift: bool) -> Case:
     )
 
 
-def test_mean_drift_without_coefficients_is_a_case_error(wamit):
-    db = dataclasses.replace(wamit, mean_drift=None)
+def test_mean_drift_without_coefficients_is_a_case_error(wamit_mss):
+    db = dataclasses.replace(wamit_mss, mean_drift=None)
     with pytest.raises(CaseError, match=r"platform\.mean_drift: true needs .*semisub\.1 has none"):
         build_platform_model(_case(True), database=db)
     assert not np.any(build_platform_model(_case(False), database=db).mean_drift)
 
 
-def test_force_models_include_drift_only_when_enabled(wamit):
-    on = build_platform_model(_case(True), database=wamit)
-    off = build_platform_model(_case(False), database=wamit)
-    k, h = _index(wamit, 8.0, 0.0)
-    np.testing.assert_allclose(on.mean_drift, 4 * wamit.mean_drift[k, h], rtol=1e-12)
+def test_force_models_include_drift_only_when_enabled(wamit_mss):
+    on = build_platform_model(_case(True), database=wamit_mss)
+    off = build_platform_model(_case(False), database=wamit_mss)
+    k, h = _index(wamit_mss, 8.0, 0.0)
+    np.testing.assert_allclose(on.mean_drift, 4 * wamit_mss.mean_drift[k, h], rtol=1e-12)
     assert sum(isinstance(m, MeanDrift) for m in force_models(on)) == 1
     assert not any(isinstance(m, MeanDrift) for m in force_models(off))
     assert off.wave_load() is off.excitation

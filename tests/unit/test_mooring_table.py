@@ -2,32 +2,21 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from tensim.case.load import load_case
 from tensim.errors import RunError
 from tensim.model import mooring as mooring_model
-from tensim.model.mooring import build_mooring, load_or_tabulate
+from tensim.model.mooring import load_or_tabulate
 from tensim.physics.mooring import mooring_force_kernel
 from tensim.physics.mooring_line import MoorPyLine
 from tensim.physics.mooring_table import bicubic
 
 
-@pytest.fixture(scope="module")
-def hysy981(cases_dir, tmp_path_factory):
-    case = load_case(cases_dir / "mooring" / "hysy981.yaml")
-    cache = Path(tmp_path_factory.getbasetemp()) / "mooring-cache"
-    env = case.environment
-    return build_mooring(case.mooring, env.water_depth, env.water_density, env.gravity, cache)
-
-
-def test_interpolation_error_below_0p1_percent(hysy981):
+def test_interpolation_error_below_0p1_percent(hysy981_mooring):
     """Spline against direct MoorPy solutions at cell centres (the worst places of an
     interpolating spline), over the whole table including the seabed-contact corner."""
-    table = hysy981.tables[0]
+    table = hysy981_mooring.tables[0]
     rng = np.random.default_rng(5)
     cells_x = rng.choice(table.spans.size - 1, size=24, replace=False)
     cells_z = rng.integers(0, table.heights.size - 1, size=24)
@@ -43,16 +32,16 @@ def test_interpolation_error_below_0p1_percent(hysy981):
     assert worst < 1e-3
 
 
-def test_position_outside_table_is_an_error_naming_the_offset(hysy981):
+def test_position_outside_table_is_an_error_naming_the_offset(hysy981_mooring):
     x = np.array([70.0, 0.0, 0.0, 0.0, 0.0, 0.0])
     with pytest.raises(RunError, match=r"mooring line \d: span .* outside its table .*surge 70"):
-        hysy981.static_force(x)
+        hysy981_mooring.static_force(x)
     with pytest.raises(RunError, match=r"heave 20\.000 m"):
-        hysy981.fairlead_tensions(np.array([0.0, 0.0, 20.0, 0.0, 0.0, 0.0]))
+        hysy981_mooring.fairlead_tensions(np.array([0.0, 0.0, 20.0, 0.0, 0.0, 0.0]))
 
 
-def test_numba_bicubic_matches_scipy(hysy981):
-    table = hysy981.tables[0]
+def test_numba_bicubic_matches_scipy(hysy981_mooring):
+    table = hysy981_mooring.tables[0]
     tx, tz, c_h, c_v = table.spline_arrays()
     rng = np.random.default_rng(1)
     spans = rng.uniform(*table.span_range, size=50)
@@ -72,8 +61,8 @@ def test_numba_bicubic_matches_scipy(hysy981):
         )
 
 
-def test_numba_kernel_matches_python_path(hysy981):
-    arrays = hysy981.kernel_arrays()
+def test_numba_kernel_matches_python_path(hysy981_mooring):
+    arrays = hysy981_mooring.kernel_arrays()
     rng = np.random.default_rng(2)
     for _ in range(20):
         x = np.concatenate(
@@ -81,16 +70,16 @@ def test_numba_kernel_matches_python_path(hysy981):
         )
         force, tensions, status = mooring_force_kernel(x, *arrays)
         assert status == -1
-        assert np.allclose(force, hysy981.static_force(x), rtol=1e-12, atol=1e-5)
-        assert np.allclose(tensions, hysy981.fairlead_tensions(x), rtol=1e-12)
+        assert np.allclose(force, hysy981_mooring.static_force(x), rtol=1e-12, atol=1e-5)
+        assert np.allclose(tensions, hysy981_mooring.fairlead_tensions(x), rtol=1e-12)
     _, _, status = mooring_force_kernel(np.array([70.0, 0, 0, 0, 0, 0]), *arrays)
     assert status >= 0
     with pytest.raises(RunError, match="surge 70"):
-        hysy981.check_kernel_status(status, np.array([70.0, 0, 0, 0, 0, 0]))
+        hysy981_mooring.check_kernel_status(status, np.array([70.0, 0, 0, 0, 0, 0]))
 
 
-def test_table_cache_reused_and_keyed_by_inputs(hysy981, tmp_path, monkeypatch):
-    table = hysy981.tables[0]
+def test_table_cache_reused_and_keyed_by_inputs(hysy981_mooring, tmp_path, monkeypatch):
+    table = hysy981_mooring.tables[0]
     spans = np.linspace(1500.0, 1560.0, 8)
     heights = np.linspace(1480.0, 1490.0, 4)
     built = load_or_tabulate(table.line_type, spans, heights, 1025.0, 9.80665, tmp_path)

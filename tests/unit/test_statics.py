@@ -7,9 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tensim.case.load import load_case
 from tensim.errors import RunError
-from tensim.model.mooring import build_mooring
 from tensim.solver.statics import equilibrium_residual, solve_platform_equilibrium
 
 RHO = 1025.0
@@ -30,14 +28,6 @@ def read_hst(path: Path) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
-def hysy981(cases_dir, tmp_path_factory):
-    case = load_case(cases_dir / "mooring" / "hysy981.yaml")
-    cache = Path(tmp_path_factory.getbasetemp()) / "mooring-cache"
-    env = case.environment
-    return build_mooring(case.mooring, env.water_depth, env.water_density, env.gravity, cache)
-
-
-@pytest.fixture(scope="module")
 def hydrostatics(reference_data):
     return read_hst(reference_data / "mss-semisub" / "semisub.hst")
 
@@ -49,29 +39,33 @@ def _buoyancy_and_weight():
     )
 
 
-def test_mooring_and_tensioner_set_the_platform_down(hydrostatics, hysy981):
+def test_mooring_and_tensioner_set_the_platform_down(hydrostatics, hysy981_mooring):
     buoyancy, weight = _buoyancy_and_weight()
-    x = solve_platform_equilibrium(hydrostatics, buoyancy, weight, [hysy981], TENSIONER)
-    residual = equilibrium_residual(x, hydrostatics, buoyancy + weight + TENSIONER, [hysy981])
+    x = solve_platform_equilibrium(hydrostatics, buoyancy, weight, [hysy981_mooring], TENSIONER)
+    residual = equilibrium_residual(
+        x, hydrostatics, buoyancy + weight + TENSIONER, [hysy981_mooring]
+    )
     assert np.max(np.abs(residual)) < 1.0  # N, N m: against loads of 5e8 N
     assert np.all(np.abs(x[[0, 1, 3, 4, 5]]) < 1e-6)  # symmetric spread: heave only
     # linear estimate with the mooring's heave stiffness at zero offset; the taut lines'
     # vertical stiffness varies by ~1 % over 1.5 m of heave, so 1 % agreement
-    unbalance = buoyancy[2] + weight[2] + TENSIONER[2] + hysy981.static_force()[2]
-    linear = unbalance / (hydrostatics[2, 2] + hysy981.stiffness()[2, 2])
+    unbalance = buoyancy[2] + weight[2] + TENSIONER[2] + hysy981_mooring.static_force()[2]
+    linear = unbalance / (hydrostatics[2, 2] + hysy981_mooring.stiffness()[2, 2])
     assert x[2] == pytest.approx(linear, rel=0.01)
     assert -1.7 < x[2] < -1.3  # about 15 MN on 9.8 MN/m + 0.53 MN/m
 
 
-def test_steady_surge_load(hydrostatics, hysy981):
+def test_steady_surge_load(hydrostatics, hysy981_mooring):
     buoyancy, weight = _buoyancy_and_weight()
     # mass balanced so the platform floats level at zero offset (as the platform issue does)
-    weight[2] = -(buoyancy[2] + TENSIONER[2] + hysy981.static_force()[2])
+    weight[2] = -(buoyancy[2] + TENSIONER[2] + hysy981_mooring.static_force()[2])
     push = np.array([1.0e6, 0.0, 0.0, 0.0, 0.0, 0.0])
-    x = solve_platform_equilibrium(hydrostatics, buoyancy, weight, [hysy981], TENSIONER + push)
+    x = solve_platform_equilibrium(
+        hydrostatics, buoyancy, weight, [hysy981_mooring], TENSIONER + push
+    )
     constant = buoyancy + weight + TENSIONER + push
-    assert np.max(np.abs(equilibrium_residual(x, hydrostatics, constant, [hysy981]))) < 1.0
-    linear = np.linalg.solve(hydrostatics + hysy981.stiffness(), push)
+    assert np.max(np.abs(equilibrium_residual(x, hydrostatics, constant, [hysy981_mooring]))) < 1.0
+    linear = np.linalg.solve(hydrostatics + hysy981_mooring.stiffness(), push)
     # 3.5 m offset on a curve that softens by ~2 % over it (restoring curve): 3 %
     assert x[0] == pytest.approx(linear[0], rel=0.03)
     assert x[4] == pytest.approx(linear[4], rel=0.05)

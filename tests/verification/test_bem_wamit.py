@@ -12,38 +12,19 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tensim.io.wamit import read_wamit
 from tensim.physics.bem import BemSettings, run_bem
-from tensim.physics.hull import HullGeometry
 
 RHO, G = 1025.0, 9.81
 PERIODS = np.array([5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 30.0])  # WAMIT grid points
-MSS = HullGeometry(
-    draft=21.0,
-    pontoon_length=115.0,
-    pontoon_width=18.0,
-    pontoon_height=10.0,
-    pontoon_spacing=62.0,
-    pontoon_end_radius=9.0,
-    column_length=17.6,
-    column_width=17.6,
-    column_corner_radius=8.8,
-    column_spacing_x=62.0,
-)
 DOFS = {"surge": 0, "heave": 2, "pitch": 4}
 
 
 @pytest.fixture(scope="session")
-def capytaine_mss():
+def capytaine_mss(mss_hull):
     settings = BemSettings(
         omega=2 * np.pi / PERIODS, heading=np.array([0.0]), panel_size=4.0, rho=RHO, g=G
     )
-    return run_bem(MSS, settings)
-
-
-@pytest.fixture(scope="session")
-def wamit_mss(reference_data):
-    return read_wamit(reference_data / "mss-semisub" / "semisub.1", RHO, G)
+    return run_bem(mss_hull, settings)
 
 
 def _on_grid(db, omega):

@@ -28,7 +28,6 @@ import numpy as np
 import pytest
 
 from tensim.case.schema import Case
-from tensim.io.wamit import read_wamit
 from tensim.model.platform import build_platform_model
 from tensim.physics.drift import drift_coefficients_at, mean_drift_force
 from tensim.physics.spectra import make_spectrum
@@ -39,11 +38,6 @@ RHO, G = 1025.0, 9.81
 DEPTH = 1.0e4
 SEEDS = 20
 DURATION = 3600.0  # [s]: repeat period 3700 s, df = 2.7e-4 Hz
-
-
-@pytest.fixture(scope="module")
-def wamit(reference_data):
-    return read_wamit(reference_data / "mss-semisub" / "semisub.1", RHO, G)
 
 
 def _spectrum():
@@ -58,24 +52,24 @@ def _expected(db, spectrum, heading: float) -> np.ndarray:
 
 
 @pytest.mark.parametrize("heading_deg", [0.0, 30.0])
-def test_irregular_sea_mean_over_seeds_matches_the_spectral_integral(wamit, heading_deg):
+def test_irregular_sea_mean_over_seeds_matches_the_spectral_integral(wamit_mss, heading_deg):
     spectrum = _spectrum()
     heading = math.radians(heading_deg)
-    expected = _expected(wamit, spectrum, heading)
+    expected = _expected(wamit_mss, spectrum, heading)
     fixed = irregular_components(spectrum, heading, DEPTH, DURATION, 1, False, G)
-    riemann = mean_drift_force(wamit, fixed)
+    riemann = mean_drift_force(wamit_mss, fixed)
     horizontal = [0, 1] if heading_deg else [0]
     for dof in [*horizontal, 2]:
         assert riemann[dof] == pytest.approx(expected[dof], rel=1e-4), dof
     forces = np.array(
         [
-            mean_drift_force(wamit, irregular_components(spectrum, heading, DEPTH, DURATION, s))
+            mean_drift_force(wamit_mss, irregular_components(spectrum, heading, DEPTH, DURATION, s))
             for s in range(SEEDS)
         ]
     )
     df = 1.0 / repeat_period(DURATION)
     w = 2 * spectrum.density(fixed.omega / (2 * math.pi))[:, None] * df
-    w = w * drift_coefficients_at(wamit, fixed.omega, fixed.heading)
+    w = w * drift_coefficients_at(wamit_mss, fixed.omega, fixed.heading)
     standard_error = np.sqrt(np.sum(w**2, axis=0) / SEEDS)
     for dof in [*horizontal, 2]:
         error = abs(forces[:, dof].mean() - expected[dof])
@@ -100,13 +94,13 @@ def _case(mean_drift: bool, duration: float, ramp: float | None = None) -> Case:
     )
 
 
-def test_platform_run_heave_offset_and_surge_acceleration(wamit):
+def test_platform_run_heave_offset_and_surge_acceleration(wamit_mss):
     """Tolerances: heave 0.2 % (residual free heave oscillation 1.5 % of the offset peak to
     peak, averaged over 9 periods: < 0.03 %); surge 1.5 % (the state-space radiation fit's
     A_11(0) is 2 % of A_11 below the database's, 0.4 % of M + A, and its DC gain
     B_11(0) = -800 N s adds 0.5 % of F_1 at the 4 m/s reached; measured 0.9 %)."""
-    on = build_platform_model(_case(True, 600.0), database=wamit)
-    off = build_platform_model(_case(False, 600.0), database=wamit)
+    on = build_platform_model(_case(True, 600.0), database=wamit_mss)
+    off = build_platform_model(_case(False, 600.0), database=wamit_mss)
     drift = on.mean_drift
     assert drift[0] > 0  # waves towards +x push the hull towards +x
     response = simulate(on) - simulate(off)
@@ -116,14 +110,14 @@ def test_platform_run_heave_offset_and_surge_acceleration(wamit):
     assert heave == pytest.approx(drift[2] / on.stiffness[2, 2], rel=2e-3)
     surge_fit = np.polyfit(t[t >= 300.0], response[t >= 300.0, 0], 2)
     acceleration = 2 * surge_fit[0]
-    inertia = on.mass_matrix[0, 0] + wamit.added_mass_zero[0, 0]
+    inertia = on.mass_matrix[0, 0] + wamit_mss.added_mass_zero[0, 0]
     assert acceleration == pytest.approx(drift[0] / inertia, rel=0.015)
     assert response[-1, 0] > 100.0  # it has drifted downwave
 
 
-def test_kernel_matches_numpy_path_with_drift(wamit):
+def test_kernel_matches_numpy_path_with_drift(wamit_mss):
     """The numba kernel (drift in the sampled load) and the BodyForce sum (MeanDrift model)."""
-    model = build_platform_model(_case(True, 30.0, ramp=10.0), database=wamit)
+    model = build_platform_model(_case(True, 30.0, ramp=10.0), database=wamit_mss)
     fast = simulate(model, "state_space")
     slow = simulate_numpy(model)
     dofs = [0, 2, 4]

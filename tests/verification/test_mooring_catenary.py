@@ -11,14 +11,11 @@ residual ~1e-10 m).
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.optimize import fsolve
 
-from tensim.case.load import load_case
-from tensim.model.mooring import build_mooring
 from tensim.physics.mooring_line import (
     LineSegment,
     LineType,
@@ -121,24 +118,16 @@ def test_moorpy_analytic_case_through_tensim():
     assert result.vertical == pytest.approx(v_ref, rel=1e-6)
 
 
-@pytest.fixture(scope="module")
-def hysy981(cases_dir, tmp_path_factory):
-    case = load_case(cases_dir / "mooring" / "hysy981.yaml")
-    cache = Path(tmp_path_factory.getbasetemp()) / "mooring-cache"
-    env = case.environment
-    return build_mooring(case.mooring, env.water_depth, env.water_density, env.gravity, cache)
-
-
 @pytest.mark.parametrize(
     ("tension", "span", "stiffness"),
     [(1.0e6, 1526.3, 56.2e3), (1.5e6, 1531.8, 71.2e3), (2.0e6, 1536.7, 75.8e3)],
 )
-def test_spec_check_values(hysy981, tension, span, stiffness):
+def test_spec_check_values(hysy981_mooring, tension, span, stiffness):
     """SPEC Sec. 6 (frictionless seabed), quoted to 0.1 m and 0.1 kN/m: half a unit of the
     last digit is the tolerance."""
     solved = span_for_tension(WIRE_POLYESTER_WIRE, HEIGHT, tension, RHO, G)
     assert abs(solved - span) <= 0.05
-    table = hysy981.tables[0]
+    table = hysy981_mooring.tables[0]
     dh_dx = float(table.derivatives(np.array(solved), np.array(HEIGHT))[0])
     assert abs(dh_dx - stiffness) <= 0.05e3
     # in-line stiffness by central differences of the independent catenary (+-0.5 m)
@@ -147,27 +136,29 @@ def test_spec_check_values(hysy981, tension, span, stiffness):
     assert dh_dx == pytest.approx(h_plus - h_minus, rel=2e-3)  # FD truncation ~1e-4
 
 
-def test_spec_check_values_at_pretension(hysy981):
+def test_spec_check_values_at_pretension(hysy981_mooring):
     """1.5 MN: H 1009 kN, V 1110 kN, top angle 42.3 deg from vertical, uplift about 850 kN."""
-    horizontal, vertical = hysy981.line_forces(np.zeros(6))
+    horizontal, vertical = hysy981_mooring.line_forces(np.zeros(6))
     assert np.allclose(np.hypot(horizontal, vertical), 1.5e6, rtol=1e-5)
     assert abs(horizontal[0] - 1009e3) <= 0.5e3
     assert abs(vertical[0] - 1110e3) <= 0.5e3
     assert abs(math.degrees(math.atan2(horizontal[0], vertical[0])) - 42.3) <= 0.05
-    uplift = float(anchor_uplift(hysy981.line_types[0], vertical[0]))
+    uplift = float(anchor_uplift(hysy981_mooring.line_types[0], vertical[0]))
     assert abs(uplift - 850e3) <= 5e3
-    assert np.allclose(hysy981.anchor_uplift(np.zeros(6)), uplift)
+    assert np.allclose(hysy981_mooring.anchor_uplift(np.zeros(6)), uplift)
 
 
-def test_vertical_stiffness_matches_independent_catenary(hysy981):
+def test_vertical_stiffness_matches_independent_catenary(hysy981_mooring):
     """Per-line dV/dZ of the table against central differences of the reference catenary;
     the platform's heave stiffness is 8 times it (vertical lines' geometry is symmetric)."""
-    span = float(np.hypot(*(hysy981.anchors[0, :2] - hysy981.fairleads_body[0, :2])))
-    table = hysy981.tables[0]
+    span = float(
+        np.hypot(*(hysy981_mooring.anchors[0, :2] - hysy981_mooring.fairleads_body[0, :2]))
+    )
+    table = hysy981_mooring.tables[0]
     dv_dz = float(table.derivatives(np.array(span), np.array(HEIGHT))[3])
     _, v_plus = reference_forces(WIRE_POLYESTER_WIRE, span, HEIGHT + 0.5, (1e6, 1.1e6))
     _, v_minus = reference_forces(WIRE_POLYESTER_WIRE, span, HEIGHT - 0.5, (1e6, 1.1e6))
     assert dv_dz == pytest.approx(v_plus - v_minus, rel=2e-3)
-    heave = hysy981.stiffness(np.zeros(6))[2, 2]
+    heave = hysy981_mooring.stiffness(np.zeros(6))[2, 2]
     assert heave == pytest.approx(8 * dv_dz, rel=1e-4)
     assert 0.45e6 < heave < 0.7e6  # 0.535 MN/m measured; SPEC's "about 0.67" is a rough figure

@@ -9,33 +9,20 @@ interpolation (< 1e-3, see the table tests) and the equilibrium tolerances.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from tensim.case.load import load_case
-from tensim.model.mooring import build_mooring
-
 
 @pytest.fixture(scope="module")
-def hysy981(cases_dir, tmp_path_factory):
-    case = load_case(cases_dir / "mooring" / "hysy981.yaml")
-    cache = Path(tmp_path_factory.getbasetemp()) / "mooring-cache"
-    env = case.environment
-    return build_mooring(case.mooring, env.water_depth, env.water_density, env.gravity, cache)
-
-
-@pytest.fixture(scope="module")
-def moorpy_platform(hysy981):
+def moorpy_platform(hysy981_mooring):
     """``force(x)``: MoorPy's line load on the platform body at displacement ``x``."""
     import moorpy
 
     rho, g = 1025.0, 9.80665
     system = moorpy.System(depth=1500.0, rho=rho, g=g)
     body = system.addBody(-1, np.zeros(6))
-    for i, line_type in enumerate(hysy981.line_types):
-        anchor, fairlead = hysy981.anchors[i], hysy981.fairleads_body[i]
+    for i, line_type in enumerate(hysy981_mooring.line_types):
+        anchor, fairlead = hysy981_mooring.anchors[i], hysy981_mooring.fairleads_body[i]
         system.addPoint(1, anchor)
         lengths = np.cumsum([s.length for s in line_type.segments])
         for j, seg in enumerate(line_type.segments):
@@ -70,21 +57,23 @@ def moorpy_platform(hysy981):
     return force
 
 
-def test_six_dof_load_matches_moorpy_system(hysy981, moorpy_platform):
+def test_six_dof_load_matches_moorpy_system(hysy981_mooring, moorpy_platform):
     for x in (
         np.zeros(6),
         np.array([5.0, -3.0, -1.0, 0.01, 0.02, 0.03]),
         np.array([-12.0, 8.0, 2.0, -0.03, 0.01, -0.05]),
     ):
         reference = moorpy_platform(x)
-        tensim = hysy981.static_force(x)
+        tensim = hysy981_mooring.static_force(x)
         scale = np.array([1.0, 1.0, 1.0, 50.0, 50.0, 50.0]) * np.abs(reference[2])
         # 1e-5 of the vertical load (x 50 m lever for moments): spline error ~1e-6 measured
         assert np.all(np.abs(tensim - reference) <= 1e-5 * scale), (x, tensim - reference)
 
 
-def test_surge_stiffness_within_2_percent_of_moorpy_finite_difference(hysy981, moorpy_platform):
-    stiffness = hysy981.stiffness(np.zeros(6))
+def test_surge_stiffness_within_2_percent_of_moorpy_finite_difference(
+    hysy981_mooring, moorpy_platform
+):
+    stiffness = hysy981_mooring.stiffness(np.zeros(6))
     for j in (0, 2):  # surge and heave, central differences of +-0.5 m
         dx = np.zeros(6)
         dx[j] = 0.5

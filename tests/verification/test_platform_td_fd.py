@@ -22,7 +22,6 @@ import pytest
 from scipy.optimize import least_squares
 
 from tensim.case.schema import Case
-from tensim.io.wamit import read_wamit
 from tensim.model.platform import build_platform_model
 from tensim.physics.excitation import response_amplitude
 from tensim.solver.platform import simulate
@@ -31,11 +30,6 @@ RHO, G = 1025.0, 9.81
 AMPLITUDE = 0.5
 TOLERANCE = 0.03
 HEAVE_PERIOD, PITCH_PERIOD = 22.5, 40.0  # [s] free periods of the MSS semisub, approximate
-
-
-@pytest.fixture(scope="module")
-def wamit_db(reference_data):
-    return read_wamit(reference_data / "mss-semisub" / "semisub.1", RHO, G)
 
 
 def _case(period: float, duration: float, dt: float, method: str, damping=None, offset=None):
@@ -107,11 +101,11 @@ def _beat(period, free):
 
 @pytest.mark.parametrize("method", ["state_space", "convolution"])
 @pytest.mark.parametrize("period", [8.0, 10.0, 12.0, 15.0])
-def test_rao_time_vs_frequency_domain(wamit_db, period, method):
+def test_rao_time_vs_frequency_domain(wamit_mss, period, method):
     window = 10 * max(_beat(period, HEAVE_PERIOD), _beat(period, PITCH_PERIOD))
     ramp = 2 * period
     duration = ramp + window + 20.0
-    model = build_platform_model(_case(period, duration, 0.1, method), database=wamit_db)
+    model = build_platform_model(_case(period, duration, 0.1, method), database=wamit_mss)
     x = simulate(model)
     t = model.dt * np.arange(x.shape[0])
     sel = t >= ramp + 10.0
@@ -125,7 +119,7 @@ def test_rao_time_vs_frequency_domain(wamit_db, period, method):
 
 
 @pytest.mark.parametrize("method", ["state_space", "convolution"])
-def test_rao_near_heave_resonance_with_damping(wamit_db, method):
+def test_rao_near_heave_resonance_with_damping(wamit_mss, method):
     """20 s: almost no radiation damping in heave; one linear heave damping in both models."""
     period = 20.0
     b33 = 2.0e6  # [N s/m] about 4 % of critical for the MSS semisub's heave
@@ -134,7 +128,7 @@ def test_rao_near_heave_resonance_with_damping(wamit_db, method):
     window = 10 * _beat(period, HEAVE_PERIOD)
     duration = 2 * period + window + 20.0
     model = build_platform_model(
-        _case(period, duration, 0.1, method, damping.tolist()), database=wamit_db
+        _case(period, duration, 0.1, method, damping.tolist()), database=wamit_mss
     )
     x = simulate(model)
     t = model.dt * np.arange(x.shape[0])
@@ -145,7 +139,7 @@ def test_rao_near_heave_resonance_with_damping(wamit_db, method):
     assert abs(td - fd[2]) <= TOLERANCE * fd[2], (td, fd[2])
 
 
-def test_free_decay_heave(wamit_db):
+def test_free_decay_heave(wamit_mss):
     """Damped period and log decrement within 2 % of the frequency-domain prediction.
 
     FD prediction: the complex frequency w = w_d + i sigma (motion ~ exp(i w t)) solving
@@ -159,7 +153,7 @@ def test_free_decay_heave(wamit_db):
     damping = np.zeros((6, 6))
     damping[2, 2] = b33
     case = _case(0.0, 300.0, 0.05, "state_space", damping.tolist(), [0, 0, 1.0, 0, 0, 0])
-    model = build_platform_model(case, database=wamit_db)
+    model = build_platform_model(case, database=wamit_mss)
     x = simulate(model)[:, 2]
     t = model.dt * np.arange(x.size)
     # peaks by parabolic interpolation
