@@ -21,8 +21,6 @@ The anchors lie on a flat, frictionless seabed (``z = -environment.water_depth``
 
 from __future__ import annotations
 
-import math
-
 from pydantic import Field, model_validator
 
 from tensim.case.types import (
@@ -180,8 +178,3 @@ class MooringSection(StrictModel):
                 )
                 break
         return problems
-
-
-def azimuth_rad(line: LineSpec) -> float:
-    """The line's azimuth [rad]."""
-    return math.radians(line.azimuth_deg)

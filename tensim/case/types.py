@@ -42,7 +42,6 @@ def _quantity(kind: str) -> Any:
 
 
 Length = _quantity("length")
-Area = _quantity("area")
 Volume = _quantity("volume")
 Time = _quantity("time")
 Frequency = _quantity("frequency")
@@ -55,8 +54,6 @@ Damping = _quantity("damping")
 Density = _quantity("density")
 MassPerLength = _quantity("mass_per_length")
 ForcePerLength = _quantity("force_per_length")
-Angle = _quantity("angle")
-Number = _quantity("dimensionless")
 
 T = TypeVar("T")
 Positive = Annotated[T, Field(gt=0)]

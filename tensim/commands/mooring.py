@@ -26,6 +26,7 @@ from tensim.errors import CaseError, RunError
 from tensim.io.atomic import write_bytes_atomic, write_text_atomic
 from tensim.io.cache import case_cache_dir
 from tensim.model.mooring import build_mooring
+from tensim.physics.base import DOF_NAMES
 from tensim.physics.mooring import MooringSystem
 
 #: Points of the restoring curve, and the fraction of the table's horizontal margin spanned.
@@ -68,11 +69,10 @@ def mooring_properties(system: MooringSystem) -> list[list[object]]:
     load = system.static_force(zero)
     tensions = system.fairlead_tensions(zero)
     radii = np.hypot(system.anchors[:, 0], system.anchors[:, 1])
-    names = ("surge", "sway", "heave", "roll", "pitch", "yaw")
     units = ("N/m", "N/m", "N/m", "N m/rad", "N m/rad", "N m/rad")
     rows: list[list[object]] = [
         [f"stiffness_{n}", f"{stiffness[j, j]:.6g}", u]
-        for j, (n, u) in enumerate(zip(names, units, strict=True))
+        for j, (n, u) in enumerate(zip(DOF_NAMES, units, strict=True))
     ]
     rows += [
         ["stiffness_surge_pitch", f"{stiffness[0, 4]:.6g}", "N/rad"],

@@ -17,7 +17,8 @@ import numpy as np
 
 from tensim.errors import CaseError
 from tensim.io.atomic import atomic_path
-from tensim.physics.hydro import DOF_NAMES, HydroDatabase
+from tensim.physics.base import DOF_NAMES
+from tensim.physics.hydro import HydroDatabase
 
 FORMAT_VERSION = 1
 

@@ -33,7 +33,8 @@ from pathlib import Path
 import numpy as np
 
 from tensim.errors import CaseError
-from tensim.physics.hydro import DOF_NAMES, HydroDatabase
+from tensim.physics.base import DOF_NAMES
+from tensim.physics.hydro import HydroDatabase
 
 LOG = logging.getLogger(__name__)
 

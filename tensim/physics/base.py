@@ -14,6 +14,9 @@ from typing import Protocol
 
 import numpy as np
 
+#: The platform's six degrees of freedom, 0-based, in the order of every (6,) array.
+DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
 
 class BodyForce(Protocol):
     """A load on the platform: ``force(t, x, v) -> (6,)`` [N, N m]."""

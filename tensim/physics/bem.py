@@ -19,7 +19,7 @@ import numpy as np
 
 from tensim.physics.hull import HullGeometry, build_quarter_mesh, mirror_to_full
 from tensim.physics.hull_hydrostatics import mesh_hydrostatics
-from tensim.physics.hydro import DOF_NAMES, HydroDatabase
+from tensim.physics.hydro import HydroDatabase
 
 LOG = logging.getLogger(__name__)
 
@@ -165,4 +165,4 @@ def _capytaine_version() -> str:
     return str(capytaine.__version__)
 
 
-__all__ = ["DOF_NAMES", "BemSettings", "run_bem", "bem_depth"]
+__all__ = ["BemSettings", "run_bem", "bem_depth"]

@@ -24,10 +24,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from tensim.errors import CaseError
+from tensim.physics.base import DOF_NAMES
 
 LOG = logging.getLogger(__name__)
-
-DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
 
 @dataclass(frozen=True)

@@ -30,9 +30,9 @@ import numpy as np
 from tensim.case.schema import Case
 from tensim.model.platform import PlatformModel, build_platform_model, hull_geometry
 from tensim.model.waves import build_wave_field
+from tensim.physics.base import DOF_NAMES
 from tensim.physics.excitation import SampledForce
 from tensim.physics.hull_drag import DragElements, drag_force
-from tensim.physics.hydro import DOF_NAMES
 from tensim.physics.waves import ramp_factor
 from tensim.result import Result
 from tensim.solver import platform_kernel as kernel

@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 
 
 @numba.njit(cache=True)
-def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho):  # noqa: ANN001, ANN202
+def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho):
     """Sum of the non-radiation loads (6,) at one instant.
 
     ``fexc + fconst - C x - B1 v - B2 |v| v`` plus the Morison drag of each hull element
@@ -73,7 +73,7 @@ def _run_state_space(
     ufl,
     pos,
     area,
-    cd,  # noqa: ANN001, ANN202
+    cd,
     mask,
     rho,
     ar,
@@ -128,7 +128,7 @@ def _run_state_space(
 
 
 @numba.njit(cache=True)
-def _memory(kernel, history, n, lag_half, dt):  # noqa: ANN001, ANN202
+def _memory(kernel, history, n, lag_half, dt):
     """Trapezoidal sum over accepted steps: dt sum_k w_k K((n-k) dt + lag) v_k."""
     mu = np.zeros(6)
     nk = kernel.shape[0]
@@ -153,7 +153,7 @@ def _run_convolution(
     ufl,
     pos,
     area,
-    cd,  # noqa: ANN001, ANN202
+    cd,
     mask,
     rho,
     kernel,

@@ -27,7 +27,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from tensim.errors import RunError
-from tensim.physics.base import BodyForce
+from tensim.physics.base import DOF_NAMES, BodyForce
 
 LOG = logging.getLogger(__name__)
 
@@ -37,7 +37,6 @@ STEP_TOLERANCE = 1.0e-9
 RELATIVE_RESIDUAL = 1.0e-9
 MAX_ITERATIONS = 60
 _FD_STEPS = np.array([1.0e-3, 1.0e-3, 1.0e-3, 1.0e-5, 1.0e-5, 1.0e-5])
-_DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
 
 def _model_stiffness(model: BodyForce, x: np.ndarray) -> np.ndarray:
@@ -127,7 +126,7 @@ def solve_platform_equilibrium(
     raise RunError(
         f"platform static equilibrium not found in {MAX_ITERATIONS} Newton iterations "
         f"(largest residual {float(np.max(np.abs(residual))):.4g} N or N m)",
-        state=", ".join(f"{n} {v:.4g}" for n, v in zip(_DOF_NAMES, x, strict=True)),
+        state=", ".join(f"{n} {v:.4g}" for n, v in zip(DOF_NAMES, x, strict=True)),
     )
 
 
@@ -137,6 +136,6 @@ def _check_restoring(stiffness: np.ndarray) -> None:
     for j, value in enumerate(diagonal):
         if value <= 1.0e-12 * scale:
             raise RunError(
-                f"platform statics: no restoring stiffness in {_DOF_NAMES[j]} (got "
+                f"platform statics: no restoring stiffness in {DOF_NAMES[j]} (got "
                 f"{value:.4g}); a free-floating platform needs moorings for surge, sway and yaw"
             )

@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 from tensim.cli import app
 from tensim.commands.mooring import write_mooring_curve
 from tensim.errors import CaseError
-from tensim.io.cache import case_cache_dir
+from tensim.io.cache import case_cache_dir, numba_cache_dir
 
 
 @pytest.fixture()
@@ -86,3 +86,7 @@ def test_cache_dir_default_and_environment(tmp_path, monkeypatch):
     assert case_cache_dir(tmp_path / "c.yaml") == tmp_path.resolve() / ".tensim-cache"
     monkeypatch.setenv("TENSIM_CACHE", str(tmp_path / "elsewhere"))
     assert case_cache_dir(tmp_path / "c.yaml") == tmp_path / "elsewhere"
+    monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
+    assert numba_cache_dir() is None  # numba's default: __pycache__ beside each module
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "jit"))
+    assert numba_cache_dir() == tmp_path / "jit"
