@@ -1,6 +1,7 @@
-"""Benchmark: tensim's riser against MoorDyn v2 on the same line (SPEC Sec. 12).
+"""Benchmark: tensim's riser against MoorDyn v2 on the same line
+(docs/validation.md#riser-and-moordyn).
 
-The 1500 m riser of SPEC Sec. 5 (``RiserSection`` defaults, ``grading: uniform``, 60
+The 1500 m riser of docs/theory.md#riser (``RiserSection`` defaults, ``grading: uniform``, 60
 elements) in still water, water depth 1510 m (every node wet, so neither code's surface
 piercing enters), top tension 6.17 MN. Top node driven horizontally by
 ``X = 5 sin(2 pi t / 10)`` m (2-period ramp); vertically on a linear spring of 3 x 70 kN/m
@@ -9,7 +10,7 @@ the fairlead is a coupled point whose vertical motion is integrated with MoorDyn
 force, see :func:`tensim.solver.riser_driven.run_moordyn`). 200 s after the ramp;
 ranges over the last 100 s.
 
-Printed, one line per figure with the SPEC target beside it: wall time of tensim (JIT warm,
+Printed, one line per figure with its target beside it: wall time of tensim (JIT warm,
 best of 3) and of MoorDyn (time inside ``moordyn.Step`` only, best of 2: the Python loop
 around it is not charged to MoorDyn), their ratio with MoorDyn at tensim's step and at its
 own largest stable step (RK2, its default scheme), and the relative differences of the

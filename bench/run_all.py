@@ -1,4 +1,5 @@
-"""Benchmarks (``make bench``): SPEC Sec. 12 figures measured in one run, never a test gate.
+"""Benchmarks (``make bench``): the figures of docs/validation.md#performance, measured in one run,
+never a test gate.
 
 Each item prints one line: what was measured, the figure, and its target. Run from the
 repository root with the venv's python; numba caches are warmed before timing.

@@ -9,7 +9,7 @@ platform:
 tensioner:
   model: hysteretic            # the paper's model
   n_cylinders: 3               # calibrated to the paper: the only count reaching 6.17 MN
-                               # inside the stroke (SPEC Sec. 11)
+                               # inside the stroke (docs/theory.md#operating-point)
   n_failed: 0
   cylinder_radius: 0.0         # all cylinders on the moonpool axis
   platform_connection: [0.0, 0.0, 8.0]  # [m] body frame; z calibrated so the relative
@@ -17,7 +17,7 @@ tensioner:
   nominal_tension: 6.17 MN     # calibrated to the paper (mean tension of Figs 9-16)
   operating_point: {mode: stroke}       # Table 1 pressures, static stroke solved (-2.981 m)
   cylinder: {piston_diameter: 560 mm, rod_diameter: 230 mm, stroke_limit: 7.62 m}  # Table 1
-  end_stop: {stiffness: 5.0e7, damping: 1.0e6, travel: 0.5}  # assumed (SPEC Sec. 2)
+  end_stop: {stiffness: 5.0e7, damping: 1.0e6, travel: 0.5}  # assumed (docs/theory.md#end-stops)
   hp_gas: {volume: 9380 L, pressure: 11.2 MPa}   # Table 1
   lp_gas: {volume: 2250 L, pressure: 0.1 MPa}    # Table 1
   gas_exponent: 1.4                              # Table 1
@@ -35,17 +35,17 @@ riser:
   outer_diameter: 0.5334       # [m] Table 4
   inner_diameter: 0.508        # [m] Table 4
   density: 7850                # [kg/m3] Table 4
-  youngs_modulus: 2.07e11      # [Pa] assumed (SPEC Sec. 5)
-  internal_fluid_density: 1025 # [kg/m3] seawater (SPEC Sec. 5 default)
+  youngs_modulus: 2.07e11      # [Pa] assumed (docs/theory.md#lumped-mass-model)
+  internal_fluid_density: 1025 # [kg/m3] seawater (docs/theory.md#lumped-mass-model)
   n_elements: 60
   grading: graded              # 9 m elements in the top 100 m and at the wellhead, 36 m
                                # between: resolves the bending boundary layer at the flex
                                # joints (sqrt(EI/T) ~ 5 m); 25 m uniform elements under-read
                                # the maximum bending moment by 60 % (tests/verification)
   top_mass: 30 t               # tension ring, assumed
-  damping_ratio: 0.01          # 1 % at the first axial mode (SPEC Sec. 5)
-  drag_coefficient: 1.2        # SPEC Sec. 5
-  added_mass_coefficient: 1.0  # SPEC Sec. 5
+  damping_ratio: 0.01          # 1 % at the first axial mode (docs/theory.md#damping)
+  drag_coefficient: 1.2        # docs/theory.md#hydrodynamic-loads
+  added_mass_coefficient: 1.0  # docs/theory.md#hydrodynamic-loads
 solver:
   dt: 0.002                    # [s] below 90 % of the riser's stable step 2/omega_max = 2.64 ms
                                # (checked at run time); 50 steps per output sample

@@ -1,5 +1,5 @@
 # Paper Sec. 3.2: one cylinder of Table 1 driven by a prescribed stroke
-# s = 5 sin(2 pi t / 10) m from mid-stroke. Reproduces Figs 3-7 (SPEC Sec. 2 numbers:
+# s = 5 sin(2 pi t / 10) m from mid-stroke. Reproduces Figs 3-7 (docs/theory.md#prescribed-stroke-check-values:
 # nonlinear 1.908945-2.682622 MN, hysteretic 1.795447-2.788087 MN, 4.4765 MJ per cycle).
 name: tensioner_cyclic
 description: Single cylinder, prescribed stroke 5 m at 10 s (Wang & Liu 2018, Sec. 3.2)

@@ -1,4 +1,4 @@
-"""Python API behind the CLI: run a case, write its outputs (SPEC Secs 9-10)."""
+"""Python API behind the CLI: run a case, write its outputs (docs/user-guide.md#outputs)."""
 
 from __future__ import annotations
 
@@ -63,7 +63,7 @@ def run_case(case: Case) -> Result:
 
 
 def default_out_dir(case: Case) -> Path:
-    """``results/<case name>/`` (SPEC Sec. 10)."""
+    """``results/<case name>/`` (docs/user-guide.md#command-line)."""
     return Path("results") / case.name
 
 

@@ -1,4 +1,4 @@
-"""The one table of output channels: name -> (SI units, long name) (SPEC Sec. 9).
+"""The one table of output channels: name -> (SI units, long name) (docs/user-guide.md#outputs).
 
 HDF5 datasets take their ``units`` and ``long_name`` attributes from here (DESIGN rule 6).
 Numbered families (``mooring_tension_1`` ...) are matched by prefix.

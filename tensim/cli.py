@@ -1,4 +1,4 @@
-"""Command line (SPEC Sec. 10): a thin Typer layer over :mod:`tensim.api`.
+"""Command line (docs/user-guide.md#command-line): a thin Typer layer over :mod:`tensim.api`.
 
 Exit codes: 0 success, 1 bad input (nothing was run), 2 a run failed. Every error is one
 line per problem on stderr, never a traceback (``--verbose`` adds it for bug reports).

@@ -1,8 +1,8 @@
 """Exception hierarchy of tensim.
 
 Every error a user can cause is a :class:`TensimError`; the CLI maps them to exit codes
-(SPEC Sec. 10): :class:`CaseError` -> 1 (bad input, nothing was run), :class:`RunError` -> 2
-(a run failed at run time).
+(docs/user-guide.md#exit-codes): :class:`CaseError` -> 1 (bad input, nothing was run),
+:class:`RunError` -> 2 (a run failed at run time).
 """
 
 from __future__ import annotations

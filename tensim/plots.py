@@ -1,4 +1,5 @@
-"""Plots drawn from result files only (DESIGN rule 10): ``tensim plot`` (SPEC Sec. 10).
+"""Plots drawn from result files only (DESIGN rule 10): ``tensim plot``
+(docs/user-guide.md#command-line).
 
 Kinds: ``hysteresis`` (tension vs stroke, paper Fig. 5; vs relative displacement for coupled
 results, Figs 11c/16c), ``friction`` (friction parts vs stroke rate, Fig. 3; Stribeck part

@@ -17,7 +17,7 @@ class Result:
 
     ``time`` [s] is the output grid (``output.dt``); ``channels`` maps a channel name of
     :mod:`tensim.channels` to an array whose first axis is time. ``summary`` holds the
-    statistics computed on every solver step (SPEC Sec. 9 summary columns). ``metadata``
+    statistics computed on every solver step (docs/user-guide.md#outputs). ``metadata``
     holds ``case_yaml``, ``tensim_version``, ``seed``, ``wall_time`` and ``complete``.
     ``static`` holds time-independent arrays (``riser_node_z``).
     """

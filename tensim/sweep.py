@@ -1,4 +1,4 @@
-"""Parametric and sea-state sweeps (SPEC Secs 10, 13): local process pool or Dask.
+"""Parametric and sea-state sweeps (docs/user-guide.md#sweeps): local process pool or Dask.
 
 A sweep is a list of *points*, each a set of ``key.path=value`` overrides of one case.
 Every point is validated before any run; the same function :func:`run_point` runs in a
@@ -28,7 +28,7 @@ from tensim.errors import CaseError, RunError
 
 LOG = logging.getLogger(__name__)
 
-#: Environment that pins numba and BLAS to one thread per worker (SPEC Sec. 12).
+#: Environment that pins numba and BLAS to one thread per worker (docs/validation.md#performance).
 SINGLE_THREAD_ENV = {
     "NUMBA_NUM_THREADS": "1",
     "OMP_NUM_THREADS": "1",

@@ -2,7 +2,8 @@
 
 Each distinct (case, overrides) pair is run once per pytest process, so the validation,
 stick-slip and convergence modules reuse the same regular-waves-1 run. Paper values are
-SPEC Sec. 11 (Wang & Liu 2018, read from the 800-1000 s plots).
+docs/validation.md#coupled-cases-against-the-paper (Wang & Liu 2018, read from the 800-1000 s
+plots).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ CASES = Path(__file__).resolve().parents[1] / "cases"
 # 200-300 s (the regular cases are steady after ~150 s: transient_drift ~ 4e-5, checked).
 SHORT = ("solver.duration=300", "output.transient=200")
 
-# SPEC Sec. 11: paper tensions [N] (min, max); range is max - min.
+# paper tensions [N] (min, max); range is max - min.
 PAPER_TENSION = {
     ("regular1", "hysteretic"): (5.728e6, 6.605e6),
     ("regular1", "nonlinear"): (5.948e6, 6.397e6),
@@ -26,7 +27,7 @@ PAPER_TENSION = {
     ("irregular", "hysteretic"): (5.635e6, 6.579e6),
     ("irregular", "nonlinear"): (5.826e6, 6.356e6),
 }
-# SPEC Sec. 11: paper relative displacement [m] (reported only, never asserted).
+# paper relative displacement [m] (reported only, never asserted).
 PAPER_RELATIVE_DISPLACEMENT = {
     "regular1": (5.4, 7.8),
     "regular2": (2.0, 10.5),

@@ -1,8 +1,9 @@
-"""Validation report: fresh runs of the paper's cases against the paper (SPEC Secs 2, 3, 11).
+"""Validation report: fresh runs of the paper's cases against the paper
+(docs/validation.md#coupled-cases-against-the-paper).
 
 Runs the single-cylinder prescribed-stroke case (paper Sec. 3) and the three coupled cases
 (paper Sec. 4: regular waves 1 and 2, irregular with 5 seeds), both tensioner models, and
-writes ``<out>/report.md`` with the SPEC Sec. 11 tables (paper vs tensim, pass/fail per
+writes ``<out>/report.md`` with the tables of docs/validation.md (paper vs tensim, pass/fail per
 target) and the paper's figures as PNG files beside it:
 
 - ``cyclic_loops.png``: single-cylinder tension vs stroke, both models (paper Fig. 5);
@@ -34,11 +35,11 @@ LOG = logging.getLogger("validation_report")
 REPO = Path(__file__).resolve().parents[1]
 CASES = REPO / "cases"
 MN = 1e6
-FS = 40950.66  # [N] static friction of one cylinder (SPEC Sec. 2)
+FS = 40950.66  # [N] static friction of one cylinder (docs/theory.md#friction)
 N_CYL = 3
 MODELS = ("hysteretic", "nonlinear")
 
-# SPEC Sec. 11 (paper, read from the 800-1000 s plots): tension [N] (min, max)
+# paper, read from the 800-1000 s plots): tension [N] (min, max)
 PAPER_TENSION = {
     ("regular1", "hysteretic"): (5.728e6, 6.605e6),
     ("regular1", "nonlinear"): (5.948e6, 6.397e6),
@@ -52,7 +53,8 @@ CASE_TITLES = {
     "regular2": "regular waves 2 (Stokes 2, a = 5 m, T = 15 s)",
     "irregular": "irregular waves (PM, Hs = 5 m, Tz = 10 s)",
 }
-# SPEC Secs 2 and 11, single cylinder: exact values and the paper's loss ratios [%]
+# docs/validation.md#tensioner-under-prescribed-stroke, single cylinder: exact values and the
+# paper's loss ratios [%]
 CYCLIC_EXACT = {
     ("nonlinear", "tension_min"): 1.908945e6,
     ("nonlinear", "tension_max"): 2.682622e6,
@@ -65,7 +67,7 @@ LOSS_RATIOS = {  # key: (tensim's exact value, paper) [%]
     "stribeck_loss_ratio_max": ("Stribeck", 2.241, 2.1),
     "pressure_loss_ratio_max": ("pressure-dependent", 2.281, 2.2),
 }
-ENERGY_EXACT = 4.4765e6  # [J] per cycle, SPEC Sec. 2
+ENERGY_EXACT = 4.4765e6  # [J] per cycle, docs/theory.md#prescribed-stroke-check-values
 
 
 @dataclass
@@ -152,10 +154,11 @@ def cyclic_section(out: Path) -> list[str]:
     )
     _plot_cyclic(results, out / "cyclic_loops.png")
     return [
-        "## Single cylinder, prescribed stroke (paper Sec. 3; SPEC Secs 2 and 11)",
+        "## Single cylinder, prescribed stroke (paper Sec. 3)",
         "",
         "`cases/tensioner_cyclic.yaml`: one Table 1 cylinder, s = 5 sin(2 pi t / 10) m from "
-        "mid-stroke. Reference: SPEC Sec. 2 exact values (two independent solvers) and the "
+        "mid-stroke. Reference: the exact values of "
+        "docs/theory.md#prescribed-stroke-check-values (two independent solvers) and the "
         "paper's quoted loss ratios.",
         "",
         HEADER,
@@ -220,7 +223,7 @@ def regular_rows(runs) -> list[Row]:
         rel_row("regular 2, hysteretic: tension range", t[2], p_max - p_min, 0.10),
     ]
     rows[-3].tolerance = rows[-2].tolerance = "-"
-    rows[-3].passed = rows[-2].passed = None  # SPEC Sec. 11 targets only the range here
+    rows[-3].passed = rows[-2].passed = None  # the validation targets only the range here
     return rows
 
 
@@ -382,7 +385,7 @@ def coupled_section(out: Path, seeds: int) -> list[str]:
     riser = base.riser
     assert riser is not None
     lines = [
-        "## Coupled cases (paper Sec. 4; SPEC Sec. 11)",
+        "## Coupled cases (paper Sec. 4)",
         "",
         "Shipped cases, 1000 s, statistics over 800-1000 s on every solver step "
         f"(dt {base.solver.dt * 1e3:g} ms, riser {riser.n_elements} {riser.grading} elements), "
@@ -444,7 +447,8 @@ def main(argv: list[str] | None = None) -> int:
         f"Generated {dt.datetime.now().isoformat(timespec='seconds')} by "
         f"`tools/validation_report.py`, tensim {tensim.__version__}, commit {_commit()}, "
         f"{time.perf_counter() - started:.0f} s. Paper: Wang & Liu (2018), Ocean Engineering, "
-        "doi 10.1016/j.oceaneng.2018.08.004; targets and tolerances: SPEC Sec. 11.",
+        "doi 10.1016/j.oceaneng.2018.08.004; targets and tolerances: "
+        "docs/validation.md#coupled-cases-against-the-paper.",
         "",
     ]
     report = args.out / "report.md"

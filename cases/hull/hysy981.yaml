@@ -1,14 +1,14 @@
 # HYSY-981 semi-submersible hull: input of `tensim hydro cases/hull/hysy981.yaml`, which
 # writes cases/hydro/hysy981.nc; cases/hysy981_base.yaml extends this file.
-# Sources: paper Table 3 (Wang & Liu 2018) and published HYSY-981 data (SPEC Sec. 4); every
+# Sources: paper Table 3 (Wang & Liu 2018) and published HYSY-981 data (docs/theory.md#mass-and-calibration); every
 # other value is "assumed" or "calibrated to the paper", with the reasoning beside it.
 name: hysy981_hull
 description: >-
   HYSY-981 twin-pontoon, four-column semi-submersible at 19 m draft in 1500 m of water.
 environment:
   water_depth: 1500            # [m] paper Table 3
-  water_density: 1025          # [kg/m3] SPEC Sec. 1
-  gravity: 9.80665             # [m/s2] SPEC Sec. 1
+  water_density: 1025          # [kg/m3] docs/theory.md#conventions
+  gravity: 9.80665             # [m/s2] docs/theory.md#conventions
 platform:
   hydro_database: ../hydro/hysy981.nc
   hull:
@@ -22,7 +22,7 @@ platform:
     columns:
       shape: rectangular
       length: 15.0             # [m] calibrated to the paper: heave RAO 0.22 at 10 s and
-      width: 15.0              #     0.64 at 15 s (targets 0.21 / 0.70, SPEC Sec. 4); 17 m
+      width: 15.0              #     0.64 at 15 s (targets 0.21 / 0.70, docs/theory.md#mass-and-calibration); 17 m
                                #     columns give 0.15 / 0.52, the MSS semisub's values
       corner_radius: 3.0       # [m] assumed
       spacing_x: 70.0          # [m] calibrated to the paper (with the column size above);
@@ -38,18 +38,18 @@ platform:
   mass:
     # Displacement 48,290.9 m3 (49,498 t) from the exact hull geometry above; mass =
     # displacement - (riser tensioner 6.17 MN + mooring 8 x 1.11 MN vertical) / g, so the
-    # platform floats at 19 m draft with the coupled case's loads (SPEC Sec. 4).
+    # platform floats at 19 m draft with the coupled case's loads (docs/theory.md#mass-and-calibration).
     mass: 47963467.0           # [kg] calibrated (balance above)
     centre_of_gravity: [0.0, 0.0, 0.0]   # [m] assumed: CoG at the waterline (GM_T 2.8 m)
     radii_of_gyration: [32.0, 34.0, 36.0] # [m] about the CoG, assumed (MSS semisub: 33/34/37.5)
   drag:
     enabled: true
-    column_cd: 1.0             # assumed (SPEC Sec. 4)
-    pontoon_heave_cd: 2.0      # assumed, heave-plate-like (SPEC Sec. 4)
+    column_cd: 1.0             # assumed (docs/theory.md#viscous-drag)
+    pontoon_heave_cd: 2.0      # assumed, heave-plate-like (docs/theory.md#viscous-drag)
     strip_length: 2.0          # [m]
   radiation:
     method: state_space        # agrees with the convolution within 2 % (tests); faster
     memory: 60.0               # [s]
-  # Riser tensioner 6.17 MN (SPEC Sec. 11) + mooring 8 x 1.11 MN (SPEC Sec. 6) vertical,
+  # Riser tensioner 6.17 MN (docs/theory.md#operating-point) + mooring 8 x 1.11 MN (docs/validation.md#mooring) vertical,
   # applied as a constant force in platform-only runs; the coupled solver computes them.
   vertical_load: 15.05 MN

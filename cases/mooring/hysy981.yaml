@@ -1,4 +1,4 @@
-# HYSY-981 spread mooring (Wang & Liu 2018, Tables 5 and 6; SPEC Sec. 6).
+# HYSY-981 spread mooring (Wang & Liu 2018, Tables 5 and 6; docs/theory.md#mooring).
 # Extended by cases/hysy981_base.yaml; `tensim mooring cases/mooring/hysy981.yaml` runs alone.
 name: hysy981_mooring
 description: >-
@@ -6,10 +6,10 @@ description: >-
   1500 m of water at 1.5 MN pretension (layout assumed, see the comments).
 environment:
   water_depth: 1500            # [m] paper Table 3
-  water_density: 1025          # [kg/m3] SPEC Sec. 1
-  gravity: 9.80665             # [m/s2] SPEC Sec. 1
+  water_density: 1025          # [kg/m3] docs/theory.md#conventions
+  gravity: 9.80665             # [m/s2] docs/theory.md#conventions
 mooring:
-  # Assumed (SPEC Sec. 6): 15 % of the polyester MBL; the anchor radius follows from the
+  # Assumed (docs/theory.md#taut-leg-lines): 15 % of the polyester MBL; the anchor radius follows from the
   # span solved at this fairlead tension (1531.8 m span, anchor radius 1578.8 m).
   pretension: 1.5 MN
   # Assumed fairlead radius: the pontoon centrelines are 58.56 m apart (published), the

@@ -177,5 +177,5 @@ def case_dict(path: str | Path, overrides: Iterable[str] | None = None) -> dict[
 
 
 def load_case(path: str | Path, overrides: Iterable[str] | None = None) -> Case:
-    """Load, merge, override and validate a case file (SPEC Sec. 8)."""
+    """Load, merge, override and validate a case file (docs/user-guide.md#case-files)."""
     return validate(case_dict(path, overrides), str(path))

@@ -1,4 +1,4 @@
-"""Case section ``mooring`` (SPEC Sec. 6). Owned by the mooring module.
+"""Case section ``mooring`` (docs/user-guide.md#case-files, docs/theory.md#mooring).
 
 Example (the HYSY-981 default is ``cases/mooring/hysy981.yaml``)::
 
@@ -40,7 +40,7 @@ class SegmentSpec(StrictModel):
 
     ``submerged_weight`` [N/m] is the weight in water per length; ``material_density``
     [kg/m3] gives it from the mass and the material's own volume, ``w = m g (1 - rho_w /
-    rho_m)`` (never from the nominal diameter, SPEC Sec. 6).
+    rho_m)`` (never from the nominal diameter, docs/theory.md#taut-leg-lines).
     """
 
     name: str = Field("segment", min_length=1)

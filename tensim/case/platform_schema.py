@@ -1,4 +1,4 @@
-"""Case section ``platform`` (SPEC Sec. 4). Owned by the platform hydrodynamics module.
+"""Case section ``platform`` (docs/user-guide.md#case-files, docs/theory.md#platform).
 
 Keys (all SI after loading; rotations in rad):
 

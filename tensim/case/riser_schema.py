@@ -1,4 +1,4 @@
-"""Case section ``riser`` (SPEC Sec. 5). Owned by the riser module.
+"""Case section ``riser`` (docs/user-guide.md#case-files, docs/theory.md#riser).
 
 Example (defaults: paper Table 4, E = 207 GPa assumed)::
 

@@ -1,4 +1,5 @@
-"""The validated case: root model and the sections shared by all runs (SPEC Sec. 8).
+"""The validated case: root model and the sections shared by all runs
+(docs/user-guide.md#case-files).
 
 A section that is omitted or ``null`` means that component is absent: ``platform`` +
 ``waves`` alone is a free-floating platform run, ``tensioner`` + ``stroke`` alone a
@@ -45,7 +46,8 @@ class EnvironmentSection(StrictModel):
 
 
 class SolverSection(StrictModel):
-    """Fixed-step time integration [s]. ``ramp`` None: the default of SPEC Sec. 3.
+    """Fixed-step time integration [s]. ``ramp`` None: the default of
+    docs/theory.md#ramp-and-current.
 
     ``integrator`` names the coupled scheme: ``symplectic_euler`` (semi-implicit Euler with
     the riser's axial dashpots and the tensioner friction implicit; dt below 90 % of the

@@ -1,4 +1,5 @@
-"""Case sections of the hydro-pneumatic tensioner (SPEC Sec. 2) and the prescribed stroke."""
+"""Case sections of the hydro-pneumatic tensioner (docs/theory.md#tensioner) and the prescribed
+stroke."""
 
 from __future__ import annotations
 
@@ -67,7 +68,7 @@ class Friction(StrictModel):
 
 
 class OperatingPoint(StrictModel):
-    """How the static stroke and pressures are set (SPEC Sec. 2)."""
+    """How the static stroke and pressures are set (docs/theory.md#operating-point)."""
 
     mode: Literal["stroke", "pressure", "initial_stroke"] = "stroke"
     initial_stroke: Length | None = None

@@ -1,7 +1,7 @@
 """Unit strings in case files (``"9380 L"``, ``"11.2 MPa"``) converted to SI floats.
 
 The pint registry is created once, lazily, the first time a unit string is met, so that
-cases written in plain SI numbers never pay for it (SPEC Sec. 1).
+cases written in plain SI numbers never pay for it (docs/theory.md#conventions).
 """
 
 from __future__ import annotations
@@ -129,7 +129,7 @@ def to_si(value: str, kind: str) -> float:
 
 
 def check_finite(value: float) -> float:
-    """Reject NaN and infinities (SPEC Sec. 13)."""
+    """Reject NaN and infinities (docs/user-guide.md#exit-codes)."""
     if not math.isfinite(value):
         raise ValueError(f"must be a finite number (got {value})")
     return value

@@ -1,4 +1,5 @@
-"""Result HDF5 files (SPEC Sec. 9): one group per run, datasets with ``units``/``long_name``.
+"""Result HDF5 files (docs/user-guide.md#outputs): one group per run, datasets with
+``units``/``long_name``.
 
 Layout::
 

@@ -1,4 +1,4 @@
-"""Summary CSV (SPEC Sec. 9): one row per run, SI units, written atomically."""
+"""Summary CSV (docs/user-guide.md#outputs): one row per run, SI units, written atomically."""
 
 from __future__ import annotations
 
@@ -30,7 +30,7 @@ def _cell(value: Any) -> str:
 
 
 def summary_text(rows: Iterable[Mapping[str, Any]]) -> str:
-    """CSV text of summary rows; columns are the union, SPEC columns first."""
+    """CSV text of summary rows; columns are the union, the standard columns first."""
     rows = list(rows)
     columns = list(LEADING)
     for row in rows:

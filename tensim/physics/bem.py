@@ -1,4 +1,4 @@
-"""Capytaine runs: the hydrodynamic database of a hull mesh (SPEC Sec. 4).
+"""Capytaine runs: the hydrodynamic database of a hull mesh (docs/theory.md#hydrodynamic-database).
 
 The quadrant mesh of :mod:`tensim.physics.hull` is given to Capytaine as a mesh with two
 reflection symmetries (planes y = 0 and x = 0), so each frequency solves four problems of a

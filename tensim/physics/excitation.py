@@ -1,9 +1,9 @@
 """First-order wave excitation of the hull and the frequency-domain equation of motion.
 
-Excitation (SPEC Sec. 3: first order only): for wave components ``A_j`` at ``omega_j``,
-heading ``beta_j``, ``F(t) = r(t) Re{ sum_j X(omega_j, beta_j) A_j exp(i omega_j t) }``
-[N, N m] with ``X`` from the database (tensim's ``exp(+i w t)`` convention, referred to the
-elevation at the body origin) and ``r(t)`` the wave ramp. Evaluated once on the solver grid
+Excitation (first order only, docs/theory.md#airy-and-stokes-second-order): for wave components
+``A_j`` at ``omega_j``, heading ``beta_j``, ``F(t) = r(t) Re{ sum_j X(omega_j, beta_j) A_j exp(i
+omega_j t) }`` [N, N m] with ``X`` from the database (tensim's ``exp(+i w t)`` convention, referred
+to the elevation at the body origin) and ``r(t)`` the wave ramp. Evaluated once on the solver grid
 by :meth:`WaveComponents.time_series` (inverse FFT on uniform grids).
 
 Frequency domain (the reference of the time-domain tests):

@@ -1,4 +1,4 @@
-"""Quasi-static multi-segment mooring line, solved with MoorPy (SPEC Sec. 6).
+"""Quasi-static multi-segment mooring line, solved with MoorPy (docs/theory.md#taut-leg-lines).
 
 A line runs from an anchor on a flat, frictionless seabed to a fairlead ``span`` [m] away
 horizontally and ``height`` [m] above the anchor. Each segment is an elastic catenary

@@ -9,9 +9,9 @@ One-sided variance density in frequency ``f`` [Hz], ``S(f)`` [m^2/Hz]:
 with ``fp = 1/Tp``. ``A_gamma`` is computed by quadrature so that the *untruncated* spectrum
 has ``m0 = Hs^2/16`` exactly (DNV's ``1 - 0.287 ln(gamma)`` is only an approximation of it).
 Spectral moments ``m_n = int f^n S(f) df``; ``Tz = sqrt(m0/m2)``, ``T1 = m0/m1``. The periods
-``tp``, ``tz``, ``t1`` a user gives refer to the untruncated spectrum (SPEC Sec. 3); the
-band ``f_min``-``f_max`` is what a synthesis keeps, and :meth:`WaveSpectrum.moment` with
-``truncated=True`` gives the moments of that band.
+``tp``, ``tz``, ``t1`` a user gives refer to the untruncated spectrum
+(docs/theory.md#irregular-seas); the band ``f_min``-``f_max`` is what a synthesis keeps, and
+:meth:`WaveSpectrum.moment` with ``truncated=True`` gives the moments of that band.
 
 For PM the untruncated moments are analytic (``m_n = Hs^2 fp^n Gamma(1 - n/4) (5/4)^(n/4)
 / 16``), so ``Tz = Tp / (5 pi / 4)^(1/4)`` and ``T1 = Tp / ((5/4)^(1/4) Gamma(3/4))``; the
@@ -36,7 +36,7 @@ SIGMA_ABOVE = 0.09
 #: Range of the peak-enhancement factor accepted here (gamma = 1 is PM).
 GAMMA_MIN = 1.0
 GAMMA_MAX = 20.0
-#: Default band of a synthesis [Hz] (SPEC Sec. 3).
+#: Default band of a synthesis [Hz] (docs/theory.md#irregular-seas).
 F_MIN_DEFAULT = 0.02
 F_MAX_DEFAULT = 0.5
 

@@ -29,7 +29,7 @@ depth (DNV-RP-C205 Sec. 3.2.3; Dean and Dalrymple, Water Wave Mechanics, Ch. 11)
 (deep water: crest ``a + k a^2/2``, trough ``-a + k a^2/2``). Every hyperbolic ratio is
 evaluated in exponentials of non-positive argument, so any depth works, including
 ``depth = inf``. The first-order components are kept separately (:attr:`WaveField.components`):
-the hull excitation uses only those (SPEC Sec. 3).
+the hull excitation uses only those (docs/theory.md#airy-and-stokes-second-order).
 
 Points above the instantaneous surface are in air: zero velocity and acceleration and zero
 total pressure (``dynamic_pressure = rho g z`` there, so the total pressure ``-rho g z +

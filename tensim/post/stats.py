@@ -1,4 +1,5 @@
-"""Statistics of channels computed on every solver step (SPEC Sec. 7), not on output samples."""
+"""Statistics of channels computed on every solver step (docs/theory.md#statistics), not on output
+samples."""
 
 from __future__ import annotations
 
@@ -41,7 +42,7 @@ def cyclic_work(time: np.ndarray, force: np.ndarray, rate: np.ndarray, period: f
 
 
 def summary_defaults() -> dict[str, Any]:
-    """Every SPEC Sec. 9 summary column, NaN (or empty) until a run fills it."""
+    """Every summary column (docs/user-guide.md#outputs), NaN (or empty) until a run fills it."""
     nan = math.nan
     columns: dict[str, Any] = {"case": "", "model": "", "status": "ok", "error": ""}
     for prefix in ("tension", "stroke"):

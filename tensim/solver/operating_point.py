@@ -1,4 +1,4 @@
-"""Tensioner built from its case section, at its operating point (SPEC Sec. 2).
+"""Tensioner built from its case section, at its operating point (docs/theory.md#operating-point).
 
 - ``mode: stroke`` keeps Table 1's pressures and solves the static stroke s0 with
   ``n_cylinders F_hyd(s0) = nominal_tension`` (3 cylinders, 6.17 MN: s0 = -2.981 m);

@@ -1,4 +1,5 @@
-"""Prescribed-stroke runs of the tensioner alone (paper Sec. 3.2; SPEC Sec. 2).
+"""Prescribed-stroke runs of the tensioner alone (paper Sec. 3.2;
+docs/theory.md#prescribed-stroke-check-values).
 
 The stroke is ``s(t) = s0 + a sin(2 pi t / T)`` with its exact rate; every solver step is
 evaluated (vectorised: the law is memoryless, so no time stepping is needed), statistics

@@ -1,5 +1,5 @@
-"""Bad input through the CLI (SPEC Sec. 13): exit code 1, one line naming file, field and
-value, never a traceback, nothing written."""
+"""Bad input through the CLI (docs/user-guide.md#exit-codes): exit code 1, one line naming file,
+field and value, never a traceback, nothing written."""
 
 from __future__ import annotations
 

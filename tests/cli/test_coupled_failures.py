@@ -1,13 +1,14 @@
-"""`tensim run` on coupled cases that fail or run degraded (SPEC Secs 2, 7, 10, 13; issue 6).
+"""`tensim run` on coupled cases that fail or run degraded (docs/user-guide.md#exit-codes).
 
 - A run that diverges (stroke past the end stop's travel) stops with exit code 2, a one-line
   message with the time and the state, a partial HDF5 file marked incomplete and a summary
-  row with status ``failed`` (SPEC Sec. 13).
+  row with status ``failed`` (docs/user-guide.md#exit-codes).
 - Gas volume through zero cannot be reached by a valid case: a travel that would let the
   LP gas reach zero is refused as bad input (exit 1) before any run.
 - A too-large ``solver.dt`` is bad input (exit 1) naming ``solver.dt`` and the limit
-  (SPEC Sec. 7).
-- ``tensioner.n_failed=1`` (the N-1 case of SPEC Sec. 2) runs and reports a lower mean
+  (docs/theory.md#statistics).
+- ``tensioner.n_failed=1`` (the N-1 case, docs/theory.md#operating-point) runs and reports a lower
+mean
   tension than the intact tensioner.
 """
 
@@ -85,8 +86,8 @@ def test_divergence_summary_row_failed(diverged):
 
 
 def test_gas_volume_through_zero_is_refused_before_running(tmp_path):
-    # SPEC Sec. 2: the LP gas volume reaches zero at s = -9.135 m; a 3 m travel past the
-    # 7.62 m limit would allow it, so the case is bad input (exit 1), nothing is run.
+    # docs/theory.md#gas-law-and-areas: the LP gas volume reaches zero at s = -9.135 m; a 3 m travel
+    # past the 7.62 m limit would allow it, so the case is bad input (exit 1), nothing is run.
     result = invoke("regular2", tmp_path, "tensioner.end_stop.travel=3")
     assert result.exit_code == 1, result.output
     assert "tensioner.lp_gas.volume" in result.output
@@ -113,7 +114,7 @@ def test_n_minus_one_runs_with_lower_mean_tension(tmp_path):
     intact = coupled_run("regular1", *SHORT).summary
     mean = float(row["tension_mean"])
     print(f"N-1 mean tension {mean / 1e6:.4f} MN, intact {intact['tension_mean'] / 1e6:.4f} MN")
-    # two of three cylinders keep the intact operating point (SPEC Sec. 2); the riser then
-    # settles at a new static stroke, so the mean is about, not exactly, 2/3 of intact
+    # two of three cylinders keep the intact operating point (docs/theory.md#operating-point); the
+    # riser then settles at a new static stroke, so the mean is about, not exactly, 2/3 of intact
     assert mean < 0.75 * intact["tension_mean"]
     assert mean > 0.6 * intact["tension_mean"]

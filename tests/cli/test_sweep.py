@@ -192,7 +192,7 @@ def test_killed_sweep_resumes_without_recomputing(tmp_path, cases_dir):
 
 
 def test_wave_period_sweep_of_the_regular_case_pool_and_dask_agree(tmp_path, cases_dir):
-    """Issue 7: a 6-point wave-period sweep of the coupled regular case (short duration)
+    """A 6-point wave-period sweep of the coupled regular case (short duration)
     gives identical summary rows through the process pool and a Dask LocalCluster."""
     pytest.importorskip("dask.distributed")
     short = [

@@ -1,4 +1,4 @@
-"""Case loading: unit strings, extends, overrides, strictness (SPEC Sec. 8)."""
+"""Case loading: unit strings, extends, overrides, strictness (docs/user-guide.md#case-files)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Unit tests of the implicit (Moreau-type) tensioner connection step (SPEC Sec. 2)."""
+"""Unit tests of the implicit (Moreau-type) tensioner connection step
+(docs/theory.md#stick-slip-and-the-moreau-step)."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """The Moreau step of a tension ring on several cylinders (tensim.solver.connection.ring_step).
 
 Reference: with every cylinder at the same point it must be the single-contact step
-(riser_top_step, verified against the one-degree-of-freedom reference of SPEC Sec. 2);
+(riser_top_step, verified against the one-degree-of-freedom reference);
 with distinct connection velocities its answer must satisfy the inclusion it solves:
 the ring's momentum balance, the slip law on every slipping cylinder and the static bound
 on every stuck one.

@@ -13,7 +13,7 @@ from tensim.physics.mooring import rotation_matrix
 def test_zero_net_horizontal_force_and_moment_at_zero_offset(hysy981_mooring):
     load = hysy981_mooring.static_force()
     vertical = -load[2]
-    assert vertical == pytest.approx(8 * 1110e3, rel=1e-3)  # 8 x V_fair (SPEC 1110 kN)
+    assert vertical == pytest.approx(8 * 1110e3, rel=1e-3)  # 8 x V_fair (1110 kN per line)
     # 8 equal lines at 45 deg: everything else cancels to round-off of 1e6 N forces
     assert np.all(np.abs(load[[0, 1, 5]]) < 1e-6 * vertical)
     assert np.all(np.abs(load[[3, 4]]) < 1e-6 * vertical * 50.0)

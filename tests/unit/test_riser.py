@@ -1,4 +1,5 @@
-"""Unit tests of the lumped-mass riser model (SPEC Sec. 5): schema, mesh, masses, kernels."""
+"""Unit tests of the lumped-mass riser model (docs/theory.md#riser): schema, mesh, masses,
+kernels."""
 
 from __future__ import annotations
 

@@ -17,7 +17,7 @@ D_O, D_I = 0.5334, 0.508
 
 
 def test_section_of_table_4():
-    # the SPEC's stated steel area for the paper's Table 4 section
+    # the steel area of the paper's Table 4 section
     assert steel_area(D_O, D_I) == pytest.approx(0.020775, rel=2e-5)
     assert second_moment(D_O, D_I) == pytest.approx(math.pi / 64 * (D_O**4 - D_I**4))
 

@@ -1,4 +1,4 @@
-"""The riser's explicit time-step limit against its eigenvalues (SPEC Sec. 7 rule).
+"""The riser's explicit time-step limit against its eigenvalues (docs/theory.md#time-step-rule).
 
 ``stable_time_step`` bounds the highest frequency by Gershgorin, so it must lie at or
 below ``2 / w_max`` of the linearised model (undamped) and not far below (within 10 %:

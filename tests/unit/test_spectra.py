@@ -36,8 +36,8 @@ def test_integral_is_hs2_over_16_and_periods_match(kind, gamma, period_name) -> 
 
 
 def test_pm_of_the_paper_irregular_sea() -> None:
-    # SPEC Sec. 3: Hs = 5 m, Tz = 10 s -> Tp = 14.077 s, peak 31.51 m2/Hz at 0.07104 Hz;
-    # cut at 0.5 Hz Tz = 10.127 s (1.0 Hz: 10.032 s). Each within 0.05 %.
+    # docs/theory.md#irregular-seas: Hs = 5 m, Tz = 10 s -> Tp = 14.077 s, peak 31.51 m2/Hz at
+    # 0.07104 Hz; cut at 0.5 Hz Tz = 10.127 s (1.0 Hz: 10.032 s). Each within 0.05 %.
     spectrum = make_spectrum("pm", 5.0, tz=10.0)
     assert spectrum.tp == pytest.approx(14.077, rel=5e-4)
     assert spectrum.tp == pytest.approx(10.0 * (1.25 * math.pi) ** 0.25, rel=1e-12)

@@ -14,7 +14,9 @@ RHO = 1025.0
 G = 9.80665
 VOLUME = 50710.0  # [m3] displaced volume of the MSS semisub (data README)
 MASS = 51_979_800.0  # [kg] (data README, config_parameters.m)
-TENSIONER = np.array([0.0, 0.0, -6.17e6, 0.0, 0.0, 0.0])  # 3 cylinders at 6.17 MN (SPEC)
+TENSIONER = np.array(
+    [0.0, 0.0, -6.17e6, 0.0, 0.0, 0.0]
+)  # 3 cylinders at 6.17 MN (docs/theory.md#operating-point)
 
 
 def read_hst(path: Path) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Invariants of the tensioner force law (SPEC Sec. 2)."""
+"""Invariants of the tensioner force law (docs/theory.md#tensioner)."""
 
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ RATES = np.linspace(-3.0, 3.0, 61)
 
 
 def test_areas_and_mid_stroke_values():
-    assert AR == pytest.approx(0.2047533, rel=3e-7)  # SPEC gives 7 digits
+    assert AR == pytest.approx(0.2047533, rel=3e-7)  # 7 digits, docs/theory.md#gas-law-and-areas
     assert AP == pytest.approx(0.2463009, rel=3e-7)
     assert TABLE_1.gas_force(0.0) == pytest.approx(2.268607e6, rel=1e-6)
     assert TABLE_1.gas_stiffness(0.0) == pytest.approx(73.856e3, rel=1e-5)

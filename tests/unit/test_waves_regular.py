@@ -26,9 +26,9 @@ def stokes(a: float, period: float = 10.0, depth: float = 1500.0, **kw: float) -
 
 
 def test_stokes2_crest_and_trough_of_the_paper_wave() -> None:
-    # SPEC Sec. 3: a = 5 m, T = 10 s, depth 1500 m: crest 5.503 m, trough -4.497 m
-    # (deep water: +-a + k a^2 / 2 with k = 0.040255 rad/m). Sampled at dt = T/1000, so the
-    # sampled extremes are within a (1 - cos(2 pi/1000)) = 1e-4 m of the true ones.
+    # docs/theory.md#airy-and-stokes-second-order: a = 5 m, T = 10 s, depth 1500 m: crest 5.503 m,
+    # trough -4.497 m (deep water: +-a + k a^2 / 2 with k = 0.040255 rad/m). Sampled at dt = T/1000,
+    # so the sampled extremes are within a (1 - cos(2 pi/1000)) = 1e-4 m of the true ones.
     eta = stokes(5.0).elevation(0.0, 0.01, 1001, ORIGIN, ORIGIN)[:, 0]
     assert eta.max() == pytest.approx(5.503, abs=1e-3)
     assert eta.min() == pytest.approx(-4.497, abs=1e-3)

@@ -1,8 +1,8 @@
-"""Coupled cases against the paper (SPEC Sec. 11; issue 6 "Validation").
+"""Coupled cases against the paper (docs/validation.md#coupled-cases-against-the-paper).
 
-Wang & Liu (2018), Sec. 4, values read from the 800-1000 s plots (SPEC Sec. 11 table).
+Wang & Liu (2018), Sec. 4, values read from the 800-1000 s plots .
 Every run is the shipped 1000 s case, statistics over 800-1000 s (the paper's window),
-taken on every solver step. Tolerances are those of SPEC Sec. 11 / issue 6:
+taken on every solver step. Tolerances are the validation targets:
 regular waves 1, both models: min and max within 2 %, range within 10 %; regular waves 2
 (hysteretic): range within 10 %; irregular, both models: 5-seed mean of min and max within
 3 %, of the range within 20 %; hysteretic / nonlinear range ratio within 1.6-2.4.
@@ -57,7 +57,7 @@ def _report_relative_displacement(record_property, case: str, model: str, seed=N
     record_property(f"relative_displacement_{case}_{model}", text)
 
 
-# --- regular waves 1, both models: min/max within 2 %, range within 10 % (SPEC Sec. 11) ------
+# --- regular waves 1, both models: min/max within 2 %, range within 10 % -----------------
 @pytest.mark.parametrize("model", MODELS)
 def test_regular1_tension_extremes(model, record_property):
     t_min, t_max, t_range = _tension(paper_run("regular1", model).summary)
@@ -72,25 +72,25 @@ def test_regular1_tension_extremes(model, record_property):
         f"regular1 {model}: {t_min / 1e6:.4f}-{t_max / 1e6:.4f} MN (paper {p_min / 1e6}-"
         f"{p_max / 1e6}), errors " + ", ".join(f"{k} {v:+.2%}" for k, v in errors.items())
     )
-    assert abs(errors["min"]) < 0.02  # SPEC Sec. 11: within 2 %
-    assert abs(errors["max"]) < 0.02  # SPEC Sec. 11: within 2 %
-    assert abs(errors["range"]) < 0.10  # SPEC Sec. 11: within 10 %
+    assert abs(errors["min"]) < 0.02  # within 2 %
+    assert abs(errors["max"]) < 0.02  # within 2 %
+    assert abs(errors["range"]) < 0.10  # within 10 %
     _report_relative_displacement(record_property, "regular1", model)
 
 
-# --- regular waves 2, hysteretic: range within 10 % (SPEC Sec. 11) -------------------------
+# --- regular waves 2, hysteretic: range within 10 % ------------------------------------
 def test_regular2_tension_range(record_property):
     _, _, t_range = _tension(paper_run("regular2", "hysteretic").summary)
     p_min, p_max = PAPER_TENSION[("regular2", "hysteretic")]
     error = relative_error(t_range, p_max - p_min)
     record_property("regular2_range_error", error)
     print(f"regular2 hysteretic: range {t_range / 1e6:.4f} MN, paper 1.96 MN, error {error:+.2%}")
-    assert abs(error) < 0.10  # SPEC Sec. 11: within 10 %
+    assert abs(error) < 0.10  # within 10 %
     _report_relative_displacement(record_property, "regular2", "hysteretic")
 
 
 def test_regular2_larger_motions_than_regular1():
-    """SPEC Sec. 11: regular waves 2 gives larger motions than regular waves 1."""
+    """Regular waves 2 gives larger motions than regular waves 1."""
     r1 = paper_run("regular1", "hysteretic").summary
     r2 = paper_run("regular2", "hysteretic").summary
     for key in ("stroke_range", "tension_range"):
@@ -100,7 +100,7 @@ def test_regular2_larger_motions_than_regular1():
     assert rd2 > rd1
 
 
-# --- hysteretic / nonlinear range ratio 1.6-2.4 (SPEC Sec. 11) -----------------------------
+# --- hysteretic / nonlinear range ratio 1.6-2.4 ----------------------------------------
 def test_regular1_range_ratio(record_property):
     ratio = (
         paper_run("regular1", "hysteretic").summary["tension_range"]
@@ -108,10 +108,10 @@ def test_regular1_range_ratio(record_property):
     )
     record_property("regular1_range_ratio", ratio)
     print(f"regular1 hysteretic/nonlinear range ratio {ratio:.3f} (paper 0.877/0.449 = 1.953)")
-    assert 1.6 <= ratio <= 2.4  # SPEC Sec. 11
+    assert 1.6 <= ratio <= 2.4
 
 
-# --- irregular, 5 seeds: means of min/max within 3 %, range within 20 % (SPEC Sec. 11) -----
+# --- irregular, 5 seeds: means of min/max within 3 %, range within 20 % ------------------
 @pytest.mark.slow
 @pytest.mark.parametrize("model", MODELS)
 def test_irregular_seed_mean_tension(model, record_property):
@@ -128,9 +128,9 @@ def test_irregular_seed_mean_tension(model, record_property):
         + "; seed spread (max-min over seeds) "
         + ", ".join(f"{k} {spread[k] / 1e6:.4f} MN" for k in paper)
     )
-    assert abs(errors["min"]) < 0.03  # SPEC Sec. 11: within 3 %
-    assert abs(errors["max"]) < 0.03  # SPEC Sec. 11: within 3 %
-    assert abs(errors["range"]) < 0.20  # SPEC Sec. 11: within 20 %
+    assert abs(errors["min"]) < 0.03  # within 3 %
+    assert abs(errors["max"]) < 0.03  # within 3 %
+    assert abs(errors["range"]) < 0.20  # within 20 %
     for seed in SEEDS:
         _report_relative_displacement(record_property, "irregular", model, seed)
 
@@ -140,4 +140,4 @@ def test_irregular_range_ratio(record_property):
     ratio = _seed_stats("hysteretic")["range"][0] / _seed_stats("nonlinear")["range"][0]
     record_property("irregular_range_ratio", ratio)
     print(f"irregular hysteretic/nonlinear 5-seed range ratio {ratio:.3f} (paper 1.781)")
-    assert 1.6 <= ratio <= 2.4  # SPEC Sec. 11
+    assert 1.6 <= ratio <= 2.4

@@ -1,9 +1,9 @@
 """The shipped HYSY-981 hull and database (cases/hull/hysy981.yaml, cases/hydro/hysy981.nc).
 
-Calibration targets (SPEC Sec. 4): heave RAO at the moonpool centre about 0.21 at 10 s and
-0.70 at 15 s, head seas, radiation damping included, mooring/riser vertical stiffness
-neglected. The shipped hull (15 m square columns at x = +-35 m, assumed/calibrated values in
-the case file) reaches about 0.22 and 0.64: the check bands below are the reached values
+Calibration targets (docs/theory.md#mass-and-calibration): heave RAO at the moonpool centre about
+0.21 at 10 s and 0.70 at 15 s, head seas, radiation damping included, mooring/riser vertical
+stiffness neglected. The shipped hull (15 m square columns at x = +-35 m, assumed/calibrated values
+in the case file) reaches about 0.22 and 0.64: the check bands below are the reached values
 +-5 %, so a regression of the database or the hull shows; the miss at 15 s is reported.
 """
 

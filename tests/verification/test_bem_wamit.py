@@ -4,7 +4,8 @@ Geometry from data/mss-semisub/README.md: pontoons 115 m long with semicircular 
 (radius 9 m, read from semisub_low.gdf), y = 22..40 m, z = -21..-11 m; circular columns of
 radius 8.8 m at x, y = +-31 m; infinite depth. 4 m panels (1360 hull panels + 240 lid
 panels) keep the run near 10 s; at 3 m the largest difference drops from 3.8 % to 2.4 %, so
-the 5 % criterion (issue 4) is met with margin for mesh convergence, not by luck.
+the 5 % criterion (docs/validation.md#platform-capytaine-and-wamit) is met with margin for mesh
+convergence, not by luck.
 """
 
 from __future__ import annotations

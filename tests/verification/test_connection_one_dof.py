@@ -1,11 +1,12 @@
-"""The implicit connection against the one-degree-of-freedom stick-slip reference (SPEC Sec. 2).
+"""The implicit connection against the one-degree-of-freedom stick-slip reference
+(docs/theory.md#one-degree-of-freedom-connection-reference).
 
-Reference (SPEC Sec. 2, two independent solvers, one exact and event-driven): the
+Reference (two independent solvers, one exact and event-driven): the
 connection point heaves ``A sin(2 pi t / T)`` after a smooth 3-period ramp; the riser top is
 a 30 t mass on EA/L = 2.867 MN/m (E = 207 GPa, Table 4 section, L = 1500 m) with 1 % of
 critical damping; 3 cylinders at nominal tension 6.17 MN (s0 = -2.9814 m).
 
-Tolerances: the SPEC's targets (0.2 % on the extremes, 0.05 % on the identity, 2 % on the
+Tolerances: the validation targets (0.2 % on the extremes, 0.05 % on the identity, 2 % on the
 stick-to-breakaway swing, 0.5 % on the range under dt / 10). The steady state is reached
 within the ramp (the stick-slip friction dissipates far more than the 1 % damping), so
 8 periods at dt = 1 ms suffice; statistics over the last 2 periods.
@@ -28,7 +29,8 @@ SPRING = 207e9 * AREA / 1500.0  # [N/m] EA/L = 2.867 MN/m
 MASS = 3.0e4  # [kg]
 ZETA = 0.01
 
-# (model, A [m], T [s]) -> (tension min, max [MN]), SPEC Sec. 2
+# (model, A [m], T [s]) -> (tension min, max [MN]),
+# docs/theory.md#one-degree-of-freedom-connection-reference
 REFERENCE = {
     ("hysteretic", 1.06, 10.0): (5.7296, 6.6082),
     ("nonlinear", 1.06, 10.0): (5.9603, 6.3771),

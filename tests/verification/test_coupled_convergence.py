@@ -1,6 +1,7 @@
-"""Convergence of the coupled regular-waves-1 run in dt and riser elements (SPEC Sec. 12).
+"""Convergence of the coupled regular-waves-1 run in dt and riser elements
+(docs/validation.md#stick-slip-and-convergence).
 
-SPEC Sec. 12 / issue 6: halving dt, or doubling the riser elements, changes the tension
+Halving dt, or doubling the riser elements, changes the tension
 range, the riser top-angle range, the maximum bending moment and the bottom-tension range
 by less than 0.5 %. Runs: regular1 (hysteretic), 300 s with statistics over 200-300 s
 (steady: transient_drift ~ 4e-5 in every run here, asserted below).
@@ -18,7 +19,7 @@ from coupled_runs import CASES, SHORT, coupled_run
 import tensim
 from tensim.errors import CaseError
 
-TOLERANCE = 0.005  # SPEC Sec. 12: < 0.5 %
+TOLERANCE = 0.005  # docs/validation.md#stick-slip-and-convergence: < 0.5 %
 DT = 0.002  # [s] shipped solver.dt
 
 RUNS = {
@@ -68,7 +69,7 @@ def _check(name, reference, quantity, record_property):
         f"{name} vs {reference}: {quantity} {quantities(reference)[quantity]:.6g} -> "
         f"{quantities(name)[quantity]:.6g} ({value:+.3%})"
     )
-    assert abs(value) < TOLERANCE  # SPEC Sec. 12: < 0.5 %
+    assert abs(value) < TOLERANCE  # docs/validation.md#stick-slip-and-convergence: < 0.5 %
 
 
 @pytest.mark.parametrize("name", ["base", "half_dt", "double_elements"])

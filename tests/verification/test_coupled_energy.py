@@ -1,11 +1,12 @@
-"""Energy balance of the coupled system over steady regular-wave cycles (issue 6).
+"""Energy balance of the coupled system over steady regular-wave cycles
+(docs/validation.md#stick-slip-and-convergence).
 
 Over whole cycles of a steady periodic state the mechanical energy returns to its value,
 so the work of every non-conservative load sums to zero: the waves' work on the hull
 (first-order excitation) equals what radiation, hull drag, the riser's Morison loads,
 structural damping and tensioner friction take out. Hydrostatics, gravity, the gas springs
 and the quasi-static mooring are conservative. The target is 2 % of the excitation work
-(issue 6); the scheme closes it to about 0.02 % (mid-step velocity quadrature), so the test
+(the target); the scheme closes it to about 0.02 % (mid-step velocity quadrature), so the test
 also guards the consistency of the force exchange between platform, tensioner and riser.
 """
 

@@ -1,12 +1,13 @@
-"""Stick-slip at stroke reversal in the coupled regular-waves-1 run (SPEC Sec. 2; issue 6).
+"""Stick-slip at stroke reversal in the coupled regular-waves-1 run
+(docs/theory.md#stick-slip-and-the-moreau-step, docs/validation.md#stick-slip-and-convergence).
 
-SPEC Sec. 2: the riser is far stiffer axially than the gas, so at each stroke reversal the
-stroke sticks while the platform turns and the friction swings from +2 Fs to -2 Fs per
-cylinder: from the tension extreme at stick onset to breakaway the tension changes by
+docs/theory.md#stick-slip-and-the-moreau-step: the riser is far stiffer axially than the gas, so at
+each stroke reversal the stroke sticks while the platform turns and the friction swings from +2 Fs
+to -2 Fs per cylinder: from the tension extreme at stick onset to breakaway the tension changes by
 exactly 4 Fs n (Fs = Ar Ppr = 40950.66 N, n = 3 active cylinders), and each tension extreme
 equals n [F_hyd(s_ext) +- 2 Fs] at the stroke extreme. Tolerances: 4 Fs n within 2 %
-(SPEC Sec. 11 / issue 6), the extreme identity within 0.05 % (issue 6), and the tension
-range changes < 0.5 % for a tenfold smaller dt (SPEC Sec. 2, the implicit connection).
+(the target), the extreme identity within 0.05 %, and the tension
+range changes < 0.5 % for a tenfold smaller dt (the implicit connection).
 
 Runs: regular1 (hysteretic), 300 s with statistics over 200-300 s (steady: the case's
 transient_drift is ~4e-5, asserted below), so the dt / 10 run (0.2 ms) stays affordable (~15 s).
@@ -21,7 +22,7 @@ from coupled_runs import CASES, SHORT, coupled_run
 import tensim
 from tensim.solver.operating_point import tensioner_from_section
 
-FS = 40950.66  # [N] static friction Ar |Ppr| of one cylinder (SPEC Sec. 2)
+FS = 40950.66  # [N] static friction Ar |Ppr| of one cylinder (docs/theory.md#friction)
 N_ACTIVE = 3
 DT = 0.002  # [s] the shipped solver.dt
 
@@ -38,8 +39,8 @@ def tensioner():
 
 
 def test_window_is_steady(base):
-    # SPEC Sec. 7: the two halves of the window agree within 1 % for regular waves; this
-    # shortened window is far inside that.
+    # docs/theory.md#statistics: the two halves of the window agree within 1 % for regular waves;
+    # this shortened window is far inside that.
     assert base.summary["transient_drift"] < 1e-3
 
 
@@ -61,7 +62,9 @@ def test_tension_drop_onset_to_breakaway_is_4_fs_n(base, record_property):
         f"stick events {len(events)}: (onset - last stuck) / (4 Fs n) in "
         f"{ratio.min():.4f}..{ratio.max():.4f}; stuck {np.median(breakaway - onset):.3f} s"
     )
-    np.testing.assert_allclose(ratio, 1.0, rtol=0.02)  # SPEC Sec. 11: within 2 %
+    np.testing.assert_allclose(
+        ratio, 1.0, rtol=0.02
+    )  # docs/validation.md#stick-slip-and-convergence: within 2 %
 
 
 def test_tension_extremes_identity(base, tensioner, record_property):
@@ -71,8 +74,8 @@ def test_tension_extremes_identity(base, tensioner, record_property):
     record_property(
         "extreme_errors", (s["tension_max"] / expected_max - 1, s["tension_min"] / expected_min - 1)
     )
-    assert s["tension_max"] == pytest.approx(expected_max, rel=5e-4)  # issue 6: 0.05 %
-    assert s["tension_min"] == pytest.approx(expected_min, rel=5e-4)  # issue 6: 0.05 %
+    assert s["tension_max"] == pytest.approx(expected_max, rel=5e-4)  # 0.05 %
+    assert s["tension_min"] == pytest.approx(expected_min, rel=5e-4)  # 0.05 %
 
 
 def test_tension_range_converged_in_dt(base, record_property):
@@ -83,4 +86,6 @@ def test_tension_range_converged_in_dt(base, record_property):
         f"tension range {base.summary['tension_range']:.1f} N at dt, "
         f"{fine.summary['tension_range']:.1f} N at dt / 10: {change:+.2e}"
     )
-    assert abs(change) < 0.005  # SPEC Sec. 2: < 0.5 % for a tenfold smaller dt
+    assert (
+        abs(change) < 0.005
+    )  # docs/theory.md#stick-slip-and-the-moreau-step: < 0.5 % for a tenfold smaller dt

@@ -1,4 +1,5 @@
-"""Mean wave drift load: irregular-sea expectation and platform response (issue 4).
+"""Mean wave drift load: irregular-sea expectation and platform response
+(docs/theory.md#mean-wave-drift).
 
 Database: the MSS semi-submersible WAMIT run (``data/mss-semisub``, ``semisub.9`` by pressure
 integration), rho = 1025 kg/m3, g = 9.81 m/s2, deep water.

@@ -1,4 +1,5 @@
-"""Mooring lines against an independent elastic catenary and the SPEC Sec. 6 check values.
+"""Mooring lines against an independent elastic catenary and the check values of
+docs/validation.md#mooring.
 
 The reference is written here, not taken from MoorPy: a multi-segment extensible catenary
 (Irvine, *Cable Structures*, 1981, Eqs. 2.34-2.35 per segment) on a flat frictionless
@@ -103,7 +104,9 @@ def test_fairlead_tension_matches_independent_catenary(span, tension, guess):
     assert result.vertical == pytest.approx(v_ref, rel=1e-5)
     assert result.tension == pytest.approx(tension, rel=5e-3)  # the brief's rounded values
     touches = v_ref < WIRE_POLYESTER_WIRE.weight_in_water
-    assert touches == (span < 1477.0)  # SPEC: lift-off at a span of about 1477 m
+    assert touches == (
+        span < 1477.0
+    )  # docs/theory.md#taut-leg-lines: lift-off at a span of about 1477 m
 
 
 def test_moorpy_analytic_case_through_tensim():
@@ -123,8 +126,8 @@ def test_moorpy_analytic_case_through_tensim():
     [(1.0e6, 1526.3, 56.2e3), (1.5e6, 1531.8, 71.2e3), (2.0e6, 1536.7, 75.8e3)],
 )
 def test_spec_check_values(hysy981_mooring, tension, span, stiffness):
-    """SPEC Sec. 6 (frictionless seabed), quoted to 0.1 m and 0.1 kN/m: half a unit of the
-    last digit is the tolerance."""
+    """docs/validation.md#mooring (frictionless seabed), quoted to 0.1 m and 0.1 kN/m: half a unit
+    of the last digit is the tolerance."""
     solved = span_for_tension(WIRE_POLYESTER_WIRE, HEIGHT, tension, RHO, G)
     assert abs(solved - span) <= 0.05
     table = hysy981_mooring.tables[0]
@@ -161,4 +164,4 @@ def test_vertical_stiffness_matches_independent_catenary(hysy981_mooring):
     assert dv_dz == pytest.approx(v_plus - v_minus, rel=2e-3)
     heave = hysy981_mooring.stiffness(np.zeros(6))[2, 2]
     assert heave == pytest.approx(8 * dv_dz, rel=1e-4)
-    assert 0.45e6 < heave < 0.7e6  # 0.535 MN/m measured; SPEC's "about 0.67" is a rough figure
+    assert 0.45e6 < heave < 0.7e6  # 0.535 MN/m measured; the estimate "about 0.67" was rough

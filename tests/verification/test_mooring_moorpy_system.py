@@ -80,4 +80,4 @@ def test_surge_stiffness_within_2_percent_of_moorpy_finite_difference(
         reference = -(moorpy_platform(dx) - moorpy_platform(-dx)) / 1.0
         assert stiffness[j, j] == pytest.approx(reference[j], rel=0.02)
         assert stiffness[j, j] == pytest.approx(reference[j], rel=1e-3)  # measured 1.4e-4
-    assert stiffness[0, 0] == pytest.approx(287.4e3, rel=1e-3)  # SPEC: about 4 x 71 kN/m
+    assert stiffness[0, 0] == pytest.approx(287.4e3, rel=1e-3)  # estimate: about 4 x 71 kN/m

@@ -1,4 +1,4 @@
-"""Operating-point modes of SPEC Sec. 2: 3 cylinders at 6.17 MN."""
+"""Operating-point modes (docs/theory.md#operating-point): 3 cylinders at 6.17 MN."""
 
 from __future__ import annotations
 

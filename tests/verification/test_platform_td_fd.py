@@ -1,4 +1,5 @@
-"""Time domain against frequency domain on the same database (issue 4).
+"""Time domain against frequency domain on the same database
+(docs/validation.md#platform-capytaine-and-wamit).
 
 The MSS semi-submersible WAMIT database (``data/mss-semisub``) in Airy waves of a = 0.5 m,
 head seas, drag off. The steady amplitude at the forcing frequency is fitted by least squares
@@ -7,8 +8,8 @@ plus a mean and a drift) over at least 10 beat periods between the forcing and t
 heave/pitch periods. Reference: the RAO of
 ``[-w^2 (M + A(w)) + i w (B(w) + B_ext) + C] xi = X(w)`` at the database frequencies.
 
-Tolerance 3 % (issue 4) of the RAO, or of the band's largest RAO where the RAO is small:
-the time-domain model differs from the frequency-domain one by the K(t) reconstruction of
+Tolerance 3 % (the validation target) of the RAO, or of the band's largest RAO where the RAO is
+small: the time-domain model differs from the frequency-domain one by the K(t) reconstruction of
 A(w) (2 % of A(w)'s variation, about 0.3 % of M + A) and the RK4 error at dt = 0.1 s
 ((w dt)^4 / 120 < 1e-7).
 """

@@ -49,7 +49,7 @@ def test_coarse_grid_warns_naming_the_gap(wamit_mss, caplog):
 def test_state_space_matches_convolution_for_broadband_motion(wamit_mss):
     """mu(t) = int K(t-s) v(s) ds (trapezoid, dt = 0.05 s) vs the fitted model (exact ZOH
     steps) for a velocity with 30 components over 5-40 s in every DOF: within 2 % of the
-    largest |mu| of each DOF (issue 4)."""
+    largest |mu| of each DOF (docs/validation.md#platform-capytaine-and-wamit)."""
     dt, n = 0.05, 8000
     t = dt * np.arange(n)
     rng = np.random.default_rng(4)

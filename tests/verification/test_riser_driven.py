@@ -1,4 +1,5 @@
-"""Riser-only loop with a driven top node (``tensim.solver.riser_driven``, SPEC Sec. 12).
+"""Riser-only loop with a driven top node (``tensim.solver.riser_driven``,
+docs/validation.md#riser-and-moordyn).
 
 - Zero motion: the static state is a rest state of the dynamic forces, so the tensions
   stay at the statics (to 1e-6 relative: the loop adds only round-off).
@@ -10,7 +11,7 @@
   the speed.)
 - The compiled and the plain-Python loop agree to round-off.
 - Against MoorDyn v2 (skipped when the package is not installed): the same line, same
-  loads, 60 s; the steady ranges agree within the SPEC's 2 % (measured 0.1, 0.5, 0.02 %).
+  loads, 60 s; the steady ranges agree within the 2 % target (measured 0.1, 0.5, 0.02 %).
 """
 
 from __future__ import annotations

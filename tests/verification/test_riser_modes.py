@@ -1,14 +1,16 @@
-"""Riser natural frequencies against independent references (SPEC Sec. 5).
+"""Riser natural frequencies against independent references (docs/validation.md#riser-and-moordyn).
 
 - Axial: a bar fixed at the wellhead, EA and mu = steel + internal fluid (which moves with
   the pipe), with the tension-ring mass M and the tensioner's linear stiffness k_t at the
   top: ``EA b cos(bL) = (M w^2 - k_t) sin(bL)``, ``b = w sqrt(mu/EA)``, first root solved
-  here with brentq. Tolerance 2 % (SPEC); the lumped-mass error is O((bh)^2), ~1e-4.
+  here with brentq. Tolerance 2 % (the validation target); the lumped-mass error is O((bh)^2),
+  ~1e-4.
 - Lateral: an independent finite-difference eigenvalue of a pinned-pinned beam
   ``(EI w'')'' - (T w')' = w^2 m w`` with the effective tension varying linearly from the
   bottom to the top, m = steel + contents + normal added mass (Ca = 1), on the stretched
-  length, 4000 points (second-order error ~1e-7). Tolerance 2 % (SPEC).
-- Mesh convergence: doubling the elements moves both frequencies by < 0.5 % (SPEC).
+  length, 4000 points (second-order error ~1e-7). Tolerance 2 % (the validation target).
+- Mesh convergence: doubling the elements moves both frequencies by < 0.5 % (the convergence
+target).
 - Rayleigh damping: the first axial mode's modal damping ratio is the requested 1 %.
 The tensioner spring is ``3 gas_stiffness(s0)`` = 3 x 69.98 kN/m at the operating stroke of
 3 cylinders at 6.17 MN (s0 = -2.9814 m; 73.856 kN/m per cylinder at mid-stroke).

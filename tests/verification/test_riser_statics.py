@@ -1,11 +1,12 @@
-"""Riser static equilibrium against the exact effective-tension balance (SPEC Sec. 5).
+"""Riser static equilibrium against the exact effective-tension balance
+(docs/theory.md#lumped-mass-model).
 
 For a riser hanging under a vertical top force ``T_top`` the effective tension at arc
 length s is ``T_top - W_ring - int_s^L w ds'`` (w: submerged weight per length). With the
 lumped weights (half of each element to each node) this holds exactly at every element's
 midpoint, so the vertical riser is checked to 1e-9 (the Newton tolerance), far inside the
-SPEC's 0.1 %; with a 20 m top offset the tension also carries the horizontal reaction
-(``H^2 / 2T``, about 1e-4 of T), checked at the SPEC's 0.1 %.
+target of 0.1 %; with a 20 m top offset the tension also carries the horizontal reaction
+(``H^2 / 2T``, about 1e-4 of T), checked at the same 0.1 %.
 """
 
 from __future__ import annotations

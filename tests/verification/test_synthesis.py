@@ -9,7 +9,7 @@ from tensim.physics import waves_synthesis as synthesis
 from tensim.physics.spectra import make_spectrum
 from tensim.physics.waves import WaveField, irregular_components, repeat_period
 
-PAPER_SEA = make_spectrum("pm", 5.0, tz=10.0)  # SPEC Sec. 3, band 0.02-0.5 Hz
+PAPER_SEA = make_spectrum("pm", 5.0, tz=10.0)  # docs/theory.md#irregular-seas, band 0.02-0.5 Hz
 
 
 def direct(omega: np.ndarray, coefficients: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -41,7 +41,7 @@ def test_repeat_period_exceeds_duration() -> None:
 
 def test_twenty_three_hour_records_reproduce_hs_and_tz() -> None:
     # 4 std and the mean zero-up-crossing period over 20 seeds of 3-hour records, against
-    # the truncated spectrum (SPEC: within 2 %). The seed-to-seed scatter of each is
+    # the truncated spectrum (target: within 2 %). The seed-to-seed scatter of each is
     # about 2 %, so the mean of 20 has a standard error of 0.45 %.
     duration, dt = 10_800.0, 0.1
     n = int(duration / dt)

@@ -1,7 +1,9 @@
-"""Paper Sec. 3.2 (prescribed stroke 5 sin(2 pi t/10) m, one cylinder) against SPEC Sec. 2.
+"""Paper Sec. 3.2 (prescribed stroke 5 sin(2 pi t/10) m, one cylinder) against the exact values
+of docs/theory.md#prescribed-stroke-check-values.
 
-The reference numbers are SPEC Sec. 2's exact values of the resolved equations (checked
-there against the paper's Figs 5 and 7); tolerances are those of SPEC Sec. 11: tensions
+The reference numbers are the exact values of the resolved equations (checked against the
+paper's Figs 5 and 7, docs/theory.md#gas-law-and-areas); tolerances are those of
+docs/validation.md#tensioner-under-prescribed-stroke: tensions
 within 0.05 %, loss ratios within 0.05 percentage points of tensim's exact values and
 within 0.2 of the paper's, energy per cycle within 0.1 % of the independent closed form.
 """
@@ -73,7 +75,7 @@ def test_nonlinear_loop_has_no_area(nonlinear):
 
 
 def test_statistics_use_every_step_not_samples(cases_dir):
-    """A coarse output.dt must not change the statistics (SPEC Sec. 7)."""
+    """A coarse output.dt must not change the statistics (docs/theory.md#statistics)."""
     fine = tensim.run(tensim.load_case(cases_dir / CASE))
     coarse = tensim.run(tensim.load_case(cases_dir / CASE, ["output.dt=0.5"]))
     assert coarse.summary["tension_max"] == fine.summary["tension_max"]
