@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-__version__ = "0.1.0"
+from tensim._version import __version__
 
 if TYPE_CHECKING:
     from tensim.case.schema import Case

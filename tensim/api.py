@@ -10,7 +10,7 @@ from typing import Any
 
 import yaml
 
-from tensim import __version__
+from tensim._version import __version__
 from tensim.case.schema import Case
 from tensim.errors import CaseError, RunError
 from tensim.result import Result

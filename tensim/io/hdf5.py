@@ -23,7 +23,7 @@ from typing import Any
 import h5py
 import numpy as np
 
-from tensim import __version__
+from tensim._version import __version__
 from tensim.channels import describe
 from tensim.io.atomic import atomic_path
 from tensim.result import Result

@@ -1,5 +1,20 @@
-"""The one-way data flow of DESIGN.md, enforced: physics never imports I/O, plotting or CLI
-libraries; the top-level package imports nothing heavy."""
+"""The one-way data flow, measured from the code with ``ast``.
+
+case (schema) -> model (assembly) -> physics (pure models) -> solver -> Result -> io, post,
+plots. Every ``import`` and ``from ... import`` statement counts, at module level, inside
+functions and under ``TYPE_CHECKING`` alike. The rules:
+
+- ``tensim/physics/`` imports no case schema, no file formats (``tensim.io``), nothing above it
+  (model, solver, commands, api, cli, plots) and none of yaml, h5py, matplotlib, typer;
+- ``tensim/case/`` imports no physics, model, solver or io (validation needs no models);
+- ``tensim/solver/`` imports no commands and no file formats;
+- ``tensim/post/`` and ``tensim/plots.py`` never read the case schema (they read results);
+- no import cycle among tensim modules.
+
+Where a file of the coupled-kernel rewrite still breaks a rule, the pair is in an explicit
+allow-list below, which the lead empties; an entry that no longer matches anything fails, so
+the lists only shrink.
+"""
 
 from __future__ import annotations
 
@@ -11,37 +26,161 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parents[2] / "tensim"
-FORBIDDEN_IN_PHYSICS = {
-    "yaml",
-    "h5py",
-    "matplotlib",
-    "typer",
-    "tensim.io",
-    "tensim.cli",
-    "tensim.plots",
-    "tensim.api",
-    "tensim.solver",
+
+#: Import prefixes each package (or module) must not use.
+FORBIDDEN: dict[str, tuple[str, ...]] = {
+    "tensim.physics": (
+        "tensim.case",
+        "tensim.io",
+        "tensim.model",
+        "tensim.solver",
+        "tensim.commands",
+        "tensim.api",
+        "tensim.cli",
+        "tensim.plots",
+        "tensim.sweep",
+        "yaml",
+        "h5py",
+        "matplotlib",
+        "typer",
+    ),
+    "tensim.case": ("tensim.physics", "tensim.model", "tensim.solver", "tensim.io"),
+    "tensim.solver": ("tensim.commands", "tensim.io"),
+    "tensim.post": ("tensim.case",),
+    "tensim.plots": ("tensim.case",),
 }
 
+#: (importing module, imported module) pairs still allowed. Empty it entry by entry.
+ALLOWED_IMPORTS: set[tuple[str, str]] = {
+    # build_riser reads the riser section: moves to tensim/model/ with the kernel rewrite.
+    ("tensim.physics.riser", "tensim.case.riser_schema"),
+    # Transition shims for solver/coupled_model.py, which still imports build_wave_field,
+    # spectrum_of and build_mooring from physics; delete the shims when it imports
+    # tensim.model.waves and tensim.model.mooring.
+    ("tensim.physics.waves", "tensim.model.waves"),
+    ("tensim.physics.mooring", "tensim.model.mooring"),
+    # The cache location: use tensim.io.cache.case_cache_dir, or better the whole builder
+    # tensim.model.mooring.mooring_of_case(case).
+    ("tensim.solver.coupled_model", "tensim.commands.mooring"),
+}
 
-def _imports(path: Path) -> set[str]:
-    names = set()
-    for node in ast.walk(ast.parse(path.read_text())):
+#: Import cycles still allowed (as sets of modules): the two shims above.
+ALLOWED_CYCLES: list[frozenset[str]] = [
+    frozenset({"tensim.physics.waves", "tensim.model.waves"}),
+    frozenset({"tensim.physics.mooring", "tensim.model.mooring"}),
+]
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(PACKAGE.parent).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+MODULES = {_module_name(path): path for path in sorted(PACKAGE.rglob("*.py"))}
+
+
+def imports_of(name: str) -> set[str]:
+    """Every module ``name`` imports (absolute names; ``from pkg import sub`` is ``pkg.sub``
+    when ``sub`` is a module of tensim)."""
+    path = MODULES[name]
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
         if isinstance(node, ast.Import):
-            names.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.module:
-            names.add(node.module)
-    return names
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")[: len(package.split(".")) - node.level + 1]
+                module = ".".join(base + ([node.module] if node.module else []))
+            else:
+                module = node.module or ""
+            for alias in node.names:
+                sub = f"{module}.{alias.name}"
+                found.add(sub if sub in MODULES else module)
+    return found
+
+
+def _matches(name: str, prefix: str) -> bool:
+    return name == prefix or name.startswith(prefix + ".")
+
+
+def violations() -> set[tuple[str, str]]:
+    """(module, imported) pairs that break a rule of :data:`FORBIDDEN`."""
+    bad = set()
+    for name in MODULES:
+        rules = [f for owner, f in FORBIDDEN.items() if _matches(name, owner)]
+        for imported in imports_of(name):
+            if any(_matches(imported, prefix) for forbidden in rules for prefix in forbidden):
+                bad.add((name, imported))
+    return bad
+
+
+def import_cycles() -> list[frozenset[str]]:
+    """Strongly connected components (more than one module) of the tensim import graph."""
+    graph = {name: {m for m in imports_of(name) if m in MODULES and m != name} for name in MODULES}
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    cycles: list[frozenset[str]] = []
+
+    def visit(v: str) -> None:  # Tarjan's algorithm
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = set()
+            while True:
+                w = stack.pop()
+                component.add(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                cycles.append(frozenset(component))
+
+    for name in graph:
+        if name not in index:
+            visit(name)
+    return cycles
+
+
+def test_layers_import_only_downwards():
+    bad = violations() - ALLOWED_IMPORTS
+    assert not bad, "imports against the data flow:\n" + "\n".join(
+        f"  {module} imports {imported}" for module, imported in sorted(bad)
+    )
+
+
+def test_allow_list_has_no_stale_entries():
+    stale = ALLOWED_IMPORTS - violations()
+    assert not stale, f"remove from ALLOWED_IMPORTS (no longer imported): {sorted(stale)}"
+    stale_cycles = set(ALLOWED_CYCLES) - set(import_cycles())
+    assert not stale_cycles, f"remove from ALLOWED_CYCLES: {[sorted(c) for c in stale_cycles]}"
+
+
+def test_no_import_cycles():
+    cycles = [c for c in import_cycles() if c not in ALLOWED_CYCLES]
+    assert not cycles, "import cycles:\n" + "\n".join(f"  {sorted(c)}" for c in cycles)
+
+
+def test_the_test_sees_imports():
+    """Guard against a test that cannot fail: known imports of each kind are found."""
+    assert "tensim.physics.hydro" in imports_of("tensim.physics.drift")  # module level
+    assert "tensim.model.waves" in imports_of("tensim.api")  # inside a function
+    assert "tensim.model.platform" in imports_of("tensim.solver.platform_kernel")  # TYPE_CHECKING
 
 
 @pytest.mark.parametrize("path", sorted((PACKAGE / "physics").glob("*.py")), ids=lambda p: p.name)
-def test_physics_is_pure(path):
-    bad = {
-        name
-        for name in _imports(path)
-        if any(name == f or name.startswith(f + ".") for f in FORBIDDEN_IN_PHYSICS)
-    }
-    assert not bad, f"{path.name} imports {sorted(bad)}"
+def test_physics_imports_no_io_libraries(path):
+    libraries = {"yaml", "h5py", "matplotlib", "typer"}
+    found = {m.split(".")[0] for m in imports_of(_module_name(path))} & libraries
+    assert not found, f"{path.name} imports {sorted(found)}"
 
 
 def test_importing_tensim_is_light():
