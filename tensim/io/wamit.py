@@ -42,6 +42,16 @@ LOG = logging.getLogger(__name__)
 GRID_RTOL = 1e-6
 
 
+def _require_all_modes(path: Path, seen: dict[tuple[float, float], set[int]]) -> None:
+    """CaseError unless every (period, heading) pair has all six modes (0-based in ``seen``)."""
+    for key, modes in seen.items():
+        if len(modes) != 6:
+            missing = [DOF_NAMES[m] for m in range(6) if m not in modes]
+            raise CaseError(
+                f"{path}: period {key[0]} s, heading {key[1]} deg lacks the modes {missing}"
+            )
+
+
 def read_wamit_9(
     path: Path, rho: float, g: float, ulen: float = 1.0
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -68,12 +78,7 @@ def read_wamit_9(
         seen.setdefault(key, set()).add(i)
     if not table:
         raise CaseError(f"{path}: no unidirectional mean drift rows (BETA1 = BETA2, modes 1..6)")
-    for key, modes in seen.items():
-        if len(modes) != 6:
-            missing = [DOF_NAMES[m] for m in range(6) if m not in modes]
-            raise CaseError(
-                f"{path}: period {key[0]} s, heading {key[1]} deg lacks the modes {missing}"
-            )
+    _require_all_modes(path, seen)
     periods = sorted({k[0] for k in table}, reverse=True)
     betas = sorted({k[1] for k in table})
     if len(table) != len(periods) * len(betas):
@@ -171,12 +176,7 @@ def read_wamit_3(
             values[5] + 1j * values[6]
         ) * scale
         seen.setdefault(key, set()).add(mode)
-    for key, modes in seen.items():
-        if len(modes) != 6:
-            missing = [DOF_NAMES[m] for m in range(6) if m not in modes]
-            raise CaseError(
-                f"{path}: period {key[0]} s, heading {key[1]} deg lacks the modes {missing}"
-            )
+    _require_all_modes(path, seen)
     periods = sorted({k[0] for k in table}, reverse=True)
     betas = sorted({k[1] % 360.0 for k in table})
     x = np.zeros((len(periods), len(betas), 6), dtype=complex)
