@@ -1,4 +1,4 @@
-"""Python API behind the CLI: run a case, write its outputs (SPEC Secs 9-10)."""
+"""Python API behind the CLI: run a case, write its outputs (docs/user-guide.md#outputs)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from typing import Any
 
 import yaml
 
-from tensim import __version__
+from tensim._version import __version__
 from tensim.case.schema import Case
 from tensim.errors import CaseError, RunError
 from tensim.result import Result
@@ -49,6 +49,7 @@ def run_case(case: Case, progress: Any = None) -> Result:
 
     ``progress(simulated, duration, wall)`` [s] is called during a coupled run (between
     chunks)."""
+    from tensim.model.waves import wave_metadata
     from tensim.solver.checks import check_case
 
     check_case(case, case.source)
@@ -59,12 +60,13 @@ def run_case(case: Case, progress: Any = None) -> Result:
     result.metadata["case_yaml"] = resolved_yaml(case)
     result.metadata["tensim_version"] = __version__
     result.metadata.setdefault("seed", case.waves.seed if case.waves is not None else -1)
+    result.metadata.setdefault("waves", wave_metadata(case.waves))
     result.metadata.setdefault("complete", True)
     return result
 
 
 def default_out_dir(case: Case) -> Path:
-    """``results/<case name>/`` (SPEC Sec. 10)."""
+    """``results/<case name>/`` (docs/user-guide.md#command-line)."""
     return Path("results") / case.name
 
 

@@ -1,4 +1,5 @@
-"""The validated case: root model and the sections shared by all runs (SPEC Sec. 8).
+"""The validated case: root model and the sections shared by all runs
+(docs/user-guide.md#case-files).
 
 A section that is omitted or ``null`` means that component is absent: ``platform`` +
 ``waves`` alone is a free-floating platform run, ``tensioner`` + ``stroke`` alone a
@@ -24,7 +25,7 @@ from tensim.case.types import (
     Time,
     Velocity,
 )
-from tensim.case.waves_schema import WavesSection, steepness_problem
+from tensim.case.waves_schema import WavesSection
 
 
 class Current(StrictModel):
@@ -45,7 +46,8 @@ class EnvironmentSection(StrictModel):
 
 
 class SolverSection(StrictModel):
-    """Fixed-step time integration [s]. ``ramp`` None: the default of ``docs/theory.md#waves``.
+    """Fixed-step time integration [s]. ``ramp`` None: the default of
+    docs/theory.md#ramp-and-current.
 
     ``integrator`` names the coupled scheme (``docs/theory.md#coupled-integrator``):
     ``imex`` (default: riser axial springs and dashpots implicit by the trapezoidal rule,
@@ -53,7 +55,7 @@ class SolverSection(StrictModel):
     ring's Delassus scalar; a step of about 20 ms) or ``symplectic_euler`` (the reference:
     semi-implicit Euler with the axial dashpots and the friction implicit, dt below 90 % of
     the highest axial mode's explicit limit). ``dt: auto`` (default) takes each
-    integrator's step from its stability and accuracy rule (``tensim.solver.time_step``); a
+    integrator's step from its stability and accuracy rule (``tensim.model.time_step``); a
     given dt is checked against that rule. Prescribed-stroke runs are exact; platform-only
     runs use RK4.
     """
@@ -96,11 +98,6 @@ class Case(StrictModel):
     def _runnable(self) -> Case:
         if self.stroke is not None and self.tensioner is None:
             raise ValueError("a prescribed 'stroke' needs a 'tensioner' section")
-        if self.waves is not None:
-            env = self.environment
-            problem = steepness_problem(self.waves, env.water_depth, env.gravity)
-            if problem:
-                raise ValueError(f"waves: {problem}")
         if self.output.transient >= self.solver.duration:
             raise ValueError(
                 f"output.transient must be < solver.duration (got {self.output.transient} s "

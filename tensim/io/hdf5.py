@@ -1,4 +1,5 @@
-"""Result HDF5 files (SPEC Sec. 9): one group per run, datasets with ``units``/``long_name``.
+"""Result HDF5 files (docs/user-guide.md#outputs): one group per run, datasets with
+``units``/``long_name``.
 
 Layout::
 
@@ -22,7 +23,7 @@ from typing import Any
 import h5py
 import numpy as np
 
-from tensim import __version__
+from tensim._version import __version__
 from tensim.channels import describe
 from tensim.io.atomic import atomic_path
 from tensim.result import Result

@@ -11,13 +11,14 @@ optional variables: written when the database has them, None on loading a file w
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
 import numpy as np
 
 from tensim.errors import CaseError
-from tensim.physics.hydro import DOF_NAMES, HydroDatabase
+from tensim.io.atomic import atomic_path
+from tensim.physics.base import DOF_NAMES
+from tensim.physics.hydro import HydroDatabase
 
 FORMAT_VERSION = 1
 
@@ -81,10 +82,8 @@ def save_database(db: HydroDatabase, path: Path) -> Path:
         if name in ds:
             ds[name].attrs.update(units=units, long_name=long_name)
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    ds.to_netcdf(tmp, engine="h5netcdf")
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")
     return path
 
 
@@ -169,7 +168,7 @@ def _attr(value: object) -> object:
 
 def load_any(path: Path, rho: float, g: float, water_depth: float = math.inf) -> HydroDatabase:
     """A NetCDF database (``.nc``) or a WAMIT one given by its ``.1`` file."""
-    from tensim.physics.hydro import read_wamit
+    from tensim.io.wamit import read_wamit
 
     path = Path(path)
     if path.suffix == ".nc":

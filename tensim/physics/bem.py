@@ -1,4 +1,4 @@
-"""Capytaine runs: the hydrodynamic database of a hull mesh (SPEC Sec. 4).
+"""Capytaine runs: the hydrodynamic database of a hull mesh (docs/theory.md#hydrodynamic-database).
 
 The quadrant mesh of :mod:`tensim.physics.hull` is given to Capytaine as a mesh with two
 reflection symmetries (planes y = 0 and x = 0), so each frequency solves four problems of a
@@ -17,8 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tensim.physics.hull import HullGeometry, build_quarter_mesh, mesh_hydrostatics, mirror_to_full
-from tensim.physics.hydro import DOF_NAMES, HydroDatabase
+from tensim.physics.hull import HullGeometry, build_quarter_mesh, mirror_to_full
+from tensim.physics.hull_hydrostatics import mesh_hydrostatics
+from tensim.physics.hydro import HydroDatabase
 
 LOG = logging.getLogger(__name__)
 
@@ -164,4 +165,4 @@ def _capytaine_version() -> str:
     return str(capytaine.__version__)
 
 
-__all__ = ["DOF_NAMES", "BemSettings", "run_bem", "bem_depth"]
+__all__ = ["BemSettings", "run_bem", "bem_depth"]

@@ -25,7 +25,7 @@ from tensim.post.stats import summary_defaults
 from tensim.result import Result
 from tensim.solver import coupled_kernel as kernel
 from tensim.solver.connection import friction_arguments, gas_arguments
-from tensim.solver.coupled_model import CoupledModel, build_coupled_model
+from tensim.solver.coupled_model import CoupledModel, build_coupled_model, cylinder_arguments
 
 LOG = logging.getLogger(__name__)
 
@@ -54,25 +54,6 @@ def _window_indices(model: CoupledModel) -> tuple[int, int, int]:
     else:
         i_energy = i_stats
     return i_stats, i_energy, i_half
-
-
-def _cylinder_arguments(model: CoupledModel) -> tuple[np.ndarray, ...]:
-    """(x, y, active, rd_ref, s_start) per cylinder for the kernel.
-
-    Cylinder k's stroke is ``s_ref + (z_conn_k - z_top) - rd_ref_k`` with ``rd_ref_k`` its
-    relative displacement in the intact static state (all strokes s0 there); the failed
-    cylinders (the last ``n_failed``) carry no load.
-    """
-    tensioner = model.tensioner
-    xy = model.cylinders
-    offset = model.platform_offset
-    cz = model.connection[2]
-    heights = offset[2] + offset[3] * xy[:, 1] - offset[4] * xy[:, 0] + cz
-    centre = offset[2] + offset[3] * model.connection[1] - offset[4] * model.connection[0] + cz
-    rd_ref = model.reference_relative_displacement + (heights - centre)
-    active = np.arange(tensioner.n_cylinders) < tensioner.n_active
-    start = np.full(tensioner.n_cylinders, model.static_stroke)
-    return (np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), active, rd_ref, start)
 
 
 def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any, ...]:
@@ -170,7 +151,7 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
         tensioner.end_stop_travel,
         s0,
         model.reference_relative_displacement,
-        *_cylinder_arguments(model),
+        *cylinder_arguments(model),
         buffers["platform"],
         buffers["scalars"],
         buffers["mooring"],

@@ -27,21 +27,22 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, replace
-from pathlib import Path
 
 import numpy as np
 
 from tensim.case.schema import Case
 from tensim.errors import CaseError
+from tensim.model.mooring import mooring_of_case
+from tensim.model.platform import PlatformModel, build_platform_model
+from tensim.model.time_step import coupled_time_step
+from tensim.model.waves import build_wave_field
 from tensim.physics.current import current_velocity
-from tensim.physics.mooring import MooringSystem, build_mooring
+from tensim.physics.mooring import MooringSystem
 from tensim.physics.riser import RiserModel, build_riser, wetted
 from tensim.physics.riser_statics import riser_statics
 from tensim.physics.tensioner import Tensioner
-from tensim.physics.waves import WaveField, build_wave_field, ramp_factor, sampled_kinematics
+from tensim.physics.waves import WaveField, ramp_factor, sampled_kinematics
 from tensim.solver.operating_point import tensioner_from_section
-from tensim.solver.platform import PlatformModel, build_platform_model
-from tensim.solver.time_step import coupled_time_step
 
 LOG = logging.getLogger(__name__)
 
@@ -138,13 +139,13 @@ def _cycle_period(case: Case) -> float:
     if waves.kind in ("airy", "stokes2"):
         assert waves.period is not None
         return waves.period
-    from tensim.physics.waves import spectrum_of
+    from tensim.model.waves import spectrum_of
 
     return float(spectrum_of(waves).tz())
 
 
 def time_step_and_stride(case: Case, riser: RiserModel, tensioner: Tensioner) -> tuple[float, int]:
-    """The coupled step [s] (``tensim.solver.time_step``) and the output stride in steps."""
+    """The coupled step [s] (``tensim.model.time_step``) and the output stride in steps."""
     dt = coupled_time_step(case, riser, tensioner)
     stride = max(1, int(round(case.output.dt / dt)))
     if abs(stride * dt - case.output.dt) > 1e-9 * case.output.dt:
@@ -208,19 +209,7 @@ def _probe_elevations(case: Case) -> np.ndarray:
 
 
 def _mooring(case: Case) -> MooringSystem | None:
-    if case.mooring is None:
-        return None
-    from tensim.commands.mooring import mooring_cache_dir
-
-    env = case.environment
-    source = Path(case.source)
-    return build_mooring(
-        case.mooring,
-        env.water_depth,
-        env.water_density,
-        env.gravity,
-        mooring_cache_dir(source if source.exists() else Path.cwd() / "case.yaml"),
-    )
+    return mooring_of_case(case)
 
 
 def _failed_state(
@@ -389,3 +378,22 @@ def _platform_equilibrium(
     weight = np.zeros(6)
     buoyancy = constant.copy()
     return solve_platform_equilibrium(platform.stiffness, buoyancy, weight, models, reaction, x0)
+
+
+def cylinder_arguments(model: CoupledModel) -> tuple[np.ndarray, ...]:
+    """(x, y, active, rd_ref, s_start) per cylinder for the kernel.
+
+    Cylinder k's stroke is ``s_ref + (z_conn_k - z_top) - rd_ref_k`` with ``rd_ref_k`` its
+    relative displacement in the intact static state (all strokes s0 there); the failed
+    cylinders (the last ``n_failed``) carry no load.
+    """
+    tensioner = model.tensioner
+    xy = model.cylinders
+    offset = model.platform_offset
+    cz = model.connection[2]
+    heights = offset[2] + offset[3] * xy[:, 1] - offset[4] * xy[:, 0] + cz
+    centre = offset[2] + offset[3] * model.connection[1] - offset[4] * model.connection[0] + cz
+    rd_ref = model.reference_relative_displacement + (heights - centre)
+    active = np.arange(tensioner.n_cylinders) < tensioner.n_active
+    start = np.full(tensioner.n_cylinders, model.static_stroke)
+    return (np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), active, rd_ref, start)

@@ -23,14 +23,11 @@ numerical damping, period error ``(omega H)^2 / 12``.
 
 from __future__ import annotations
 
-import math
-
-import numpy as np
 from numba import njit
 
 
 @njit(cache=True)
-def _element_blocks(tx, tz, length, tension, k, c, h):  # noqa: ANN001, ANN202
+def _element_blocks(tx, tz, length, tension, k, c, h):
     """(S block, A = stiffness, D = damping) entries (xx, xz, zz) of one element."""
     g = tension / length  # geometric (string) stiffness [N/m]
     a_xx, a_xz, a_zz = (
@@ -47,7 +44,7 @@ def _element_blocks(tx, tz, length, tension, k, c, h):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def implicit_axial_solve(  # noqa: PLR0913, PLR0915
+def implicit_axial_solve(
     h,
     vx,
     vz,
@@ -68,7 +65,7 @@ def implicit_axial_solve(  # noqa: PLR0913, PLR0915
     unit_x,
     unit_z,
     work,
-):  # noqa: ANN001, ANN201
+):
     """Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
 
     ``rhs_x``, ``rhs_z`` (N+1,) hold ``H (F_slow + F_ax(n))`` [N s] on entry (the ring's
@@ -87,7 +84,7 @@ def implicit_axial_solve(  # noqa: PLR0913, PLR0915
         s = _element_blocks(
             tangent_x[j], tangent_z[j], length[j], tension[j], stiffness[j], damping[j], h
         )
-        ax, axz, az, dx_, dxz, dz_ = s[3], s[4], s[5], s[6], s[7], s[8]
+        ax, axz, az, dx_, dxz = s[3], s[4], s[5], s[6], s[7]
         r0x_a = 0.0 if j == 0 else h * vx[j]
         r0z_a = 0.0 if j == 0 else h * vz[j]
         r0x_b = top_dx if j + 1 == n else h * vx[j + 1]
@@ -178,41 +175,3 @@ def implicit_axial_solve(  # noqa: PLR0913, PLR0915
     dvx[0], dvz[0], unit_x[0], unit_z[0] = 0.0, 0.0, 0.0, 0.0
     dvx[n], unit_x[n] = 0.0, 0.0
     return unit_z[n]
-
-
-def element_omega_bound(
-    rest_length: np.ndarray,
-    bend_stiffness: np.ndarray,
-    bend_damping: np.ndarray,
-    node_mass: np.ndarray,
-    added_mass: np.ndarray,
-) -> tuple[float, float]:
-    """Upper bound on the highest lateral (bending) frequency [rad/s] and its damping ratio.
-
-    Gershgorin bound of ``M^-1 K_b`` for the rotational springs ``k_i`` on the turning angles
-    (``d theta_i / d x`` has entries ``1/l_{i-1}``, ``-(1/l_{i-1} + 1/l_i)``, ``1/l_i`` on
-    nodes i-1, i, i+1 for a near-vertical riser), lateral mass ``m + m_a`` at each node.
-    The damping ratio is that of the bending dashpots at that frequency.
-    """
-    n = rest_length.size
-    rows = np.zeros(n + 1)
-    rows_c = np.zeros(n + 1)
-    for i in range(n + 1):
-        grad = np.zeros(n + 1)
-        if i > 0:
-            grad[i - 1] += 1.0 / rest_length[i - 1]
-            grad[i] -= 1.0 / rest_length[i - 1]
-        if i < n:
-            grad[i] -= 1.0 / rest_length[i]
-            if i + 1 <= n:
-                grad[i + 1] += 1.0 / rest_length[i]
-        total = np.abs(grad).sum()
-        rows += bend_stiffness[i] * np.abs(grad) * total
-        rows_c += bend_damping[i] * np.abs(grad) * total
-    lateral = node_mass + added_mass
-    interior = slice(1, n)
-    omega2 = rows[interior] / lateral[interior]
-    i = int(np.argmax(omega2))
-    omega = math.sqrt(float(omega2[i]))
-    zeta = 0.5 * float(rows_c[interior][i] / lateral[interior][i]) / omega if omega > 0 else 0.0
-    return omega, zeta

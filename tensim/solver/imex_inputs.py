@@ -16,7 +16,7 @@ import numpy as np
 from tensim.solver import coupled_kernel as reference
 from tensim.solver import imex_kernel as kernel
 from tensim.solver.connection import friction_arguments, gas_arguments
-from tensim.solver.coupled_model import CoupledModel
+from tensim.solver.coupled_model import CoupledModel, cylinder_arguments
 
 MAX_STICK_EVENTS = 20000
 MAX_STOP_EVENTS = 1000
@@ -279,12 +279,10 @@ def riser_inputs(model: CoupledModel, probes: tuple[np.ndarray, np.ndarray]) -> 
 
 
 def tensioner_inputs(model: CoupledModel) -> Tensioner:
-    from tensim.solver.coupled import _cylinder_arguments
-
     t = model.tensioner
     s0 = t.operating_stroke
     n, fs, fc, vl, kv, av, stribeck, viscous, pressure = friction_arguments(t)
-    cyl_x, cyl_y, active, rd_ref, _ = _cylinder_arguments(model)
+    cyl_x, cyl_y, active, rd_ref, _ = cylinder_arguments(model)
     return Tensioner(
         np.array(gas_arguments(t)),
         t.model == "linear",
@@ -359,7 +357,7 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
     def element() -> np.ndarray:
         return np.zeros(ne)
 
-    return Work(
+    return Work(  # type: ignore[call-arg]
         *(node() for _ in range(16)),
         *(element() for _ in range(4)),
         *(node() for _ in range(6)),

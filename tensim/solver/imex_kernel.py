@@ -1,7 +1,7 @@
 """Compiled IMEX time loop of the coupled system (the default integrator, ``imex``).
 
 See ``docs/theory.md#coupled-integrator``. One step ``H`` (about 20 ms, set by
-:func:`tensim.solver.time_step.imex_time_step`, not by the shortest riser element):
+:func:`tensim.model.time_step.imex_time_step`, not by the shortest riser element):
 
 1. riser axial state at ``t_n`` (:func:`tensim.physics.riser.axial_forces_into`): element
    tangents, lengths, effective tensions and node forces; observables of the state;
@@ -61,12 +61,12 @@ STAT_MOMENT_MAX = 35
 
 
 @njit(cache=True)
-def _tilt(x, d):  # noqa: ANN001, ANN202
+def _tilt(x, d):
     return x[4] * d[0] - x[3] * d[1]
 
 
 @njit(cache=True)
-def _cylinder_strokes(x, top_z, ten, connection, s_cyl):  # noqa: ANN001, ANN202
+def _cylinder_strokes(x, top_z, ten, connection, s_cyl):
     """Stroke of each cylinder [m]; returns the stroke and relative displacement [m] at the
     moonpool centre."""
     cz = connection[2]
@@ -81,7 +81,7 @@ def _cylinder_strokes(x, top_z, ten, connection, s_cyl):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _hydraulic(ten, s, v):  # noqa: ANN001, ANN202
+def _hydraulic(ten, s, v):
     """Gas plus end-stop force of one cylinder [N] at stroke s [m], stroke rate v [m/s]."""
     return _gas_force(s, ten.gas, ten.linear, ten.f_lin, ten.k_lin, ten.s_lin) + _end_stop(
         s, v, ten.limit, ten.es_k, ten.es_c
@@ -89,7 +89,7 @@ def _hydraulic(ten, s, v):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):  # noqa: ANN001, ANN202
+def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
     """Bending, Morison and weight at the predicted mid-step state into ``wk.gx``, ``wk.gz``."""
     nn = st.rx.size
     for i in range(nn):
@@ -136,7 +136,7 @@ def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):  # noqa: ANN001, ANN202
+def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
     """Semi-implicit Euler step of the platform; returns the mooring status (-1: ok)."""
     x, v = st.x, st.v
     status = -1
@@ -212,7 +212,7 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):  # noqa:
 
 
 @njit(cache=True)
-def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):  # noqa: ANN001, ANN202
+def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):
     """Output sample j of the state at the start of the step."""
     out.platform[j] = st.x
     es, fa, fb, fcp = 0.0, 0.0, 0.0, 0.0
@@ -262,7 +262,7 @@ def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, botto
 
 
 @njit(cache=True)
-def _series(i, st, wk, rs, out):  # noqa: ANN001, ANN202
+def _series(i, st, wk, rs, out):
     """Per-step records of the statistics window (tension, stroke, riser probes)."""
     out.series_tension[i] = st.scalar[TENSION]
     out.series_stroke[i] = st.scalar[STROKE]
@@ -278,7 +278,7 @@ def _series(i, st, wk, rs, out):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _node_tension(tension, node):  # noqa: ANN001, ANN202
+def _node_tension(tension, node):
     """Effective tension at a node [N]: the mean of its elements' (one at the ends)."""
     if node == 0:
         return tension[0]
@@ -288,7 +288,7 @@ def _node_tension(tension, node):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):  # noqa: ANN001, ANN202
+def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
     """Implicit axial solve and the stick/slip step of the ring; updates the riser state.
 
     Returns the friction of all cylinders [N] over the step."""
@@ -371,7 +371,7 @@ def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _observe(step, win, pl, mo, rs, ten, st, wk, out):  # noqa: ANN001, ANN202
+def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     """Axial state and slow loads of the state at step ``step``; its sample and statistics."""
     h = win.dt
     nn = st.rx.size
@@ -446,7 +446,7 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):  # noqa: ANN001, ANN202
+def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     """Strokes, tension, stick onsets and stick/slip events at the end of a step."""
     h = win.dt
     t = step * h
@@ -498,7 +498,7 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):  # n
 
 
 @njit(cache=True)
-def _failure(st, ten):  # noqa: ANN001, ANN202
+def _failure(st, ten):
     """(status, detail) of the state after a step: finite, gas volumes, end-stop travel."""
     top = st.rx.size - 1
     extreme = 0.0
@@ -517,7 +517,7 @@ def _failure(st, ten):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):  # noqa: ANN001, ANN201
+def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     """Advance the coupled state from step ``start`` to ``stop`` (module docstring).
 
     Each step observes the state (sample, statistics) and advances it; the state at
@@ -561,7 +561,7 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):  # noqa: ANN001, A
 
 
 @njit(cache=True)
-def _energy(stats, st, wk, rs, h):  # noqa: ANN001, ANN202
+def _energy(stats, st, wk, rs, h):
     """Work of each load over one step with the mid-step velocities (second-order rule)."""
     for k in range(st.tens_cyl.size):
         stats[20] += st.tens_cyl[k] * st.rate_cyl[k] * h
@@ -591,7 +591,7 @@ def _energy(stats, st, wk, rs, h):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _end_stop_events(stats, st, ten, out, t):  # noqa: ANN001, ANN202
+def _end_stop_events(stats, st, ten, out, t):
     """End-stop contacts: one event per contact with its largest stroke and force."""
     extreme = 0.0
     for k in range(st.s_cyl.size):

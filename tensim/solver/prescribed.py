@@ -1,4 +1,5 @@
-"""Prescribed-stroke runs of the tensioner alone (paper Sec. 3.2; SPEC Sec. 2).
+"""Prescribed-stroke runs of the tensioner alone (paper Sec. 3.2;
+docs/theory.md#prescribed-stroke-check-values).
 
 The stroke is ``s(t) = s0 + a sin(2 pi t / T)`` with its exact rate; every solver step is
 evaluated (vectorised: the law is memoryless, so no time stepping is needed), statistics
@@ -17,11 +18,11 @@ import numpy as np
 
 from tensim.case.schema import Case
 from tensim.errors import RunError
+from tensim.model.time_step import fixed_time_step
 from tensim.physics.tensioner import Tensioner
 from tensim.post.stats import channel_stats, cyclic_work, summary_defaults
 from tensim.result import Result
 from tensim.solver.events import end_stop_events
-from tensim.solver.time_step import fixed_time_step
 from tensim.solver.operating_point import tensioner_from_section
 
 LOG = logging.getLogger(__name__)

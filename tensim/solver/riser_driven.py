@@ -44,6 +44,7 @@ from typing import Literal
 import numpy as np
 from numba import njit
 
+from tensim.model.time_step import SAFETY as TIME_STEP_SAFETY
 from tensim.physics.riser import (
     RiserModel,
     hydro_loads_into,
@@ -51,7 +52,6 @@ from tensim.physics.riser import (
     node_mass_matrices,
 )
 from tensim.physics.riser_statics import riser_statics, stable_time_step
-from tensim.solver.time_step import SAFETY as TIME_STEP_SAFETY
 
 VERTICAL = 0.5 * math.pi  # axis angle of the wellhead and platform axes [rad]
 CHANNELS = ("top_tension", "bottom_tension", "top_angle")  # columns of the output

@@ -91,8 +91,26 @@ def test_block_solve_equals_dense_trapezoidal_step(h):
     rhs_x, rhs_z = h * force_x, h * force_z
     dvx, dvz, ux, uz = (np.zeros(n + 1) for _ in range(4))
     w = implicit_axial_solve(
-        h, vx, vz, tx, tz, length, tension, ea / rest, c, mass, added, rhs_x, rhs_z,
-        top_dx, top_dvx, dvx, dvz, ux, uz, np.zeros((n + 1, 12)),
+        h,
+        vx,
+        vz,
+        tx,
+        tz,
+        length,
+        tension,
+        ea / rest,
+        c,
+        mass,
+        added,
+        rhs_x,
+        rhs_z,
+        top_dx,
+        top_dvx,
+        dvx,
+        dvz,
+        ux,
+        uz,
+        np.zeros((n + 1, 12)),
     )
     scale = np.abs(dv_ref).max()
     assert np.abs(dvx - dv_ref[0::2]).max() < 1e-10 * scale

@@ -4,7 +4,8 @@ Geometry from data/mss-semisub/README.md: pontoons 115 m long with semicircular 
 (radius 9 m, read from semisub_low.gdf), y = 22..40 m, z = -21..-11 m; circular columns of
 radius 8.8 m at x, y = +-31 m; infinite depth. 4 m panels (1360 hull panels + 240 lid
 panels) keep the run near 10 s; at 3 m the largest difference drops from 3.8 % to 2.4 %, so
-the 5 % criterion (issue 4) is met with margin for mesh convergence, not by luck.
+the 5 % criterion (docs/validation.md#platform-capytaine-and-wamit) is met with margin for mesh
+convergence, not by luck.
 """
 
 from __future__ import annotations
@@ -13,37 +14,18 @@ import numpy as np
 import pytest
 
 from tensim.physics.bem import BemSettings, run_bem
-from tensim.physics.hull import HullGeometry
-from tensim.physics.hydro import read_wamit
 
 RHO, G = 1025.0, 9.81
 PERIODS = np.array([5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 30.0])  # WAMIT grid points
-MSS = HullGeometry(
-    draft=21.0,
-    pontoon_length=115.0,
-    pontoon_width=18.0,
-    pontoon_height=10.0,
-    pontoon_spacing=62.0,
-    pontoon_end_radius=9.0,
-    column_length=17.6,
-    column_width=17.6,
-    column_corner_radius=8.8,
-    column_spacing_x=62.0,
-)
 DOFS = {"surge": 0, "heave": 2, "pitch": 4}
 
 
 @pytest.fixture(scope="session")
-def capytaine_mss():
+def capytaine_mss(mss_hull):
     settings = BemSettings(
         omega=2 * np.pi / PERIODS, heading=np.array([0.0]), panel_size=4.0, rho=RHO, g=G
     )
-    return run_bem(MSS, settings)
-
-
-@pytest.fixture(scope="session")
-def wamit_mss(reference_data):
-    return read_wamit(reference_data / "mss-semisub" / "semisub.1", RHO, G)
+    return run_bem(mss_hull, settings)
 
 
 def _on_grid(db, omega):

@@ -1,6 +1,7 @@
 """Convergence of the coupled regular-waves-1 run, and the imex default against the reference.
 
-See ``docs/theory.md#coupled-integrator``. Runs: regular1 (hysteretic), 300 s with the
+See ``docs/theory.md#coupled-integrator`` and
+``docs/validation.md#stick-slip-and-convergence``. Runs: regular1 (hysteretic), 300 s with the
 statistics over 200-300 s (steady: ``transient_drift`` below 1e-3 in every run, asserted).
 
 - step: the imex default (``solver.dt: auto``, 20 ms) against half its step (10 ms);

@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from tensim.case.schema import Case
 from tensim.errors import CaseError
 from tensim.physics.riser import RiserModel
@@ -44,8 +46,6 @@ def on_grid(limit: float) -> float:
 
 def imex_limits(riser: RiserModel, tensioner: Tensioner) -> dict[str, float]:
     """Explicit limits [s] of the IMEX step: bending (damped) and the ring's end stop."""
-    from tensim.solver.imex_axial import element_omega_bound
-
     omega, zeta = element_omega_bound(
         riser.rest_length,
         riser.bend_stiffness,
@@ -94,3 +94,41 @@ def fixed_time_step(case: Case) -> float:
     if case.solver.dt != "auto":
         return float(case.solver.dt)
     return PRESCRIBED_STEP if case.kind == "prescribed_stroke" else PLATFORM_STEP
+
+
+def element_omega_bound(
+    rest_length: np.ndarray,
+    bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray,
+    node_mass: np.ndarray,
+    added_mass: np.ndarray,
+) -> tuple[float, float]:
+    """Upper bound on the highest lateral (bending) frequency [rad/s] and its damping ratio.
+
+    Gershgorin bound of ``M^-1 K_b`` for the rotational springs ``k_i`` on the turning angles
+    (``d theta_i / d x`` has entries ``1/l_{i-1}``, ``-(1/l_{i-1} + 1/l_i)``, ``1/l_i`` on
+    nodes i-1, i, i+1 for a near-vertical riser), lateral mass ``m + m_a`` at each node.
+    The damping ratio is that of the bending dashpots at that frequency.
+    """
+    n = rest_length.size
+    rows = np.zeros(n + 1)
+    rows_c = np.zeros(n + 1)
+    for i in range(n + 1):
+        grad = np.zeros(n + 1)
+        if i > 0:
+            grad[i - 1] += 1.0 / rest_length[i - 1]
+            grad[i] -= 1.0 / rest_length[i - 1]
+        if i < n:
+            grad[i] -= 1.0 / rest_length[i]
+            if i + 1 <= n:
+                grad[i + 1] += 1.0 / rest_length[i]
+        total = np.abs(grad).sum()
+        rows += bend_stiffness[i] * np.abs(grad) * total
+        rows_c += bend_damping[i] * np.abs(grad) * total
+    lateral = node_mass + added_mass
+    interior = slice(1, n)
+    omega2 = rows[interior] / lateral[interior]
+    i = int(np.argmax(omega2))
+    omega = math.sqrt(float(omega2[i]))
+    zeta = 0.5 * float(rows_c[interior][i] / lateral[interior][i]) / omega if omega > 0 else 0.0
+    return omega, zeta
