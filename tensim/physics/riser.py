@@ -1,4 +1,5 @@
-"""Lumped-mass finite-element model of a top-tensioned riser in the wave plane (SPEC Sec. 5).
+"""Lumped-mass finite-element model of a top-tensioned riser in the wave plane
+(docs/theory.md#riser).
 
 Geometry: ``N`` elements, nodes ``0..N`` from the wellhead (node 0, fixed) to the tension
 ring (node N), coordinates ``x`` (horizontal, along the wave heading) and ``z`` (up), SI
@@ -45,7 +46,7 @@ _morison = njit(cache=True)(morison_force)
 _morison_point = njit(cache=True)(morison_point)
 
 GRADING_RATIO = 4.0  # coarsest / finest element of a graded mesh [-]
-TOP_ZONE = 100.0  # [m] refined zone below the tension ring (SPEC Sec. 5)
+TOP_ZONE = 100.0  # [m] refined zone below the tension ring (docs/theory.md#lumped-mass-model)
 BOTTOM_ZONE = 20.0  # [m] refined zone above the lower flex joint
 TRANSITION = 50.0  # [m] e-folding length of the grading outside the refined zones
 

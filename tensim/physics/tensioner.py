@@ -1,9 +1,10 @@
-"""Direct-acting hydro-pneumatic riser tensioner (Wang & Liu 2018, Secs 2-3; SPEC Sec. 2).
+"""Direct-acting hydro-pneumatic riser tensioner (Wang & Liu 2018, Secs 2-3;
+docs/theory.md#tensioner).
 
 Per cylinder, with stroke ``s`` [m] from mid-stroke (positive compresses the high-pressure
 gas and raises tension) and stroke rate ``v`` [m/s]:
 
-- gas (adiabatic, Eq. 4 with the LP sign resolved in SPEC Sec. 2):
+- gas (adiabatic, Eq. 4 with the LP sign resolved in docs/theory.md#gas-law-and-areas):
   ``PA = PA0 (1 - Ar s / VA0)^-k``, ``PB = PB0 (1 + Ap s / VB0)^-k``
 - hydraulic force (Eq. 7): ``F_hyd = PA Ar - PB Ap``, ``Ar = pi/4 (Dp^2 - Dr^2)``,
   ``Ap = pi/4 Dp^2``
@@ -113,7 +114,7 @@ class Tensioner:
 
     @property
     def static_friction(self) -> float:
-        """Fs = Ar |Ppr| [N] (kp = Ar, SPEC Sec. 2)."""
+        """Fs = Ar |Ppr| [N] (kp = Ar, docs/theory.md#friction)."""
         return self.rod_annulus_area * abs(self.pressure_drop)
 
     @property

@@ -1,4 +1,5 @@
-"""Implicit tensioner connection: a Moreau-type stick-slip step on the stroke (SPEC Sec. 2).
+"""Implicit tensioner connection: a Moreau-type stick-slip step on the stroke
+(docs/theory.md#stick-slip-and-the-moreau-step).
 
 At each stroke reversal the riser (axial EA/L about 2.9 MN/m) is far stiffer than the gas
 (about 0.2 MN/m for 3 cylinders), so the stroke *sticks* while the platform turns and the
@@ -427,7 +428,7 @@ _hydraulic_force = njit(cache=True)(hydraulic_force_raw)
 _hydraulic_stiffness = njit(cache=True)(hydraulic_stiffness_raw)
 
 
-# --- one-degree-of-freedom reference (SPEC Sec. 2) ---------------------------------------
+# --- one-degree-of-freedom reference (docs/theory.md) ----------------------------------------
 
 
 @njit(cache=True)
@@ -547,7 +548,8 @@ def run_one_dof_reference(
     ramp_periods: float = 3.0,
     window_periods: int = 2,
 ) -> dict[str, Any]:
-    """The one-degree-of-freedom stick-slip reference of SPEC Sec. 2.
+    """The one-degree-of-freedom stick-slip reference of
+    docs/theory.md#one-degree-of-freedom-connection-reference.
 
     The connection point heaves ``A sin(2 pi t / T)`` (half-cosine ramp over
     ``ramp_periods``); the riser top is a mass ``mass`` [kg] on an axial spring ``spring``

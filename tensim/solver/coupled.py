@@ -1,4 +1,5 @@
-"""Coupled runs (SPEC Sec. 7): statics, the compiled loop, channels and summary.
+"""Coupled runs
+(docs/theory.md#coupled-integrator): statics, the compiled loop, channels and summary.
 
 ``run_coupled(case)`` builds the :class:`~tensim.solver.coupled_model.CoupledModel`, runs
 :func:`~tensim.solver.coupled_kernel.run_kernel` and returns a :class:`Result` whose
@@ -24,8 +25,7 @@ from tensim.physics.riser import wall_tension
 from tensim.post.stats import summary_defaults
 from tensim.result import Result
 from tensim.solver import coupled_kernel as kernel
-from tensim.solver.connection import friction_arguments, gas_arguments
-from tensim.solver.coupled_model import CoupledModel, build_coupled_model, cylinder_arguments
+from tensim.solver.coupled_model import CoupledModel, build_coupled_model
 
 LOG = logging.getLogger(__name__)
 
@@ -35,123 +35,58 @@ CHUNK_TIME = 20.0
 INTERRUPTED = 99
 Progress = Callable[[float, float, float], None]
 
-MAX_STICK_EVENTS = 20000
-MAX_STOP_EVENTS = 1000
-#: Regular waves: the two halves of the statistics window must agree within this (SPEC Sec. 7).
+#: Regular waves: the two halves of the statistics window must agree within this
+#: (docs/theory.md#statistics).
 TRANSIENT_TOLERANCE = 0.01
 
 
-def _window_indices(model: CoupledModel) -> tuple[int, int, int]:
-    """(first step of the statistics, first step of the whole-cycle energy window, middle)."""
-    i_stats = int(math.ceil(model.transient / model.dt - 1e-9))
-    i_half = (i_stats + model.n_steps) // 2
-    period = model.cycle_period
-    if math.isfinite(period):
-        window = (model.n_steps - i_stats) * model.dt
-        cycles = max(1, math.floor(window / period + 1e-9))
-        i_energy = model.n_steps - int(round(cycles * period / model.dt))
-        i_energy = max(i_energy, i_stats)
-    else:
-        i_energy = i_stats
-    return i_stats, i_energy, i_half
-
-
 def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any, ...]:
-    p = model.platform
-    riser = model.riser
-    tensioner = model.tensioner
-    phi, gamma = p.radiation.discretized(model.dt)
-    i_stats, i_energy, i_half = _window_indices(model)
-    if model.mooring is not None:
-        mooring_arrays = model.mooring.kernel_arrays()
-    else:
-        mooring_arrays = (
-            np.zeros((0, 3)),
-            np.zeros((0, 3)),
-            np.zeros(0, dtype=np.int64),
-            np.zeros((1, 4)),
-            np.zeros((1, 4)),
-            np.zeros((1, 1)),
-            np.zeros((1, 1)),
-            np.zeros((1, 4)),
-        )
-    blocks = p.radiation.blocks
-    block_start = np.concatenate([[0], np.cumsum([b[2] for b in blocks])]).astype(np.int64)
-    block_in = np.array([b[1] for b in blocks], dtype=np.int64)
-    block_out = np.array([b[0] for b in blocks], dtype=np.int64)
-    s0 = tensioner.operating_stroke
-    gas = np.array(gas_arguments(tensioner))
-    n, fs, fc, vl, kv, av, stribeck, viscous, pressure = friction_arguments(tensioner)
-    drag = p.drag
+    """Positional arguments of the reference kernel, from the imex loop's named inputs."""
+    from tensim.solver import imex_inputs as inputs
+
+    win = inputs.window(model)
+    pl = inputs.platform_inputs(model)
+    mo = inputs.mooring_inputs(model)
+    rs = inputs.riser_inputs(model, model.probes)
+    ten = inputs.tensioner_inputs(model)
     return (
-        model.n_steps,
-        model.dt,
-        model.stride,
-        i_stats,
-        i_energy,
-        i_half,
-        np.linalg.inv(p.inertia),
-        p.stiffness,
-        model.platform_constant_force,
-        p.linear_damping,
-        p.quadratic_damping,
-        drag.positions,
-        drag.areas,
-        drag.cd,
-        drag.speed_mask,
-        p.rho,
-        np.ascontiguousarray(phi),
-        np.ascontiguousarray(gamma),
-        np.ascontiguousarray(p.radiation.c),
-        block_start,
-        block_in,
-        block_out,
-        p.wave_load(),
-        p.fluid_velocity,
-        p.dt / 2.0,
+        win.n_steps,
+        win.dt,
+        win.stride,
+        win.i_stats,
+        win.i_energy,
+        win.i_half,
+        *pl[:16],  # inv .. block_out
+        pl.exc,
+        pl.ufl,
+        pl.half_dt,
         model.platform_offset.copy(),
-        model.connection,
-        model.heading_vector,
-        model.mooring is not None,
-        *mooring_arrays,
-        riser.rest_length,
-        riser.axial_stiffness,
-        riser.axial_damping,
-        riser.bend_stiffness,
-        riser.bend_damping,
-        riser.added_mass,
-        riser.node_mass,
-        riser.node_weight,
-        riser.hydro_diameter,
-        riser.hydro_length,
-        riser.drag_coefficient,
-        riser.added_mass_coefficient,
-        riser.axial_drag_coefficient,
-        model.riser_fluid,
-        model.load_dt,
+        pl.connection,
+        pl.d,
+        *mo,
+        rs.rest_length,
+        rs.axial_stiffness,
+        rs.axial_damping,
+        rs.bend_stiffness,
+        rs.bend_damping,
+        rs.added_mass,
+        rs.node_mass,
+        rs.node_weight,
+        rs.diameter,
+        rs.wet_length,
+        rs.cd,
+        rs.ca,
+        rs.cdax,
+        rs.fluid,
+        rs.load_dt,
         model.riser_x.copy(),
         model.riser_z.copy(),
-        gas,
-        tensioner.model == "linear",
-        float(tensioner.gas_force(s0)),
-        float(tensioner.gas_stiffness(s0)),
-        s0,
-        n,
-        fs,
-        fc,
-        vl,
-        kv,
-        av,
-        stribeck,
-        viscous,
-        pressure,
-        tensioner.stroke_limit,
-        tensioner.end_stop_stiffness,
-        tensioner.end_stop_damping,
-        tensioner.end_stop_travel,
-        s0,
-        model.reference_relative_displacement,
-        *cylinder_arguments(model),
+        *ten[:20],  # gas .. rd_ref
+        ten.cyl_x,
+        ten.cyl_y,
+        ten.active,
+        ten.rd_ref_cyl,
+        np.full(ten.cyl_x.size, model.static_stroke),
         buffers["platform"],
         buffers["scalars"],
         buffers["mooring"],
@@ -165,30 +100,13 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
 
 
 def _buffers(model: CoupledModel) -> dict[str, np.ndarray]:
-    n_out = model.n_steps // model.stride + 1
-    nodes = model.riser_x.size
-    lines = model.mooring.n_lines if model.mooring is not None else 0
-    stats = np.zeros(len(kernel.STATS))
-    for name in kernel.STATS:
-        if name.endswith("_min"):
-            stats[kernel.STAT[name]] = np.inf
-        elif name.endswith("_max") and name not in (
-            "flex_upper_max",
-            "flex_lower_max",
-            "mooring_tension_max",
-        ):
-            stats[kernel.STAT[name]] = -np.inf
-    return {
-        "platform": np.full((n_out, 6), np.nan),
-        "scalars": np.full((n_out, len(kernel.SCALARS)), np.nan),
-        "mooring": np.full((n_out, lines), np.nan),
-        "tension": np.full((n_out, nodes - 1), np.nan),
-        "moment": np.full((n_out, nodes), np.nan),
-        "cylinder": np.full((n_out, model.tensioner.n_cylinders), np.nan),
-        "stats": stats,
-        "events": np.zeros((MAX_STICK_EVENTS, 4)),
-        "stops": np.zeros((MAX_STOP_EVENTS, 3)),
-    }
+    """Output buffers of the reference kernel (the imex outputs without the series)."""
+    from tensim.solver import imex_inputs as inputs
+
+    out = inputs.outputs(model, inputs.window(model), 0)
+    buffers = {name: getattr(out, name) for name in inputs.REFERENCE_OUTPUTS}
+    buffers["stats"] = buffers["stats"][: len(kernel.STATS)].copy()
+    return buffers
 
 
 def simulate(
@@ -426,7 +344,7 @@ def run_coupled(case: Case, progress: Progress | None = None) -> Result:
     metadata: dict[str, Any] = {
         "complete": status == kernel.OK,
         "wall_time": wall,
-        "stick_events": buffers["events"][: min(n_events, MAX_STICK_EVENTS)].tolist(),
+        "stick_events": buffers["events"][: min(n_events, buffers["events"].shape[0])].tolist(),
         "end_stop_events": buffers["stops"][: summary["stroke_limit_events"]].tolist(),
     }
     static = {"riser_node_z": model.riser_z.copy()}

@@ -1,7 +1,8 @@
-"""Compiled time loop of the coupled system (SPEC Sec. 7), built from the assembled models.
+"""Compiled time loop of the coupled system
+(docs/theory.md#coupled-integrator), built from the assembled models.
 
 One fixed step ``dt`` of symplectic (semi-implicit) Euler for every mechanical degree of
-freedom, with the tensioner friction implicit (SPEC Sec. 2):
+freedom, with the tensioner friction implicit (docs/theory.md#stick-slip-and-the-moreau-step):
 
 1. loads at ``t_k`` from the state at ``t_k``: platform (excitation, hydrostatics, radiation
    state-space output, hull drag, damping matrices, mooring tables, the tensioner's reaction
@@ -13,7 +14,7 @@ freedom, with the tensioner friction implicit (SPEC Sec. 2):
    moved horizontally with the platform's connection point and vertically by the Moreau
    step of :func:`tensim.solver.connection.riser_top_step` (gas and end stop explicit at
    ``s_k``, friction implicit at the end-of-step stroke rate);
-4. statistics on every step inside the window (SPEC Sec. 7), with the continuous-time
+4. statistics on every step inside the window (docs/theory.md#statistics), with the continuous-time
    tension extreme ``n F_hyd +- B`` added at each stick onset; channels every ``stride``.
 
 Stroke ``s = s_ref + (z_conn - z_top) - rd_ref``. Small-angle platform kinematics for the

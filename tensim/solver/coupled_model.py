@@ -1,4 +1,5 @@
-"""Assembly of the coupled platform / tensioner / riser / mooring system (SPEC Sec. 7).
+"""Assembly of the coupled platform / tensioner / riser / mooring system
+(docs/theory.md#coupled-integrator).
 
 :func:`build_coupled_model` turns a validated case into a :class:`CoupledModel`: plain
 arrays for the compiled time loop (:mod:`tensim.solver.coupled_kernel`), built once, from
@@ -16,7 +17,7 @@ the force models of each part:
 Static equilibrium first: the riser under the tensioner's static force, the platform under
 hydrostatics, mooring and the tensioner's reaction, iterated to a common state. The stroke
 is ``s = s0 + (rd - rd_ref)`` with ``rd = z_connection - z_riser_top`` the relative
-displacement (SPEC Sec. 1) and ``rd_ref`` its value in the intact static state.
+displacement (docs/theory.md#conventions) and ``rd_ref`` its value in the intact static state.
 
 Wave loads are sampled every ``LOAD_DT`` and interpolated linearly in the loop (wave energy
 lies below 0.5 Hz: 20 samples per period at 0.5 Hz).
@@ -300,7 +301,7 @@ def build_coupled_model(case: Case) -> CoupledModel:
     )
     platform = build_platform_model(load_case, external_vertical_load=intact_tension + mooring_down)
     # hull-drag fluid velocities in single precision: a 3-hour record at 140 strips is
-    # 360 MB in double (SPEC Sec. 12 memory target: a 3-hour run under 1 GB)
+    # 360 MB in double (memory target of docs/validation.md#performance)
     platform = replace(platform, fluid_velocity=platform.fluid_velocity.astype(np.float32))
     constant = np.zeros(6)
     constant[2] = platform.buoyancy - platform.mass * platform.database.g

@@ -178,6 +178,20 @@ class Work(NamedTuple):
     ring: np.ndarray
 
 
+#: The outputs the reference kernel fills too (all but the per-step series).
+REFERENCE_OUTPUTS = (
+    "platform",
+    "scalars",
+    "mooring",
+    "tension",
+    "moment",
+    "cylinder",
+    "stats",
+    "events",
+    "stops",
+)
+
+
 class Outputs(NamedTuple):
     platform: np.ndarray
     scalars: np.ndarray

@@ -498,13 +498,20 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
 
 
 @njit(cache=True)
-def _failure(st, ten):
-    """(status, detail) of the state after a step: finite, gas volumes, end-stop travel."""
-    top = st.rx.size - 1
+def _extreme_stroke(st, ten):  # noqa: ANN001, ANN202
+    """The stroke [m] of the active cylinder farthest from mid-stroke."""
     extreme = 0.0
     for k in range(st.s_cyl.size):
         if ten.active[k] and abs(st.s_cyl[k]) > abs(extreme):
             extreme = st.s_cyl[k]
+    return extreme
+
+
+@njit(cache=True)
+def _failure(st, ten):
+    """(status, detail) of the state after a step: finite, gas volumes, end-stop travel."""
+    top = st.rx.size - 1
+    extreme = _extreme_stroke(st, ten)
     stroke = st.scalar[STROKE]
     if not (math.isfinite(stroke) and math.isfinite(st.x[2]) and math.isfinite(st.rz[top // 2])):
         return NOT_FINITE, stroke
@@ -593,10 +600,7 @@ def _energy(stats, st, wk, rs, h):
 @njit(cache=True)
 def _end_stop_events(stats, st, ten, out, t):
     """End-stop contacts: one event per contact with its largest stroke and force."""
-    extreme = 0.0
-    for k in range(st.s_cyl.size):
-        if ten.active[k] and abs(st.s_cyl[k]) > abs(extreme):
-            extreme = st.s_cyl[k]
+    extreme = _extreme_stroke(st, ten)
     contact = abs(extreme) > ten.limit
     force = 0.0
     for k in range(st.s_cyl.size):

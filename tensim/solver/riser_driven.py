@@ -1,4 +1,4 @@
-"""Riser-only time loop with a driven top node (SPEC Sec. 12, riser benchmark against MoorDyn).
+"""Riser-only time loop with a driven top node (docs/validation.md#riser-and-moordyn).
 
 The riser of :mod:`tensim.physics.riser` alone, in still water, from its static state under
 the top tension ``top_tension`` [N]. The top node is
@@ -315,7 +315,7 @@ def driven_kernel(  # noqa: PLR0913
             rz[top] += dt * vz[top]
 
 
-# --- the same line in MoorDyn v2 (reference for the SPEC Sec. 12 benchmark) -------------
+# --- the same line in MoorDyn v2 (reference for the benchmark of docs/validation.md)---------
 
 
 def moordyn_input(setup: DrivenRiser, dt: float, scheme: str = "RK2") -> str:

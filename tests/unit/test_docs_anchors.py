@@ -24,15 +24,7 @@ FOREIGN = re.compile(r"(?<!--values )\bSPEC\b|\b[Ii]ssues? #?\d+")
 
 #: Files of the coupled-kernel rewrite that still cite the specification: the lead replaces
 #: their citations (anchors suggested in the branch's notes) and then empties this list.
-FOREIGN_ALLOWED = {
-    "tensim/physics/riser.py",
-    "tensim/physics/tensioner.py",
-    "tensim/solver/connection.py",
-    "tensim/solver/coupled.py",
-    "tensim/solver/coupled_kernel.py",
-    "tensim/solver/coupled_model.py",
-    "tensim/solver/riser_driven.py",
-}
+FOREIGN_ALLOWED: set[str] = set()
 
 
 def github_slug(heading: str) -> str:
