@@ -498,7 +498,7 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
 
 
 @njit(cache=True)
-def _extreme_stroke(st, ten):  # noqa: ANN001, ANN202
+def _extreme_stroke(st, ten):
     """The stroke [m] of the active cylinder farthest from mid-stroke."""
     extreme = 0.0
     for k in range(st.s_cyl.size):
