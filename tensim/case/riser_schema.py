@@ -13,6 +13,8 @@ Example (defaults: paper Table 4, E = 207 GPa assumed)::
       grading: graded                # graded (fine at the top 100 m and the flex joints) | uniform
       top_mass: 30 t                 # tension ring and slip joint, assumed
       buoyancy: {outer_diameter: 1.2, density: 500, covered_length: 1000, distance_from_top: 150}
+      yield_stress: 552 MPa          # API 5L X80 (80 ksi), assumed: the paper gives no grade
+      operating_mode: drilling       # drilling | non_drilling | disconnected (API RP 16Q)
 """
 
 from __future__ import annotations
@@ -46,6 +48,12 @@ class RiserSection(StrictModel):
     diameter: normal drag ``drag_coefficient``, normal added mass
     ``added_mass_coefficient``, axial skin friction ``axial_drag_coefficient`` (on the
     wetted perimeter; small, assumed).
+
+    ``yield_stress`` [Pa] of the pipe steel: default API 5L grade X80, specified minimum
+    yield 80 ksi = 551.6 MPa, rounded to 552 MPa (assumed; the paper names no grade).
+    ``operating_mode`` sets the API RP 16Q allowable von Mises stress: 0.4 of the yield
+    stress while ``drilling``, 0.67 ``non_drilling`` (connected) and ``disconnected``
+    (``docs/reliability.md#riser-stress``).
     """
 
     length: Positive[Length] = 1500.0
@@ -65,6 +73,8 @@ class RiserSection(StrictModel):
     added_mass_coefficient: float = Field(1.0, ge=0.0, le=5.0)
     axial_drag_coefficient: float = Field(0.008, ge=0.0, le=1.0)
     buoyancy: BuoyancyModules | None = None
+    yield_stress: Positive[Pressure] = 552.0e6
+    operating_mode: Literal["drilling", "non_drilling", "disconnected"] = "drilling"
 
     @model_validator(mode="after")
     def _consistent(self) -> RiserSection:

@@ -51,3 +51,57 @@ def test_fibre_stress_signed_and_wall_tension():
     p = 1025 * 9.80665 * 750.0
     wall = wall_tension_from_effective(2e6, p, p, D_I, D_O)
     assert wall == pytest.approx(2e6 - p * area, rel=1e-12)
+
+
+def _hand_von_mises(tension, moment, z, rho_in, rho_w, g=9.80665):
+    """Largest von Mises stress written out: thick wall (Lame) + axial + bending, checked
+    at the four points where it can peak (outer and inner fibre, theta = 0 and 180 deg).
+
+    Von Mises in the invariant form sqrt(s1^2 + s2^2 + s3^2 - s1 s2 - s2 s3 - s3 s1)."""
+    depth = -z
+    p_i, p_e = rho_in * g * depth, rho_w * g * depth
+    a, b = D_I / 2, D_O / 2
+    a_steel = math.pi * (b**2 - a**2)
+    inertia = math.pi / 4 * (b**4 - a**4)
+    wall = tension + p_i * math.pi * a**2 - p_e * math.pi * b**2  # Sparks
+    candidates = []
+    for r in (a, b):
+        lame_c = (p_i * a**2 - p_e * b**2) / (b**2 - a**2)
+        lame_d = (p_i - p_e) * a**2 * b**2 / (b**2 - a**2)
+        hoop, radial = lame_c + lame_d / r**2, lame_c - lame_d / r**2
+        for sign in (1.0, -1.0):
+            axial = wall / a_steel + sign * moment * r / inertia
+            s1, s2, s3 = axial, hoop, radial
+            candidates.append(math.sqrt(s1**2 + s2**2 + s3**2 - s1 * s2 - s2 * s3 - s3 * s1))
+    return max(candidates)
+
+
+@pytest.mark.parametrize(
+    ("tension", "moment", "z", "rho_in"),
+    [
+        (6.0e6, -1.5e5, -20.0, 1025.0),  # near the top: tension and bending dominate
+        (1.2e6, 2.0e5, -1450.0, 1500.0),  # near the wellhead, 1.5 sg mud: hoop matters
+    ],
+    ids=["top-node", "wellhead-node-mud"],
+)
+def test_section_stress_against_hand_calculation(tension, moment, z, rho_in):
+    from numba import njit
+
+    from tensim.physics.riser_stress import ALLOWABLE_FRACTION, riser_section_stress
+
+    hand = _hand_von_mises(tension, moment, z, rho_in, 1025.0)
+    args = (tension, moment, z, rho_in, 1025.0, 9.80665, D_O, D_I, 16, 552e6)
+    stress, utilisation = riser_section_stress(*args, ALLOWABLE_FRACTION["drilling"])
+    assert stress == pytest.approx(hand, rel=1e-3)  # brief: within 0.1 %
+    assert utilisation == pytest.approx(hand / (0.4 * 552e6), rel=1e-3)
+    compiled = njit(lambda *a: riser_section_stress(*a))
+    assert compiled(*args, 0.67) == pytest.approx((stress, stress / (0.67 * 552e6)), rel=1e-12)
+
+
+def test_section_stress_in_air_is_axial_plus_bending():
+    # above the surface no pressure: the peak is N/A + M (D_o/2)/I at the outer fibre
+    from tensim.physics.riser_stress import riser_section_stress
+
+    area, inertia = steel_area(D_O, D_I), second_moment(D_O, D_I)
+    stress, _ = riser_section_stress(5e6, 3e5, 5.0, 1025.0, 1025.0, 9.8, D_O, D_I, 8, 5e8, 0.4)
+    assert stress == pytest.approx(5e6 / area + 3e5 * D_O / 2 / inertia, rel=1e-12)
