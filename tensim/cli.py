@@ -16,6 +16,7 @@ for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import json  # noqa: E402
 import logging  # noqa: E402
+import math  # noqa: E402
 import sys  # noqa: E402
 from collections.abc import Callable  # noqa: E402
 from enum import StrEnum  # noqa: E402
@@ -23,6 +24,7 @@ from pathlib import Path  # noqa: E402
 from typing import Annotated, Any, TypeVar  # noqa: E402
 
 import typer  # noqa: E402
+from typer.core import TyperGroup  # noqa: E402
 
 from tensim.errors import CaseError, RunError, TensimError  # noqa: E402
 
@@ -30,7 +32,35 @@ LOG = logging.getLogger("tensim")
 EXIT_BAD_INPUT = 1
 EXIT_RUN_FAILED = 2
 
+
+def _as_bad_input(exc: Exception) -> None:
+    """Give a command-line usage error (a ``UsageError`` of click, or of the click Typer
+    vendors) the bad-input exit code."""
+    if any(cls.__name__ == "UsageError" for cls in type(exc).__mro__):
+        exc.exit_code = EXIT_BAD_INPUT  # type: ignore[attr-defined]
+
+
+class _BadInputGroup(TyperGroup):
+    """Command-line usage errors (unknown option, bad choice, missing argument) exit 1 like
+    every bad input: click's default 2 is reserved for failed runs."""
+
+    def make_context(self, *args: Any, **kwargs: Any) -> Any:
+        try:
+            return super().make_context(*args, **kwargs)
+        except Exception as exc:
+            _as_bad_input(exc)
+            raise
+
+    def invoke(self, ctx: Any) -> Any:
+        try:
+            return super().invoke(ctx)
+        except Exception as exc:
+            _as_bad_input(exc)
+            raise
+
+
 app = typer.Typer(
+    cls=_BadInputGroup,
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
@@ -107,18 +137,46 @@ def run(
         result, paths = run_and_write(validated, out)
         assert result is not None
         if not quiet:
-            s = result.summary
-            typer.echo(
-                f"{validated.name}: tension {s['tension_min'] / 1e6:.4f}-"
-                f"{s['tension_max'] / 1e6:.4f} MN, stroke {s['stroke_min']:.3f} to "
-                f"{s['stroke_max']:.3f} m, {s['realtime_factor']:.0f}x real time"
-                if s.get("tension_min") == s.get("tension_min")
-                else f"{validated.name}: done, {s.get('realtime_factor', 0):.0f}x real time"
-            )
+            typer.echo(final_line(validated.name, validated.kind, result.summary))
             for path in paths:
                 typer.echo(f"wrote {path}")
 
     guarded(action, verbose)
+
+
+def _value(summary: dict[str, Any], key: str, scale: float = 1.0) -> float:
+    try:
+        return float(summary.get(key, math.nan)) / scale
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def final_line(name: str, kind: str, summary: dict[str, Any]) -> str:
+    """The one-line result of ``tensim run``, fitting what the run computed."""
+    speed = f"{_value(summary, 'realtime_factor'):.0f}x real time"
+    tension = (
+        f"tension {_value(summary, 'tension_min', 1e6):.4f}-"
+        f"{_value(summary, 'tension_max', 1e6):.4f} MN"
+    )
+    if kind == "platform":
+        heave = f"heave {_value(summary, 'heave_min'):.3f} to {_value(summary, 'heave_max'):.3f} m"
+        surge = f"surge {_value(summary, 'surge_min'):.3f} to {_value(summary, 'surge_max'):.3f} m"
+        pitch = (
+            f"pitch {math.degrees(_value(summary, 'pitch_min')):.3f} to "
+            f"{math.degrees(_value(summary, 'pitch_max')):.3f} deg"
+        )
+        return f"{name}: platform alone: {heave}, {surge}, {pitch}, {speed}"
+    if kind == "prescribed_stroke":
+        energy = _value(summary, "energy_per_cycle", 1e6)
+        return (
+            f"{name}: prescribed stroke {_value(summary, 'stroke_min'):.3f} to "
+            f"{_value(summary, 'stroke_max'):.3f} m: {tension}, friction energy "
+            f"{energy:.4f} MJ per cycle, {speed}"
+        )
+    return (
+        f"{name}: {tension}, stroke {_value(summary, 'stroke_min'):.3f} to "
+        f"{_value(summary, 'stroke_max'):.3f} m, {speed}"
+    )
 
 
 @app.command()
@@ -130,6 +188,17 @@ def validate(case: CaseArg, overrides: SetOpt = None) -> None:
         from tensim.solver.checks import check_case
 
         validated = _load(case, overrides)
+        if validated.kind == "none" and validated.mooring is not None:
+            from tensim.solver.consistency import mooring_seabed_problems
+
+            problems = mooring_seabed_problems(validated)
+            if problems:
+                raise CaseError(problems)
+            typer.echo(
+                f"{case}: ok (mooring case '{validated.name}': the input of 'tensim mooring'; "
+                "nothing for 'tensim run')"
+            )
+            return
         check_case(validated, str(case))
         typer.echo(f"{case}: ok ({validated.kind} case '{validated.name}')")
 
@@ -168,6 +237,11 @@ def plot(
     y: Annotated[str | None, typer.Option("--y", help="Sweep plot y column.")] = None,
     fmt: Annotated[PlotFormat, typer.Option("--format")] = PlotFormat.png,
     out: Annotated[Path | None, typer.Option("--out", help="Output file.")] = None,
+    start: Annotated[
+        float | None,
+        typer.Option("--from", help="Start of the time window [s] (hysteresis: output.transient)."),
+    ] = None,
+    end: Annotated[float | None, typer.Option("--to", help="End of the time window [s].")] = None,
 ) -> None:
     """Draw hysteresis loops, time series, spectra, friction curves or sweep results."""
     _setup_logging(quiet=True)
@@ -175,7 +249,9 @@ def plot(
     def action() -> None:
         from tensim.plots import make_plot
 
-        path = make_plot(result, kind.value, channels or [], compare, x, y, fmt.value, out)
+        path = make_plot(
+            result, kind.value, channels or [], compare, x, y, fmt.value, out, start, end
+        )
         typer.echo(f"wrote {path}")
 
     guarded(action)

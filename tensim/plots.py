@@ -5,6 +5,10 @@ results, Figs 11c/16c), ``friction`` (friction parts vs stroke rate, Fig. 3; Str
 and stroke rate vs time, Fig. 4; tension-loss ratios vs time, Fig. 7), ``timeseries`` (any
 channels vs time, Fig. 6, 9-16), ``spectrum`` (wave elevation spectrum against the target),
 ``sweep`` (summary columns against each other).
+
+Time window: ``hysteresis`` draws the statistics window by default (``t >= output.transient``
+of the stored case, where the summary statistics are taken); ``start`` / ``end`` [s]
+(``--from`` / ``--to``) set it for ``hysteresis``, ``timeseries`` and ``friction``.
 """
 
 from __future__ import annotations
@@ -177,6 +181,40 @@ def _sweep(plt: Any, summary: Path, x: str | None, y: str | None) -> Any:
     return fig
 
 
+def statistics_start(result: Result) -> float:
+    """``output.transient`` [s] of the case stored with ``result`` (0 when unknown)."""
+    import yaml
+
+    transient = result.summary.get("transient")
+    if transient is None:
+        text = result.metadata.get("case_yaml", "")
+        data = yaml.safe_load(text) if text else None
+        output = data.get("output") if isinstance(data, dict) else None
+        transient = output.get("transient", 0.0) if isinstance(output, dict) else 0.0
+    try:
+        return float(transient or 0.0)
+    except (TypeError, ValueError):
+        return 0.0
+
+
+def time_window(result: Result, start: float | None, end: float | None) -> Result:
+    """``result`` restricted to ``start <= t <= end`` [s] (None: open on that side)."""
+    if start is None and end is None:
+        return result
+    low = -np.inf if start is None else start
+    high = np.inf if end is None else end
+    keep = (result.time >= low - 1e-9) & (result.time <= high + 1e-9)
+    if np.count_nonzero(keep) < 2:
+        raise CaseError(
+            f"{result.name}: --from {start} --to {end}: fewer than two samples in the window "
+            f"(the record covers {result.time[0]:g}-{result.time[-1]:g} s)"
+        )
+    channels = {name: data[keep] for name, data in result.channels.items()}
+    return Result(
+        result.name, result.time[keep], channels, result.summary, result.metadata, result.static
+    )
+
+
 def _read(path: Path) -> Result:
     from tensim.io.hdf5 import read_result
 
@@ -197,8 +235,14 @@ def make_plot(
     y: str | None,
     fmt: str,
     out: Path | None,
+    start: float | None = None,
+    end: float | None = None,
 ) -> Path:
-    """Draw one figure from result file(s) and save it; returns the file written."""
+    """Draw one figure from result file(s) and save it; returns the file written.
+
+    ``start`` / ``end`` [s]: the time window (module docstring); ``hysteresis`` defaults to
+    the statistics window.
+    """
     plt = _pyplot()
     if kind == "sweep":
         if not source.is_file():
@@ -206,6 +250,15 @@ def make_plot(
         fig = _sweep(plt, source, x, y)
     else:
         results = [_read(source)] + ([_read(compare)] if compare is not None else [])
+        if kind in ("hysteresis", "timeseries", "friction"):
+            results = [
+                time_window(
+                    r,
+                    statistics_start(r) if start is None and kind == "hysteresis" else start,
+                    end,
+                )
+                for r in results
+            ]
         if kind == "hysteresis":
             fig = _hysteresis(plt, results)
         elif kind == "friction":

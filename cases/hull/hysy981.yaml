@@ -40,7 +40,10 @@ platform:
     # displacement - (riser tensioner 6.17 MN + mooring 8 x 1.11 MN vertical) / g, so the
     # platform floats at 19 m draft with the coupled case's loads (SPEC Sec. 4).
     mass: 47963467.0           # [kg] calibrated (balance above)
-    centre_of_gravity: [0.0, 0.0, 0.0]   # [m] assumed: CoG at the waterline (GM_T 2.8 m)
+    centre_of_gravity: [0.0, 0.0, 0.0]   # [m] assumed: CoG at the waterline; metacentric
+                                         # heights GM_T = 2.79 m (roll), GM_L = 9.41 m (pitch)
+                                         # from the database's hydrostatics (must be > 0:
+                                         # checked by tensim validate, docs/reliability.md)
     radii_of_gyration: [32.0, 34.0, 36.0] # [m] about the CoG, assumed (MSS semisub: 33/34/37.5)
   drag:
     enabled: true

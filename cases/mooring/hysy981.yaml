@@ -18,6 +18,7 @@ mooring:
   # outer faces, about half a column width further out along the lines.
   fairlead_radius: 47.0        # [m] assumed
   fairlead_z: -15.0            # [m] body frame, on the columns 15 m below the surface (assumed)
+  anchor_depth: 1500           # [m] the seabed the anchors and line lengths are laid out for
   line_types:
     wire_polyester_wire:
       segments:                # from the anchor to the fairlead (paper Tables 5 and 6)

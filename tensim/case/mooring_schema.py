@@ -17,6 +17,9 @@ Example (the HYSY-981 default is ``cases/mooring/hysy981.yaml``)::
         - ...
 
 The anchors lie on a flat, frictionless seabed (``z = -environment.water_depth``).
+``anchor_depth`` [m] (optional) states the seabed depth the layout was designed for; a case
+whose ``environment.water_depth`` differs is refused at validate time
+(``docs/reliability.md#consistency-rules``).
 """
 
 from __future__ import annotations
@@ -104,7 +107,8 @@ class MooringSection(StrictModel):
     Anchors: per line ``anchor``, else ``anchor_radius`` [m] from the platform centre along
     the azimuth, else the span that gives ``pretension`` [N] at the fairlead at zero offset.
     Fairleads: per line ``fairlead``, else ``fairlead_radius`` [m] along the azimuth at
-    ``fairlead_z`` [m] (body frame).
+    ``fairlead_z`` [m] (body frame). ``anchor_depth`` [m]: the seabed depth below the mean
+    surface that the anchors (and the line lengths) were laid out for, when stated.
     """
 
     line_types: dict[str, LineTypeSpec] = Field(min_length=1)
@@ -113,6 +117,7 @@ class MooringSection(StrictModel):
     anchor_radius: Positive[Length] | None = None
     fairlead_radius: NonNegative[Length] | None = None
     fairlead_z: Length | None = None
+    anchor_depth: Positive[Length] | None = None
     table: TableSpec = TableSpec.model_validate({})
 
     @model_validator(mode="after")

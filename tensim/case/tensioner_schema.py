@@ -84,8 +84,19 @@ class OperatingPoint(StrictModel):
         return self
 
 
+#: 5000 psi [Pa]: a common working-pressure rating of riser-tensioner gas vessels (assumed).
+DEFAULT_MAX_WORKING_PRESSURE = 5000 * 6894.757293168
+
+
 class TensionerSection(StrictModel):
-    """The direct-acting hydro-pneumatic riser tensioner (paper Table 1)."""
+    """The direct-acting hydro-pneumatic riser tensioner (paper Table 1).
+
+    ``nominal_tension`` [N] sets the operating point in ``operating_point.mode`` ``stroke``
+    and ``pressure`` and is refused with ``initial_stroke`` (which it would not affect).
+    ``max_working_pressure`` [Pa] is the rating no gas chamber may exceed at the operating
+    point or over the stroke range (default 5000 psi = 34.47 MPa; checked at validate time,
+    ``docs/reliability.md#consistency-rules``).
+    """
 
     model: Literal["hysteretic", "nonlinear", "linear"] = "hysteretic"
     n_cylinders: int = Field(1, ge=1, le=24)
@@ -100,6 +111,7 @@ class TensionerSection(StrictModel):
     lp_gas: Gas = Gas(volume=2.250, pressure=0.1e6)
     gas_exponent: float = Field(1.4, ge=1.0, le=1.67)
     friction: Friction = Friction()
+    max_working_pressure: Positive[Pressure] = DEFAULT_MAX_WORKING_PRESSURE
 
     @model_validator(mode="after")
     def _consistent(self) -> TensionerSection:
@@ -119,6 +131,13 @@ class TensionerSection(StrictModel):
             raise ValueError(
                 f"nominal_tension is required with operating_point.mode "
                 f"'{self.operating_point.mode}'"
+            )
+        if self.operating_point.mode == "initial_stroke" and self.nominal_tension is not None:
+            raise ValueError(
+                f"nominal_tension is not used with operating_point.mode 'initial_stroke' "
+                f"(the stroke is given, initial_stroke = {s0} m, and the tension follows from "
+                f"the gas): remove it, or set it to null where a parent case sets it "
+                f"(got nominal_tension = {self.nominal_tension:.6g} N)"
             )
         return self
 

@@ -1,36 +1,73 @@
-"""Checks of a validated case that need physics (operating point, time step), run before
-any time stepping, so ``tensim validate`` and ``tensim run`` refuse the same cases (exit 1).
+"""Checks of a validated case that need physics (operating point, time step, consistency
+across sections), run before any time stepping, so ``tensim validate`` and ``tensim run``
+refuse the same cases (exit 1). Every problem found is reported, one line each; the rules
+are in ``docs/reliability.md#consistency-rules``.
 """
 
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
+from typing import TypeVar
 
 from tensim.case.schema import Case
 from tensim.errors import CaseError, RunError
 
 LOG = logging.getLogger(__name__)
 
+T = TypeVar("T")
 
-def check_case(case: Case, source: str) -> None:
-    """Raise :class:`CaseError` for a case that validates but cannot be run."""
-    if case.kind == "none":
-        raise CaseError(
-            f"{source}: nothing to run: give 'tensioner' + 'stroke' (prescribed stroke), "
-            "'platform' (+ 'waves'), or 'platform' + 'tensioner' + 'riser' (coupled)"
-        )
-    tensioner = None
-    if case.tensioner is not None:
-        from tensim.solver.operating_point import tensioner_from_section
 
-        tensioner = tensioner_from_section(case.tensioner, source)
+def _collect(problems: list[str], check: Callable[[], T]) -> T | None:
+    """Run ``check``; its :class:`CaseError` lines are appended to ``problems``."""
+    try:
+        return check()
+    except CaseError as exc:
+        problems.extend(exc.problems)
+        return None
+
+
+def _output_stride(case: Case, source: str) -> None:
     from tensim.solver.prescribed import output_stride
 
     try:
         output_stride(case.solver.dt, case.output.dt)
     except RunError as exc:
         raise CaseError(f"{source}: output.dt: {exc}") from None
+
+
+def check_case(case: Case, source: str) -> None:
+    """Raise :class:`CaseError` (one line per problem) for a case that cannot be run."""
+    from tensim.solver import consistency
+
+    if case.kind == "none":
+        hint = " (a mooring-only case is the input of 'tensim mooring')" if case.mooring else ""
+        raise CaseError(
+            f"{source}: nothing to run: give 'tensioner' + 'stroke' (prescribed stroke), "
+            f"'platform' (+ 'waves'), or 'platform' + 'tensioner' + 'riser' (coupled){hint}"
+        )
+    problems: list[str] = []
+    tensioner = None
+    if case.tensioner is not None:
+        from tensim.solver.operating_point import tensioner_from_section
+
+        section = case.tensioner
+        tensioner = _collect(problems, lambda: tensioner_from_section(section, source))
+    _collect(problems, lambda: _output_stride(case, source))
+    if case.kind in ("coupled", "platform"):
+        db, found = consistency.load_case_database(case)
+        problems += found
+        problems += consistency.database_problems(case, db)
+        problems += consistency.metacentric_problems(case, db)
+        problems += consistency.mooring_seabed_problems(case)
     if case.kind == "coupled" and tensioner is not None:
         from tensim.solver.coupled_model import check_time_step, coupled_riser
 
-        check_time_step(case, coupled_riser(case, tensioner))
+        riser = coupled_riser(case, tensioner)
+        span = consistency.riser_span_problems(case, tensioner, riser)
+        problems += span
+        if not span:  # the stable step of a riser that does not fit says nothing useful
+            _collect(problems, lambda: check_time_step(case, riser))
+            problems += consistency.friction_step_problems(case, tensioner, riser)
+    if problems:
+        raise CaseError(problems)

@@ -6,7 +6,11 @@
   ``n_cylinders (PA0 Ar - PB0 Ap) = nominal_tension`` (3 cylinders: 10.165 MPa);
 - ``mode: initial_stroke`` takes s0 as given.
 
-The operating point is that of the intact tensioner, also when ``n_failed > 0``.
+The operating point is that of the intact tensioner, also when ``n_failed > 0``. No gas
+chamber may exceed ``tensioner.max_working_pressure`` over the stroke range ``+-stroke_limit``
+(the HP gas peaks at ``+stroke_limit``, the LP gas at ``-stroke_limit``; the operating point
+lies inside): checked before the static stroke is solved, so an over-rated pressure is named
+as such (``docs/reliability.md#consistency-rules``).
 """
 
 from __future__ import annotations
@@ -92,6 +96,7 @@ def _at_operating_point(tensioner: Tensioner, section: TensionerSection, source:
     if mode == "initial_stroke":
         s0 = section.operating_point.initial_stroke
         assert s0 is not None  # guaranteed by the schema
+        _check_pressure_rating(tensioner, section, source)
         return tensioner.with_operating_stroke(s0)
     target = section.nominal_tension
     assert target is not None  # guaranteed by the schema
@@ -99,7 +104,10 @@ def _at_operating_point(tensioner: Tensioner, section: TensionerSection, source:
         pa0 = (target / n + tensioner.lp_pressure * tensioner.piston_area) / (
             tensioner.rod_annulus_area
         )
-        return replace(tensioner, hp_pressure=pa0, operating_stroke=0.0)
+        scaled = replace(tensioner, hp_pressure=pa0, operating_stroke=0.0)
+        _check_pressure_rating(scaled, section, source)
+        return scaled
+    _check_pressure_rating(tensioner, section, source)
     low = n * float(tensioner.gas_force(-limit))
     high = n * float(tensioner.gas_force(limit))
     if not low < target < high:
@@ -109,6 +117,36 @@ def _at_operating_point(tensioner: Tensioner, section: TensionerSection, source:
             f"(got {target / 1e6:.4f} MN)"
         )
     return tensioner.with_operating_stroke(_static_stroke(tensioner, target / n, limit))
+
+
+def _check_pressure_rating(tensioner: Tensioner, section: TensionerSection, source: str) -> None:
+    """Refuse gas pressures above ``max_working_pressure`` anywhere in ``+-stroke_limit``."""
+    rating = section.max_working_pressure
+    limit = tensioner.stroke_limit
+    hp_peak = float(tensioner.hp_pressure_at(limit))
+    lp_peak = float(tensioner.lp_pressure_at(-limit))
+    rated = f"above tensioner.max_working_pressure {rating / 1e6:.2f} MPa"
+    if hp_peak > rating:
+        mid = tensioner.hp_pressure / 1e6
+        if section.operating_point.mode == "pressure":
+            assert section.nominal_tension is not None
+            raise CaseError(
+                f"{source}: tensioner.nominal_tension: {section.nominal_tension / 1e6:.4f} MN on "
+                f"{tensioner.n_cylinders} cylinder(s) needs the HP gas pressure at {mid:.2f} MPa "
+                f"at mid-stroke (mode 'pressure' scales tensioner.hp_gas.pressure) and "
+                f"{hp_peak / 1e6:.2f} MPa at stroke +{limit} m, {rated}"
+            )
+        raise CaseError(
+            f"{source}: tensioner.hp_gas.pressure: the HP gas pressure reaches "
+            f"{hp_peak / 1e6:.2f} MPa at stroke +{limit} m ({mid:.2f} MPa at mid-stroke), "
+            f"{rated}"
+        )
+    if lp_peak > rating:
+        raise CaseError(
+            f"{source}: tensioner.lp_gas.pressure: the LP gas pressure reaches "
+            f"{lp_peak / 1e6:.2f} MPa at stroke -{limit} m "
+            f"({tensioner.lp_pressure / 1e6:.2f} MPa at mid-stroke), {rated}"
+        )
 
 
 def _static_stroke(tensioner: Tensioner, force: float, limit: float) -> float:
