@@ -8,6 +8,7 @@ import time as wallclock
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from tensim import __version__
@@ -57,7 +58,20 @@ def run_case(case: Case) -> Result:
     result.metadata["tensim_version"] = __version__
     result.metadata.setdefault("seed", case.waves.seed if case.waves is not None else -1)
     result.metadata.setdefault("complete", True)
+    _riser_elevations(case, result)
     return result
+
+
+def _riser_elevations(case: Case, result: Result) -> None:
+    """``static/riser_node_elevation`` [m] (unstretched arc length above the wellhead) beside
+    the solver's ``riser_node_z``: the ``node`` coordinate of the riser channels."""
+    if case.riser is None or "riser_node_z" not in result.static:
+        return
+    from tensim.physics.riser import element_lengths
+
+    riser = case.riser
+    lengths = element_lengths(riser.length, riser.n_elements, riser.grading)
+    result.static.setdefault("riser_node_elevation", np.concatenate([[0.0], np.cumsum(lengths)]))
 
 
 def default_out_dir(case: Case) -> Path:

@@ -4,11 +4,19 @@ Layout::
 
     /                 attrs: tensim_version, case_yaml, seed, wall_time, complete
     /<run name>/      attrs: summary_json, metadata_json
-        time          (n,)        units "s"
-        <channel>     (n, ...)    units, long_name from tensim.channels
-        static/<name> time-independent arrays (riser_node_z)
+        time          (time,)     units "s"                  dimension scale
+        node, element (node,) ... riser elevations [m]       dimension scales
+        cylinder      (cylinder,) cylinder number            dimension scale
+        node_z, ...   auxiliary coordinates (z at rest) on their dimension
+        <channel>     (time, ...) units, long_name, dimensions from tensim.channels
+        static/<name> time-independent arrays (riser_node_z, riser_node_elevation)
 
-Readable with h5py or xarray without tensim. Written atomically.
+Every dataset of the run group is attached to HDF5 dimension scales named as in
+:mod:`tensim.channels`, so ``xarray.open_dataset(path, group=<run name>,
+engine="h5netcdf")`` gives ``tension(time)``, ``riser_effective_tension(time, element)``,
+... with their coordinates and no phony dimensions, the same dataset as
+:meth:`tensim.result.Result.to_xarray`. Readable with h5py or xarray without tensim.
+Written atomically.
 """
 
 from __future__ import annotations
@@ -23,21 +31,9 @@ import h5py
 import numpy as np
 
 from tensim import __version__
-from tensim.channels import describe
+from tensim.channels import AUXILIARY, COORDINATES, describe, dimensions
 from tensim.io.atomic import atomic_path
 from tensim.result import Result
-
-
-def _jsonable(value: Any) -> Any:
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return str(value)
-    return value
 
 
 def _unjson(value: Any) -> Any:
@@ -60,19 +56,47 @@ def _write(result: Result, target: Any) -> None:
         f.attrs["wall_time"] = float(meta.get("wall_time", math.nan))
         f.attrs["complete"] = bool(meta.get("complete", False))
         group = f.create_group(result.name)
-        group.attrs["summary_json"] = json.dumps(_jsonable(result.summary))
-        rest = {k: v for k, v in meta.items() if k != "case_yaml"}
-        group.attrs["metadata_json"] = json.dumps(_jsonable(rest))
-        ds = group.create_dataset("time", data=result.time)
-        ds.attrs["units"], ds.attrs["long_name"] = describe("time")
+        for key, text in result.json_attributes().items():
+            group.attrs[key] = text
+        scales = _write_coordinates(group, result)
         for name, data in result.channels.items():
             ds = group.create_dataset(name, data=data, compression="gzip", compression_opts=1)
             ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+            _label(ds, dimensions(name), scales)
         if result.static:
             static = group.create_group("static")
             for name, data in result.static.items():
                 ds = static.create_dataset(name, data=data)
                 ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+
+
+def _write_coordinates(group: h5py.Group, result: Result) -> dict[str, h5py.Dataset]:
+    """Coordinate datasets of ``result`` in ``group``; returns the dimension scales by name."""
+    coords = result.coordinates()
+    scales: dict[str, h5py.Dataset] = {}
+    for name, (dims, values) in coords.items():
+        if dims == (name,):
+            ds = group.create_dataset(name, data=values)
+            ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+            ds.make_scale(name)
+            scales[name] = ds
+    for name, (dims, values) in coords.items():
+        if dims != (name,):
+            ds = group.create_dataset(name, data=values)
+            ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+            _label(ds, dims, scales)
+    return scales
+
+
+def _label(ds: h5py.Dataset, dims: tuple[str, ...], scales: dict[str, h5py.Dataset]) -> None:
+    """Attach ``ds``'s axes to the dimension scales ``dims``; name its auxiliary coordinates
+    (CF ``coordinates`` attribute) so xarray reads them as coordinates."""
+    for axis, dim in enumerate(dims):
+        ds.dims[axis].attach_scale(scales[dim])
+    own = ds.name.rsplit("/", 1)[-1]
+    aux = [a for dim in dims for a in AUXILIARY.get(dim, ()) if a in ds.parent and a != own]
+    if aux:
+        ds.attrs["coordinates"] = " ".join(aux)
 
 
 def write_result(result: Result, path: Path) -> Path:
@@ -113,7 +137,7 @@ def read_result(path: str | Path) -> Result:
         channels = {
             k: np.asarray(group[k])
             for k in group.keys()
-            if k not in ("time", "static") and isinstance(group[k], h5py.Dataset)
+            if k not in COORDINATES and isinstance(group[k], h5py.Dataset)
         }
         static = {k: np.asarray(v) for k, v in group["static"].items()} if "static" in group else {}
         return Result(names[0], np.asarray(group["time"]), channels, summary, metadata, static)
