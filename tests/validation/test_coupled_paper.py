@@ -8,8 +8,12 @@ regular waves 1, both models: min and max within 2 %, range within 10 %; regular
 3 %, of the range within 20 %; hysteretic / nonlinear range ratio within 1.6-2.4.
 Relative displacement is reported beside the paper's, never asserted.
 
-The irregular runs cost about 10 s each (10 runs; the hull-drag wave kinematics dominate),
-so they are marked slow: ``pytest -m slow tests/validation/test_coupled_paper.py``.
+The irregular runs cost about 10-20 s each (10 runs; the hull-drag wave kinematics
+dominate), so the 5-seed means are marked slow: ``pytest -m slow
+tests/validation/test_coupled_paper.py``. One seed (seed 2, hysteretic) runs in the default
+suite against the same targets: a regression check of the irregular path (the seed spread
+of the range, 0.36 MN, means another single seed need not meet them); its run is shared
+with the output-sampling check of ``tests/verification/test_output_dt_independence.py``.
 """
 
 from __future__ import annotations
@@ -109,6 +113,28 @@ def test_regular1_range_ratio(record_property):
     record_property("regular1_range_ratio", ratio)
     print(f"regular1 hysteretic/nonlinear range ratio {ratio:.3f} (paper 0.877/0.449 = 1.953)")
     assert 1.6 <= ratio <= 2.4  # SPEC Sec. 11
+
+
+# --- irregular, one seed in the default suite: the 5-seed targets as a regression check ----
+DEFAULT_SEED = 2
+
+
+def test_irregular_one_seed_tension(record_property):
+    t_min, t_max, t_range = _tension(paper_run("irregular", "hysteretic", DEFAULT_SEED).summary)
+    p_min, p_max = PAPER_TENSION[("irregular", "hysteretic")]
+    errors = {
+        "min": relative_error(t_min, p_min),
+        "max": relative_error(t_max, p_max),
+        "range": relative_error(t_range, p_max - p_min),
+    }
+    record_property("irregular_seed2_hysteretic_errors", errors)
+    print(
+        f"irregular seed {DEFAULT_SEED} hysteretic: {t_min / 1e6:.4f}-{t_max / 1e6:.4f} MN, "
+        "errors " + ", ".join(f"{k} {v:+.2%}" for k, v in errors.items())
+    )
+    assert abs(errors["min"]) < 0.03  # SPEC Sec. 11 target of the 5-seed mean: 3 %
+    assert abs(errors["max"]) < 0.03  # SPEC Sec. 11: 3 %
+    assert abs(errors["range"]) < 0.20  # SPEC Sec. 11: 20 %
 
 
 # --- irregular, 5 seeds: means of min/max within 3 %, range within 20 % (SPEC Sec. 11) -----
