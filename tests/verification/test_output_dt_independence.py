@@ -7,6 +7,11 @@ bending moment, the flex-joint angle and the mooring tension maxima agree within
 Sampling at 0.5 s would under-read a tension range by several per cent (SPEC Sec. 7: up to
 6 % at 0.1 s), so the check can fail. The 0.1 s run is the default-suite paper run of
 ``tests/validation/test_coupled_paper.py`` (shared in-process cache).
+
+The bending-moment envelope and today's riser stress are taken on the stored samples until
+the coupled kernel computes them on every step: the moment is a strict xfail; the stress
+maximum of this run falls on a sample both grids share (t = 862.0 s, top element), so it
+agrees today without being step-exact.
 """
 
 from __future__ import annotations
