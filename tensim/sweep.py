@@ -6,6 +6,13 @@ local process pool or on Dask workers, returns its result to the client, and the
 writes every file (one HDF5 per point, one ``summary.csv`` rewritten atomically after each
 point). Re-running skips points whose complete outputs exist; a point that fails at run
 time is recorded as ``failed`` and the others go on.
+
+Faults (``docs/reliability.md#sweep-faults``): on Dask, a worker that dies in the middle of
+a point loses nothing the client has written; the scheduler reschedules the point on
+another worker, and a point whose workers keep dying (``KilledWorker``), or any other
+error that escapes :func:`run_point`, becomes a ``failed`` row with the reason while the
+others complete. A killed client leaves complete files and rows only (atomic writes), and
+the same command resumes.
 """
 
 from __future__ import annotations
@@ -198,6 +205,34 @@ def run_point(case_data: dict[str, Any]) -> tuple[dict[str, Any], bytes | None]:
     return dict(result.summary), result_bytes(result)
 
 
+def lost_point(case_data: dict[str, Any], error: BaseException) -> dict[str, Any]:
+    """The ``failed`` summary row of a point whose run never returned (worker lost, ...)."""
+    from tensim.api import failed_summary
+    from tensim.case.load import validate
+
+    case = validate(case_data, str(case_data.get("name", "point")))
+    text = str(error).splitlines()[0] if str(error) else "no message"
+    return failed_summary(case, RuntimeError(f"{type(error).__name__}: {text}"))
+
+
+def _outcome(future: Any, payload: dict[str, Any]) -> tuple[dict[str, Any], Any]:
+    """``future``'s (row, file bytes), or a ``failed`` row when it raised."""
+    try:
+        return future.result()
+    except Exception as error:  # any error escaping run_point fails this point only
+        LOG.warning("point %s lost: %s: %s", payload.get("name"), type(error).__name__, error)
+        return lost_point(payload, error), None
+
+
+def _quiet_distributed() -> None:
+    """Keep distributed's own logging at WARNING (INFO with tensim at DEBUG), in this process
+    and in the worker processes it spawns (they read ``DASK_LOGGING__DISTRIBUTED``)."""
+    verbose = logging.getLogger("tensim").getEffectiveLevel() <= logging.DEBUG
+    level = "info" if verbose else "warning"
+    os.environ["DASK_LOGGING__DISTRIBUTED"] = level
+    logging.getLogger("distributed").setLevel(level.upper())
+
+
 def _pin_threads() -> None:
     """Worker set-up: one numba/BLAS thread, warnings-only logging."""
     os.environ.update(SINGLE_THREAD_ENV)
@@ -230,16 +265,19 @@ def _process_pool(workers: int) -> Submit:
                 pool.submit(run_point, payload): i for i, payload in enumerate(payloads)
             }
             for future in as_completed(futures):
-                yield futures[future], future.result()
+                i = futures[future]
+                yield i, _outcome(future, payloads[i])
 
     return submit
 
 
 def _dask(scheduler: str | None, workers: int) -> Submit:
     def submit(payloads: list[dict[str, Any]]) -> Iterator[tuple[int, tuple[dict, Any]]]:
+        _quiet_distributed()
         from dask.distributed import Client, LocalCluster
         from dask.distributed import as_completed as dask_completed
 
+        _quiet_distributed()
         _pin_threads()
         cluster = None
         if scheduler is None:
@@ -256,7 +294,8 @@ def _dask(scheduler: str | None, workers: int) -> Submit:
             futures = [client.submit(run_point, p, pure=False) for p in payloads]
             index = {f.key: i for i, f in enumerate(futures)}
             for future in dask_completed(futures):
-                yield index[future.key], future.result()
+                i = index[future.key]
+                yield i, _outcome(future, payloads[i])
         finally:
             client.close()
             if cluster is not None:
