@@ -220,7 +220,6 @@ def _outcome(future: Any, payload: dict[str, Any]) -> tuple[dict[str, Any], Any]
     try:
         return future.result()
     except Exception as error:  # any error escaping run_point fails this point only
-        LOG.warning("point %s lost: %s: %s", payload.get("name"), type(error).__name__, error)
         return lost_point(payload, error), None
 
 
