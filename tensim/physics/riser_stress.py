@@ -21,6 +21,12 @@ stress: see ``docs/theory.md#riser-stress``. SI units: N, N m, Pa, m.
   allowable ``f sigma_y`` (``f`` of :data:`ALLOWABLE_FRACTION`): see
   ``docs/reliability.md#riser-stress``.
 
+- The same largest von Mises stress in closed form, for every solver step
+  (:func:`fibre_von_mises_squared`): with ``c = (sigma_h + sigma_r)/2`` the square is
+  ``(sigma_x - c)^2 + 3/4 (sigma_h - sigma_r)^2``, so around a fibre circle
+  (``sigma_x = sigma_a + sigma_b cos(theta)``) it peaks at ``theta = 0`` or ``180 deg`` with
+  ``(|sigma_a - c| + |sigma_b|)^2 + 3/4 (sigma_h - sigma_r)^2``.
+
 The functions are plain Python on floats, registered with numba
 (``numba.extending.register_jitable``): callable from Python as they are and from compiled
 kernels, one definition for both.
@@ -102,6 +108,21 @@ def lame_stresses(
 def von_mises(axial: float, hoop: float, radial: float) -> float:
     """von Mises equivalent stress [Pa] of three principal stresses."""
     return math.sqrt(0.5 * ((axial - hoop) ** 2 + (hoop - radial) ** 2 + (radial - axial) ** 2))
+
+
+@register_jitable
+def fibre_von_mises_squared(axial: float, bending: float, hoop: float, radial: float) -> float:
+    """Square [Pa^2] of the largest von Mises stress around one fibre circle.
+
+    ``axial`` [Pa] the wall tension over the steel area, ``bending`` [Pa] the bending stress
+    amplitude at the fibre's radius (``M r / I``, either sign), ``hoop`` and ``radial`` [Pa]
+    the Lame stresses at that radius: ``(|axial - c| + |bending|)^2 + 3/4 (hoop - radial)^2``
+    with ``c = (hoop + radial) / 2`` (the maximum over ``theta`` of the von Mises square of
+    ``axial + bending cos(theta)``, reached at ``theta = 0`` or ``180 deg``).
+    """
+    excess = abs(axial - 0.5 * (hoop + radial)) + abs(bending)
+    spread = hoop - radial
+    return excess * excess + 0.75 * spread * spread
 
 
 @register_jitable

@@ -21,7 +21,7 @@ import numpy as np
 
 from tensim.case.schema import Case
 from tensim.errors import RunError
-from tensim.physics.riser import wall_tension
+from tensim.physics.riser_stress import ALLOWABLE_FRACTION, fibre_von_mises_squared
 from tensim.post.stats import summary_defaults
 from tensim.result import Result
 from tensim.solver import coupled_kernel as kernel
@@ -166,6 +166,12 @@ def simulate_imex(
     out = args[-1]
     buffers = dict(out._asdict())
     buffers["moment_max"] = np.array([out.stats[imex_kernel.STAT_MOMENT_MAX]])
+    slots = [
+        imex_kernel.STAT_STRESS_SQUARED_MAX,
+        imex_kernel.STAT_STRESS_ELEMENT,
+        imex_kernel.STAT_STRESS_TIME,
+    ]
+    buffers["stress_max"] = out.stats[slots].copy()
     buffers["stats"] = out.stats[: len(kernel.STATS)]
     return buffers, int(status), int(step), float(detail), wall
 
@@ -214,20 +220,42 @@ def _channels(
 def _riser_envelopes(
     model: CoupledModel, channels: dict[str, np.ndarray], keep: np.ndarray
 ) -> dict[str, float]:
-    """Bending moment and von Mises stress maxima over the kept output samples [N m, Pa]."""
-    riser = model.riser
-    z_mid = 0.5 * (model.riser_z[1:] + model.riser_z[:-1])
-    tension = channels["riser_effective_tension"][keep]
-    wall = wall_tension(riser, z_mid, tension)
-    area = riser.steel_area
-    outer, inner = riser.outer_diameter, riser.inner_diameter
-    inertia = math.pi / 64.0 * (outer**4 - inner**4)
+    """Bending moment [N m] and von Mises stress [Pa] maxima over the kept output samples
+    (the reference integrator's envelopes; the same stress law as the every-step one)."""
+    from tensim.solver.imex_inputs import section_stress_inputs
+
+    offset, hoop, radial, fibre = section_stress_inputs(model)
     moment = np.abs(channels["riser_bending_moment"][keep])
-    node_moment = np.maximum(moment[:, 1:], moment[:, :-1])
-    axial = np.abs(wall / area) + node_moment * outer / 2.0 / inertia
+    if not moment.size:
+        return {"riser_stress_max": math.nan, "riser_bending_moment_max": math.nan}
+    element_moment = np.maximum(moment[:, 1:], moment[:, :-1])
+    axial = (channels["riser_effective_tension"][keep] + offset) * fibre[0]
+    squared = np.maximum(
+        fibre_von_mises_squared(axial, element_moment * fibre[1], hoop[:, 0], radial[:, 0]),
+        fibre_von_mises_squared(axial, element_moment * fibre[2], hoop[:, 1], radial[:, 1]),
+    )
     return {
-        "riser_stress_max": float(np.max(axial)) if axial.size else math.nan,
-        "riser_bending_moment_max": float(np.max(moment)) if moment.size else math.nan,
+        "riser_stress_max": float(np.sqrt(np.max(squared))),
+        "riser_bending_moment_max": float(np.max(moment)),
+    }
+
+
+def _stress_summary(model: CoupledModel, stress: np.ndarray) -> dict[str, float]:
+    """The every-step von Mises maximum [Pa] (from its square), where and when it occurred,
+    and the utilisation against the API RP 16Q allowable (docs/reliability.md#riser-stress)."""
+    riser = model.case.riser
+    assert riser is not None
+    if not np.isfinite(stress[0]) or stress[0] <= 0.0:
+        return {}
+    peak = math.sqrt(stress[0])
+    element = int(stress[1])
+    lengths = model.riser.rest_length
+    allowable = ALLOWABLE_FRACTION[riser.operating_mode] * riser.yield_stress
+    return {
+        "riser_stress_max": peak,
+        "riser_stress_max_elevation": float(np.sum(lengths[:element]) + 0.5 * lengths[element]),
+        "riser_stress_max_time": float(stress[2]),
+        "riser_utilisation_max": peak / allowable,
     }
 
 
@@ -337,8 +365,9 @@ def run_coupled(case: Case, progress: Progress | None = None) -> Result:
     summary = _summary(model, buffers, wall, steps)
     keep = time >= model.transient - 1e-9
     summary.update(_riser_envelopes(model, channels, keep))
-    if "moment_max" in buffers:  # every-step envelope of the imex loop
+    if "moment_max" in buffers:  # every-step envelopes of the imex loop
         summary["riser_bending_moment_max"] = float(buffers["moment_max"][0])
+        summary.update(_stress_summary(model, buffers["stress_max"]))
     summary["solver_dt"] = model.dt
     n_events = int(summary["stick_events"])
     metadata: dict[str, Any] = {

@@ -13,6 +13,12 @@ from typing import NamedTuple
 
 import numpy as np
 
+from tensim.physics.riser_stress import (
+    lame_stresses,
+    second_moment,
+    steel_area,
+    wall_tension_from_effective,
+)
 from tensim.solver import coupled_kernel as reference
 from tensim.solver import imex_kernel as kernel
 from tensim.solver.connection import friction_arguments, gas_arguments
@@ -87,6 +93,10 @@ class Riser(NamedTuple):
     load_dt: float
     probe_node: np.ndarray  # (k,) lower node of each probe
     probe_weight: np.ndarray  # (k,) linear weight of the node above
+    wall_offset: np.ndarray  # (n_elements,) p_i A_i - p_e A_e at rest [N]
+    hoop: np.ndarray  # (n_elements, 2) Lame hoop stress, outer and inner fibre [Pa]
+    radial: np.ndarray  # (n_elements, 2) Lame radial stress, outer and inner fibre [Pa]
+    fibre: np.ndarray  # (3,) 1/A_s [1/m2], (D_o/2)/I and (D_i/2)/I [1/m3]
 
 
 class Tensioner(NamedTuple):
@@ -289,7 +299,32 @@ def riser_inputs(model: CoupledModel, probes: tuple[np.ndarray, np.ndarray]) -> 
         float(model.load_dt),
         probes[0].astype(np.int64),
         probes[1].astype(float),
+        *section_stress_inputs(model),
     )
+
+
+def section_stress_inputs(
+    model: CoupledModel,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Per-element pressure terms of the wall stress at the static element mid-heights
+    (docs/theory.md#riser-stress): the wall-tension offset ``p_i A_i - p_e A_e`` [N] and the
+    Lame hoop and radial stresses [Pa] at the outer and inner fibre, with the internal fluid
+    open to the surface; and the section factors ``1/A_s``, ``r_o/I``, ``r_i/I``."""
+    r = model.riser
+    outer, inner = r.outer_diameter, r.inner_diameter
+    depth = np.maximum(-0.5 * (model.riser_z[1:] + model.riser_z[:-1]), 0.0)
+    p_in = r.internal_fluid_density * r.gravity * depth
+    p_out = r.water_density * r.gravity * depth
+    n = depth.size
+    offset = np.empty(n)
+    hoop, radial = np.empty((n, 2)), np.empty((n, 2))
+    for e in range(n):
+        offset[e] = wall_tension_from_effective(0.0, p_in[e], p_out[e], inner, outer)
+        for j, radius in enumerate((0.5 * outer, 0.5 * inner)):
+            hoop[e, j], radial[e, j] = lame_stresses(p_in[e], p_out[e], inner, outer, radius)
+    inertia = second_moment(outer, inner)
+    fibre = np.array([1.0 / steel_area(outer, inner), 0.5 * outer / inertia, 0.5 * inner / inertia])
+    return offset, hoop, radial, fibre
 
 
 def tensioner_inputs(model: CoupledModel) -> Tensioner:
@@ -398,7 +433,7 @@ def outputs(model: CoupledModel, win: Window, n_probes: int) -> Outputs:
     n_out = model.n_steps // model.stride + 1
     nn = model.riser_x.size
     lines = model.mooring.n_lines if model.mooring is not None else 0
-    stats = np.zeros(len(reference.STATS) + 1)
+    stats = np.zeros(kernel.N_STATS)
     for name in reference.STATS:
         if name.endswith("_min"):
             stats[reference.STAT[name]] = np.inf

@@ -34,6 +34,7 @@ from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
 from tensim.physics.riser import axial_forces_into, bending_forces_into, hydro_loads_into
+from tensim.physics.riser_stress import fibre_von_mises_squared
 from tensim.solver.connection import ring_step
 from tensim.solver.coupled_kernel import (
     END_STOP_TRAVEL,
@@ -56,8 +57,12 @@ from tensim.solver.platform_kernel import _loads
 TENSION, STROKE, RATE, HYD_FORCE, ANY_STUCK, N_EVENTS, N_STOP, IN_CONTACT = range(8)
 ONSET_TENSION, ONSET_TIME, LAST_STUCK_TENSION, TOP_TENSION, FRICTION = range(8, 13)
 N_SCALARS = 13
-# Statistics slots added by this integrator after the reference layout (``STATS``).
+# Statistics slots added by this integrator after the reference layout (``STATS``):
+# the largest |bending moment| [N m]; the square of the largest von Mises stress [Pa^2], its
+# element and time [s].
 STAT_MOMENT_MAX = 35
+STAT_STRESS_SQUARED_MAX, STAT_STRESS_ELEMENT, STAT_STRESS_TIME = 36, 37, 38
+N_STATS = 39
 
 
 @njit(cache=True)
@@ -438,11 +443,32 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
             ten.active,
             ten.n_active,
         )
-        for e in range(nn):
-            moment = abs(rs.bend_stiffness[e] * wk.theta[e])
-            if moment > stats[STAT_MOMENT_MAX]:
-                stats[STAT_MOMENT_MAX] = moment
+        _stress_envelope(stats, rs, wk, step * h)
         _series(step - win.i_stats, st, wk, rs, out)
+
+
+@njit(cache=True)
+def _stress_envelope(stats, rs, wk, t):
+    """Every-step envelopes of the bending moment and the von Mises stress of each element
+    (at its more loaded end node; docs/theory.md#riser-stress)."""
+    moment_below = abs(rs.bend_stiffness[0] * wk.theta[0])
+    if moment_below > stats[STAT_MOMENT_MAX]:
+        stats[STAT_MOMENT_MAX] = moment_below
+    for e in range(wk.tension.size):
+        moment_above = abs(rs.bend_stiffness[e + 1] * wk.theta[e + 1])
+        if moment_above > stats[STAT_MOMENT_MAX]:
+            stats[STAT_MOMENT_MAX] = moment_above
+        moment = max(moment_below, moment_above)
+        moment_below = moment_above
+        axial = (wk.tension[e] + rs.wall_offset[e]) * rs.fibre[0]
+        worst = max(
+            fibre_von_mises_squared(axial, moment * rs.fibre[1], rs.hoop[e, 0], rs.radial[e, 0]),
+            fibre_von_mises_squared(axial, moment * rs.fibre[2], rs.hoop[e, 1], rs.radial[e, 1]),
+        )
+        if worst > stats[STAT_STRESS_SQUARED_MAX]:
+            stats[STAT_STRESS_SQUARED_MAX] = worst
+            stats[STAT_STRESS_ELEMENT] = e
+            stats[STAT_STRESS_TIME] = t
 
 
 @njit(cache=True)

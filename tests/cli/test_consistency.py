@@ -188,9 +188,9 @@ def test_metacentric_heights_of_the_shipped_hull(cases_dir):
     """GM_T = BM_T + KB - KG from the waterplane written out (independent of the database's
     hydrostatic matrix): four 15 x 15 m columns (3 m corner radius) at x = +-35 m,
     y = +-29.28 m; KB from the database's centre of buoyancy; CoG at the waterline."""
-    from tensim.physics.hull import MassProperties
+    from tensim.physics.hull_mass import MassProperties
     from tensim.solver.consistency import metacentric_heights
-    from tensim.solver.platform import load_platform_database
+    from tensim.model.platform import load_platform_database
 
     case = load_case(cases_dir / "platform_regular.yaml")
     db = load_platform_database(case.platform, 1025.0, 9.80665, 1500.0)

@@ -105,3 +105,20 @@ def test_section_stress_in_air_is_axial_plus_bending():
     area, inertia = steel_area(D_O, D_I), second_moment(D_O, D_I)
     stress, _ = riser_section_stress(5e6, 3e5, 5.0, 1025.0, 1025.0, 9.8, D_O, D_I, 8, 5e8, 0.4)
     assert stress == pytest.approx(5e6 / area + 3e5 * D_O / 2 / inertia, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("axial", "bending", "p_in", "p_out"),
+    [(95e6, 40e6, 0.0, 0.0), (60e6, -80e6, 22e6, 15e6), (-30e6, 10e6, 5e6, 14e6)],
+)
+def test_closed_form_maximum_matches_a_dense_search(axial, bending, p_in, p_out):
+    """The closed-form maximum around the circumference against a search over 3600 angles
+    of the von Mises stress written out (to the grid's resolution: cos(dtheta/2) ~ 4e-7)."""
+    from tensim.physics.riser_stress import fibre_von_mises_squared
+
+    for radius in (D_I / 2, D_O / 2):
+        hoop, radial = lame_stresses(p_in, p_out, D_I, D_O, radius)
+        theta = [2 * math.pi * k / 3600 for k in range(3600)]
+        dense = max(von_mises(axial + bending * math.cos(t), hoop, radial) for t in theta)
+        closed = math.sqrt(fibre_von_mises_squared(axial, bending, hoop, radial))
+        assert closed == pytest.approx(dense, rel=1e-9)

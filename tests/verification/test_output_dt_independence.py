@@ -22,11 +22,6 @@ from coupled_runs import coupled_run, paper_run
 
 TOLERANCE = 1e-3  # brief: within 0.1 %
 SEED = 2
-ENVELOPE_ON_SAMPLES = pytest.mark.xfail(
-    strict=True,
-    reason="the bending-moment envelope is taken on the output samples until the coupled "
-    "kernel computes it on every step (measured: 16456 N m at 0.1 s, 16191 N m at 0.5 s)",
-)
 
 KEYS = [
     "tension_range",
@@ -34,7 +29,7 @@ KEYS = [
     "tension_max",
     "stroke_range",
     "riser_stress_max",
-    pytest.param("riser_bending_moment_max", marks=ENVELOPE_ON_SAMPLES),
+    "riser_bending_moment_max",
     "flex_joint_angle_max",
     "mooring_tension_max",
 ]
