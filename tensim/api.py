@@ -53,6 +53,10 @@ def run_case(case: Case) -> Result:
     started = wallclock.perf_counter()
     result: Result = solver(case)
     result.metadata.setdefault("wall_time", wallclock.perf_counter() - started)
+    if result.series:  # fatigue and extremes from the per-step series (docs/fatigue.md)
+        from tensim.solver.postprocess import postprocess
+
+        postprocess(result, case)
     result.metadata["case_yaml"] = resolved_yaml(case)
     result.metadata["tensim_version"] = __version__
     result.metadata.setdefault("seed", case.waves.seed if case.waves is not None else -1)

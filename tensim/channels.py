@@ -35,10 +35,31 @@ CHANNELS: dict[str, tuple[str, str]] = {
     "riser_effective_tension": ("N", "riser effective tension (time x node)"),
     "riser_bending_moment": ("N m", "riser bending moment (time x node)"),
     "riser_node_z": ("m", "riser node elevation at rest"),
+    # per-step series and fatigue outputs (docs/fatigue.md#outputs)
+    "probe_effective_tension": (
+        "N",
+        "effective tension at the fatigue locations (time x location)",
+    ),
+    "probe_bending_moment": (
+        "N m",
+        "signed bending moment at the fatigue locations (time x location)",
+    ),
+    "probe_elevation": ("m", "fatigue location elevation above the wellhead, unstretched"),
+    "probe_z": ("m", "fatigue location static depth, negative below the mean water level"),
+    "theta": ("rad", "angle around the riser wall from the tension side of a positive moment"),
+    "tension_cycles": ("1", "rainflow cycles of the tensioner tension per range bin"),
+    "tension_cycle_range": ("N", "tension cycle-range bin edges"),
 }
 
 PREFIXED: dict[str, tuple[str, str]] = {
     "mooring_tension_": ("N", "fairlead tension of mooring line"),
+}
+#: Families named by a fatigue location (``fatigue_stress_riser_top``).
+NAMED: dict[str, tuple[str, str]] = {
+    "fatigue_stress_": ("Pa", "fatigue fibre stress (time x point) at location"),
+    "fatigue_damage_": ("1/h", "fatigue damage per hour at each point of location"),
+    "stress_cycles_": ("1", "rainflow stress cycles per range bin, worst point of location"),
+    "stress_cycle_range_": ("Pa", "stress cycle-range bin edges, worst point of location"),
 }
 
 
@@ -48,5 +69,8 @@ def describe(name: str) -> tuple[str, str]:
         return CHANNELS[name]
     for prefix, (units, long_name) in PREFIXED.items():
         if name.startswith(prefix) and name[len(prefix) :].isdigit():
+            return units, f"{long_name} {name[len(prefix) :]}"
+    for prefix, (units, long_name) in NAMED.items():
+        if name.startswith(prefix) and name[len(prefix) :].isidentifier():
             return units, f"{long_name} {name[len(prefix) :]}"
     raise KeyError(f"channel {name!r} is not in tensim.channels.CHANNELS")

@@ -19,7 +19,11 @@ class Result:
     :mod:`tensim.channels` to an array whose first axis is time. ``summary`` holds the
     statistics computed on every solver step (SPEC Sec. 9 summary columns). ``metadata``
     holds ``case_yaml``, ``tensim_version``, ``seed``, ``wall_time`` and ``complete``.
-    ``static`` holds time-independent arrays (``riser_node_z``).
+    ``static`` holds time-independent arrays (``riser_node_z``). ``series`` holds
+    per-solver-step records over the statistics window (``t >= output.transient``):
+    ``series["time"]`` [s] and arrays whose first axis is that time (``tension``,
+    ``stroke``, ``probe_effective_tension``, ``probe_bending_moment``, ``fatigue_stress_*``;
+    see ``docs/fatigue.md#inputs``).
     """
 
     name: str
@@ -28,6 +32,7 @@ class Result:
     summary: dict[str, Any] = field(default_factory=dict)
     metadata: dict[str, Any] = field(default_factory=dict)
     static: dict[str, np.ndarray] = field(default_factory=dict)
+    series: dict[str, np.ndarray] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         for name, data in self.channels.items():

@@ -11,6 +11,7 @@ from typing import Literal
 
 from pydantic import Field, PrivateAttr, model_validator
 
+from tensim.case.fatigue_schema import ExtremesSection, FatigueSection, fatigue_problem
 from tensim.case.mooring_schema import MooringSection
 from tensim.case.platform_schema import PlatformSection
 from tensim.case.riser_schema import RiserSection
@@ -81,6 +82,8 @@ class Case(StrictModel):
     mooring: MooringSection | None = None
     solver: SolverSection = SolverSection()
     output: OutputSection = OutputSection()
+    fatigue: FatigueSection | None = None
+    extremes: ExtremesSection = ExtremesSection()
     _source: str = PrivateAttr(default="")
 
     @property
@@ -97,6 +100,8 @@ class Case(StrictModel):
             problem = steepness_problem(self.waves, env.water_depth, env.gravity)
             if problem:
                 raise ValueError(f"waves: {problem}")
+        if problem := fatigue_problem(self.fatigue, self.riser):
+            raise ValueError(problem)
         if self.output.transient >= self.solver.duration:
             raise ValueError(
                 f"output.transient must be < solver.duration (got {self.output.transient} s "

@@ -7,6 +7,10 @@ Layout::
         time          (n,)        units "s"
         <channel>     (n, ...)    units, long_name from tensim.channels
         static/<name> time-independent arrays (riser_node_z)
+        series/       per-solver-step records of the statistics window (write_series):
+          time        (m,)        dimension scale "time"
+          theta       (p,)        dimension scale "theta" (when static has theta)
+          <name>      (m, ...)    fatigue_stress_<location> is (time, theta)
 
 Readable with h5py or xarray without tensim. Written atomically.
 """
@@ -73,6 +77,42 @@ def _write(result: Result, target: Any) -> None:
             for name, data in result.static.items():
                 ds = static.create_dataset(name, data=data)
                 ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+        if result.series:
+            write_series(group, result.series, result.static.get("theta"))
+
+
+def write_series(group: h5py.Group, series: dict[str, np.ndarray], theta: Any = None) -> None:
+    """Write per-step ``series`` (with its own ``time``) into ``group/series``.
+
+    ``time`` is a dimension scale of axis 0 of every dataset; ``theta`` [rad] (optional) a
+    scale of axis 1 of the ``fatigue_stress_*`` datasets, so xarray reads them as
+    (time, theta). Units and long names from :mod:`tensim.channels`.
+    """
+    sub = group.create_group("series")
+    time = sub.create_dataset("time", data=np.asarray(series["time"]))
+    time.attrs["units"], time.attrs["long_name"] = describe("time")
+    time.make_scale("time")
+    scale = None
+    if theta is not None:
+        scale = sub.create_dataset("theta", data=np.asarray(theta))
+        scale.attrs["units"], scale.attrs["long_name"] = describe("theta")
+        scale.make_scale("theta")
+    for name, data in series.items():
+        if name == "time":
+            continue
+        ds = sub.create_dataset(name, data=data, compression="gzip", compression_opts=1)
+        ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+        ds.dims[0].attach_scale(time)
+        if scale is not None and name.startswith("fatigue_stress_"):
+            ds.dims[1].attach_scale(scale)
+
+
+def read_series(group: h5py.Group) -> dict[str, np.ndarray]:
+    """The ``series`` subgroup written by :func:`write_series` (``theta`` left out: it is in
+    ``static``); empty when absent."""
+    if "series" not in group:
+        return {}
+    return {k: np.asarray(v) for k, v in group["series"].items() if k != "theta"}
 
 
 def write_result(result: Result, path: Path) -> Path:
@@ -116,7 +156,10 @@ def read_result(path: str | Path) -> Result:
             if k not in ("time", "static") and isinstance(group[k], h5py.Dataset)
         }
         static = {k: np.asarray(v) for k, v in group["static"].items()} if "static" in group else {}
-        return Result(names[0], np.asarray(group["time"]), channels, summary, metadata, static)
+        series = read_series(group)
+        return Result(
+            names[0], np.asarray(group["time"]), channels, summary, metadata, static, series
+        )
 
 
 def is_complete(path: Path) -> bool:

@@ -77,6 +77,4 @@ def lame_stresses(
 
 def von_mises(axial: float, hoop: float, radial: float) -> float:
     """von Mises equivalent stress [Pa] of three principal stresses."""
-    return math.sqrt(
-        0.5 * ((axial - hoop) ** 2 + (hoop - radial) ** 2 + (radial - axial) ** 2)
-    )
+    return math.sqrt(0.5 * ((axial - hoop) ** 2 + (hoop - radial) ** 2 + (radial - axial) ** 2))
