@@ -29,8 +29,8 @@ test-all: $(STAMP)
 	$(BIN)/python -m pytest -q
 
 lint: $(STAMP)
-	$(BIN)/ruff check tensim tests bench tools
-	$(BIN)/ruff format --check tensim tests bench tools
+	$(BIN)/ruff check tensim tests bench
+	$(BIN)/ruff format --check tensim tests bench
 	$(BIN)/mypy tensim
 
 bench: $(STAMP)
@@ -38,7 +38,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/run_all.py
 
 report: $(STAMP)
-	$(BIN)/python tools/validation_report.py --out results/validation
+	$(BIN)/tensim report --out results/validation
 
 clean:
 	rm -rf $(VENV) results .pytest_cache .mypy_cache .ruff_cache

@@ -53,3 +53,11 @@ solver:
 output:
   dt: 0.1                      # [s] stored samples; statistics use every step
   transient: 800.0             # [s] statistics over 800-1000 s: the paper's plot window
+fatigue:                       # riser fatigue (docs/fatigue.md); computed from the solver's
+                               # per-step series
+  sn_curve: D                  # DNV-RP-C203 curve D: girth welds (assumed detail class)
+  environment: seawater_cp     # seawater with cathodic protection
+  scf: 1.0                     # assumed (no weld misalignment given)
+  locations:
+    - {name: riser_top, elevation: 1490}   # [m] 10 m below the tension ring
+    - {name: wellhead, elevation: 0}       # at the lower flex joint

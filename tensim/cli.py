@@ -150,6 +150,8 @@ class PlotKind(StrEnum):
     spectrum = "spectrum"
     friction = "friction"
     sweep = "sweep"
+    rainflow = "rainflow"
+    exceedance = "exceedance"
 
 
 class PlotFormat(StrEnum):
@@ -169,7 +171,8 @@ def plot(
     fmt: Annotated[PlotFormat, typer.Option("--format")] = PlotFormat.png,
     out: Annotated[Path | None, typer.Option("--out", help="Output file.")] = None,
 ) -> None:
-    """Draw hysteresis loops, time series, spectra, friction curves or sweep results."""
+    """Draw hysteresis loops, time series, spectra, friction curves, sweep results, rainflow
+    cycle histograms or peak exceedance."""
     _setup_logging(quiet=True)
 
     def action() -> None:
@@ -179,6 +182,25 @@ def plot(
         typer.echo(f"wrote {path}")
 
     guarded(action)
+
+
+@app.command()
+def report(
+    out: Annotated[Path, typer.Option("--out", help="Output folder.")] = Path("results/validation"),
+    quick: Annotated[bool, typer.Option("--quick", help="Short runs (for tests).")] = False,
+    cases: Annotated[Path | None, typer.Option("--cases", help="Shipped cases folder.")] = None,
+    verbose: VerboseOpt = False,
+) -> None:
+    """Validation report against the paper: report.html and report.md with figures."""
+    _setup_logging(verbose=verbose)
+
+    def action() -> None:
+        from tensim.commands.report import run_report
+
+        for path in run_report(out, quick=quick, cases=cases):
+            typer.echo(f"wrote {path}")
+
+    guarded(action, verbose)
 
 
 @app.command()

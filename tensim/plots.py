@@ -4,7 +4,10 @@ Kinds: ``hysteresis`` (tension vs stroke, paper Fig. 5; vs relative displacement
 results, Figs 11c/16c), ``friction`` (friction parts vs stroke rate, Fig. 3; Stribeck part
 and stroke rate vs time, Fig. 4; tension-loss ratios vs time, Fig. 7), ``timeseries`` (any
 channels vs time, Fig. 6, 9-16), ``spectrum`` (wave elevation spectrum against the target),
-``sweep`` (summary columns against each other).
+``sweep`` (summary columns against each other), ``rainflow`` (cycle-range histograms of
+the tension and of the fatigue stress, ``docs/fatigue.md#rainflow``), ``exceedance`` (peak
+exceedance probability with the fitted distribution and the 3-hour most probable maximum,
+``docs/fatigue.md#extremes``).
 """
 
 from __future__ import annotations
@@ -177,6 +180,129 @@ def _sweep(plt: Any, summary: Path, x: str | None, y: str | None) -> Any:
     return fig
 
 
+def draw_cycle_histograms(
+    plt: Any,
+    panels: dict[str, dict[str, tuple[np.ndarray, np.ndarray]]] | Any,
+    units: dict[str, tuple[float, str]] | Any,
+) -> Any:
+    """One panel per quantity of ``panels[quantity][label] = (edges, counts)``, cycle counts
+    against cycle range (``units[quantity] = (scale, unit label)``); returns the figure."""
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 3.2 * len(panels)), squeeze=False)
+    for ax, (quantity, by_label) in zip(axes[:, 0], panels.items(), strict=True):
+        scale, unit = units[quantity]
+        for label, (edges, counts) in by_label.items():
+            ax.stairs(counts, edges / scale, label=label, lw=1.4)
+        ax.set_yscale("symlog", linthresh=1.0)
+        ax.set_xlabel(f"{quantity}: rainflow cycle range [{unit}]")
+        ax.set_ylabel("cycles")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def draw_exceedance(
+    plt: Any,
+    records: dict[str, tuple[np.ndarray, np.ndarray]],
+    duration: float,
+    method: str,
+    name: str,
+    scale: float,
+    unit: str,
+) -> Any:
+    """Exceedance probability of the peaks above the mean of each ``records[label] =
+    (time, signal)``, the fitted distribution and the most probable maximum over
+    ``duration`` [s]; returns the figure."""
+    from tensim.post.extremes import fit_peaks, mean_upcrossing_peaks, most_probable_maximum
+
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for i, (label, (time, signal)) in enumerate(records.items()):
+        peaks, mean, _ = mean_upcrossing_peaks(time, signal)
+        if peaks.size == 0:
+            continue
+        ordered = np.sort(peaks)
+        empirical = 1.0 - np.arange(1, ordered.size + 1) / (ordered.size + 1)
+        colour = f"C{i}"
+        ax.semilogy((mean + ordered) / scale, empirical, ".", ms=3, color=colour, label=label)
+        fit = fit_peaks(peaks, method)
+        mpm = most_probable_maximum(time, signal, duration, method)
+        if fit.method != "sample_max":
+            x = np.linspace(0.0, max(ordered[-1], mpm.value - mean) * 1.05, 300)
+            ax.semilogy(
+                (mean + x) / scale,
+                1.0 - fit.cdf(x),
+                "-",
+                color=colour,
+                label=f"{label}: {fit.method} fit (KS {fit.ks:.3f})",
+            )
+        ax.axvline(
+            mpm.value / scale,
+            color=colour,
+            ls="--",
+            lw=0.9,
+            label=f"{label}: MPM {duration / 3600:g} h = {mpm.value / scale:.4g} {unit}",
+        )
+    ax.set_xlabel(f"{name} peak [{unit}]")
+    ax.set_ylabel("exceedance probability of a peak")
+    ax.set_ylim(bottom=1e-4)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def _record(result: Result, name: str) -> tuple[np.ndarray, np.ndarray, str]:
+    """(time, values, where) of a channel: per-step series if present, else output samples."""
+    if name in result.series:
+        return result.series["time"], result.series[name], "every step"
+    _need(result, [name], "exceedance/rainflow")
+    keep = result.time >= float(result.summary.get("transient", 0.0) or 0.0) - 1e-9
+    return result.time[keep], result[name][keep], "output samples"
+
+
+def _rainflow(plt: Any, results: list[Result]) -> Any:
+    from tensim.post.fatigue import cycle_histogram, rainflow_cycles
+
+    panels: dict[str, dict[str, tuple[np.ndarray, np.ndarray]]] = {"tension": {}}
+    units = {"tension": (MN, "MN")}
+    for result in results:
+        label = _label(result)
+        if "tension_cycles" in result.static:
+            edges, counts = result.static["tension_cycle_range"], result.static["tension_cycles"]
+        else:
+            time, tension, where = _record(result, "tension")
+            edges, counts = cycle_histogram(*rainflow_cycles(tension))
+            label += f" ({where})"
+        panels["tension"][label] = (edges, counts)
+        for key in sorted(result.static):
+            if key.startswith("stress_cycles_"):
+                location = key.removeprefix("stress_cycles_")
+                quantity = f"stress at {location} (worst point)"
+                units[quantity] = (1e6, "MPa")
+                panels.setdefault(quantity, {})[_label(result)] = (
+                    result.static[f"stress_cycle_range_{location}"],
+                    result.static[key],
+                )
+    return draw_cycle_histograms(plt, panels, units)
+
+
+def _exceedance(plt: Any, results: list[Result], channels: list[str]) -> Any:
+    from tensim.post.extremes import THREE_HOURS
+
+    name = channels[0] if channels else "tension"
+    records = {}
+    for result in results:
+        time, values, where = _record(result, name)
+        records[f"{_label(result)} ({where})"] = (time, values)
+    units = results[0].units(name) if name in results[0] else "N"
+    scale, unit = (MN, "MN") if units == "N" else (1.0, units)
+    method = str(results[0].summary.get("extreme_method", "weibull3"))
+    if method == "sample_max":
+        method = "weibull3"
+    duration = float(results[0].summary.get("extreme_duration", THREE_HOURS))
+    return draw_exceedance(plt, records, duration, method, name, scale, unit)
+
+
 def _read(path: Path) -> Result:
     from tensim.io.hdf5 import read_result
 
@@ -214,6 +340,10 @@ def make_plot(
             fig = _timeseries(plt, results, channels)
         elif kind == "spectrum":
             fig = _spectrum(plt, results)
+        elif kind == "rainflow":
+            fig = _rainflow(plt, results)
+        elif kind == "exceedance":
+            fig = _exceedance(plt, results, channels)
         else:
             raise CaseError(f"--kind {kind}: unknown plot kind")
     target = out if out is not None else source.with_name(f"{source.stem}_{kind}.{fmt}")

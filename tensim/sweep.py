@@ -5,7 +5,9 @@ Every point is validated before any run; the same function :func:`run_point` run
 local process pool or on Dask workers, returns its result to the client, and the client
 writes every file (one HDF5 per point, one ``summary.csv`` rewritten atomically after each
 point). Re-running skips points whose complete outputs exist; a point that fails at run
-time is recorded as ``failed`` and the others go on.
+time is recorded as ``failed`` and the others go on. When the rows carry fatigue damage,
+``fatigue_totals.csv`` holds the weighted total per location (weights normalised to sum 1;
+``docs/fatigue.md#scatter-diagram``).
 """
 
 from __future__ import annotations
@@ -280,6 +282,17 @@ def _existing_rows(summary: Path) -> dict[str, dict[str, Any]]:
     return {row["case"]: dict(row) for row in read_summary(summary)}
 
 
+def write_fatigue_totals(rows: list[dict[str, Any]], out_dir: Path) -> Path | None:
+    """``out_dir/fatigue_totals.csv``: weighted damage per hour and life per fatigue location
+    (:func:`tensim.post.fatigue.weighted_totals`); None when no row has fatigue columns."""
+    if not any(key.startswith("fatigue_damage_per_hour_") for row in rows for key in row):
+        return None
+    from tensim.io.summary import write_rows
+    from tensim.post.fatigue import weighted_totals
+
+    return write_rows(weighted_totals(rows), out_dir / "fatigue_totals.csv")
+
+
 def run_sweep(
     case_path: Path,
     points: list[Point],
@@ -314,6 +327,7 @@ def run_sweep(
 
     def flush() -> None:
         write_summary([r for r in rows if r is not None], summary_path)
+        write_fatigue_totals([r for r in rows if r is not None], out_dir)
 
     if todo:
         submit = executor(workers or os.cpu_count() or 1, scheduler, local_cluster)

@@ -1,8 +1,7 @@
 """In-process cache of coupled runs shared by the coupled test modules (no files on disk).
 
 Each distinct (case, overrides) pair is run once per pytest process, so the validation,
-stick-slip and convergence modules reuse the same regular-waves-1 run. Paper values are
-SPEC Sec. 11 (Wang & Liu 2018, read from the 800-1000 s plots).
+stick-slip and convergence modules reuse the same regular-waves-1 run.
 """
 
 from __future__ import annotations
@@ -10,6 +9,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import tensim
+from tensim.io.paper_reference import (
+    paper_reference,
+    paper_relative_displacement,
+    paper_tension,
+)
 from tensim.result import Result
 
 CASES = Path(__file__).resolve().parents[1] / "cases"
@@ -18,21 +22,11 @@ CASES = Path(__file__).resolve().parents[1] / "cases"
 # 200-300 s (the regular cases are steady after ~150 s: transient_drift ~ 4e-5, checked).
 SHORT = ("solver.duration=300", "output.transient=200")
 
-# SPEC Sec. 11: paper tensions [N] (min, max); range is max - min.
-PAPER_TENSION = {
-    ("regular1", "hysteretic"): (5.728e6, 6.605e6),
-    ("regular1", "nonlinear"): (5.948e6, 6.397e6),
-    ("regular2", "hysteretic"): (5.19e6, 7.15e6),
-    ("irregular", "hysteretic"): (5.635e6, 6.579e6),
-    ("irregular", "nonlinear"): (5.826e6, 6.356e6),
-}
-# SPEC Sec. 11: paper relative displacement [m] (reported only, never asserted).
-PAPER_RELATIVE_DISPLACEMENT = {
-    "regular1": (5.4, 7.8),
-    "regular2": (2.0, 10.5),
-    "irregular": (4.85, 7.3),
-}
-SEEDS = (1, 2, 3, 4, 5)
+# Paper values: tensim/data/paper_reference.yaml (Wang & Liu 2018, read from the 800-1000 s
+# plots), the one copy shared with `tensim report`.
+PAPER_TENSION = paper_tension()
+PAPER_RELATIVE_DISPLACEMENT = paper_relative_displacement()
+SEEDS = tuple(paper_reference()["coupled"]["seeds"])
 
 _CACHE: dict[tuple[str, tuple[str, ...]], Result] = {}
 

@@ -51,6 +51,21 @@ def write_summary(rows: Iterable[Mapping[str, Any]], path: Path) -> Path:
     return path
 
 
+def write_rows(rows: Iterable[Mapping[str, Any]], path: Path) -> Path:
+    """Write rows as CSV atomically, columns in first-seen order (no SPEC columns added)."""
+    rows = list(rows)
+    columns: list[str] = []
+    for row in rows:
+        columns += [key for key in row if key not in columns]
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(columns)
+    for row in rows:
+        writer.writerow([_cell(row.get(c, "")) for c in columns])
+    write_text_atomic(path, buffer.getvalue())
+    return path
+
+
 def read_summary(path: Path) -> list[dict[str, str]]:
     """Rows of a summary CSV as string dictionaries."""
     with path.open(newline="", encoding="utf-8") as f:
