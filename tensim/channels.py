@@ -46,6 +46,7 @@ CHANNELS: dict[str, tuple[str, str]] = {
     ),
     "probe_elevation": ("m", "fatigue location elevation above the wellhead, unstretched"),
     "probe_z": ("m", "fatigue location static depth, negative below the mean water level"),
+    "location": ("1", "fatigue location index, in the order of fatigue.locations"),
     "theta": ("rad", "angle around the riser wall from the tension side of a positive moment"),
     "tension_cycles": ("1", "rainflow cycles of the tensioner tension per range bin"),
     "tension_cycle_range": ("N", "tension cycle-range bin edges"),

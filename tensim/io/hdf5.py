@@ -84,35 +84,47 @@ def _write(result: Result, target: Any) -> None:
 def write_series(group: h5py.Group, series: dict[str, np.ndarray], theta: Any = None) -> None:
     """Write per-step ``series`` (with its own ``time``) into ``group/series``.
 
-    ``time`` is a dimension scale of axis 0 of every dataset; ``theta`` [rad] (optional) a
-    scale of axis 1 of the ``fatigue_stress_*`` datasets, so xarray reads them as
-    (time, theta). Units and long names from :mod:`tensim.channels`.
+    ``time`` is a dimension scale of axis 0; axis 1 of ``fatigue_stress_*`` is the ``theta``
+    [rad] scale (when given) and of ``probe_*`` a ``location`` index scale, so xarray
+    (h5netcdf) reads them as (time, theta) and (time, location); other arrays of more than
+    one axis carry no scales (h5netcdf refuses a mix). Units from :mod:`tensim.channels`.
     """
     sub = group.create_group("series")
-    time = sub.create_dataset("time", data=np.asarray(series["time"]))
-    time.attrs["units"], time.attrs["long_name"] = describe("time")
-    time.make_scale("time")
-    scale = None
+    scales = {"time": _scale(sub, "time", np.asarray(series["time"]))}
     if theta is not None:
-        scale = sub.create_dataset("theta", data=np.asarray(theta))
-        scale.attrs["units"], scale.attrs["long_name"] = describe("theta")
-        scale.make_scale("theta")
+        scales["theta"] = _scale(sub, "theta", np.asarray(theta))
     for name, data in series.items():
         if name == "time":
             continue
+        data = np.asarray(data)
         ds = sub.create_dataset(name, data=data, compression="gzip", compression_opts=1)
         ds.attrs["units"], ds.attrs["long_name"] = describe(name)
-        ds.dims[0].attach_scale(time)
-        if scale is not None and name.startswith("fatigue_stress_"):
-            ds.dims[1].attach_scale(scale)
+        second = None
+        if data.ndim == 2 and name.startswith("fatigue_stress_"):
+            second = scales.get("theta")
+        elif data.ndim == 2 and name.startswith("probe_"):
+            if "location" not in scales:
+                scales["location"] = _scale(sub, "location", np.arange(data.shape[1]))
+            second = scales["location"]
+        if data.ndim == 1 or second is not None:
+            ds.dims[0].attach_scale(scales["time"])
+        if second is not None:
+            ds.dims[1].attach_scale(second)
+
+
+def _scale(group: h5py.Group, name: str, data: np.ndarray) -> h5py.Dataset:
+    ds = group.create_dataset(name, data=data)
+    ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+    ds.make_scale(name)
+    return ds
 
 
 def read_series(group: h5py.Group) -> dict[str, np.ndarray]:
-    """The ``series`` subgroup written by :func:`write_series` (``theta`` left out: it is in
-    ``static``); empty when absent."""
+    """The ``series`` subgroup written by :func:`write_series` (the ``theta`` and
+    ``location`` scales left out: ``theta`` is in ``static``); empty when absent."""
     if "series" not in group:
         return {}
-    return {k: np.asarray(v) for k, v in group["series"].items() if k != "theta"}
+    return {k: np.asarray(v) for k, v in group["series"].items() if k not in ("theta", "location")}
 
 
 def write_result(result: Result, path: Path) -> Path:

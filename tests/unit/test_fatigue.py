@@ -162,6 +162,13 @@ def test_series_and_fatigue_outputs_round_trip_through_hdf5(tmp_path):
         assert ds.dims[0][0].name.endswith("series/time")
         assert ds.dims[1][0].name.endswith("series/theta")
         assert f["synthetic/series/theta"].shape == (8,)
+    import xarray as xr
+
+    with xr.open_dataset(
+        path, group="synthetic/series", engine="h5netcdf", phony_dims="sort"
+    ) as ds:
+        assert ds["fatigue_stress_top"].dims == ("time", "theta")
+        assert ds["probe_bending_moment"].dims == ("time", "location")
 
 
 def test_weighted_totals_normalise_weights():
