@@ -243,6 +243,15 @@ def fatigue_summary(result: Result, params: FatigueParameters) -> FatigueOutput:
             f"{result.name}: probe arrays must be ({time.size}, {k}) and probe_z ({k},) "
             f"(got {tension.shape}, {moment.shape}, {z.shape})"
         )
+    recorded = result.static.get("probe_elevation")
+    expected = np.array([location.elevation for location in params.locations])
+    if recorded is not None and (
+        np.shape(recorded) != expected.shape or not np.allclose(recorded, expected, atol=1e-6)
+    ):
+        raise ValueError(
+            f"{result.name}: probe_elevation {np.asarray(recorded).tolist()} m does not match "
+            f"the fatigue locations {expected.tolist()} m"
+        )
     summary: dict[str, Any] = {
         "fatigue_window": window,
         "fatigue_sn_curve": params.curve.name,

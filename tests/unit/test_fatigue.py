@@ -136,6 +136,14 @@ def test_scf_and_design_factor():
     assert scaled["fatigue_life_years_top"] == pytest.approx(life, rel=1e-12)
 
 
+def test_probe_elevations_must_match_the_locations():
+    t = np.arange(0.0, 10.0, 0.1)
+    result = _result(np.ones((t.size, 2)), np.zeros((t.size, 2)), np.array([-10.0, -1000.0]), 0.1)
+    result.static["probe_elevation"] = np.array([1490.0, 400.0])
+    with pytest.raises(ValueError, match=r"probe_elevation \[1490.0, 400.0\] m does not match"):
+        fatigue_summary(result, _params())
+
+
 def test_missing_series_message():
     result = Result("r", np.zeros(2), series={"time": np.zeros(2)})
     with pytest.raises(ValueError, match="fatigue needs series .*missing: tension"):

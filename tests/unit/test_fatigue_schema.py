@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from tensim.case.load import load_case
@@ -22,8 +23,6 @@ def test_defaults_and_parameters(cases_dir):
     assert params.thickness_factor == 1.0  # 12.7 mm < 25 mm
     assert (params.n_points, params.scf, params.design_factor) == (8, 1.0, 1.0)
     assert params.curve.log_a1 == 11.764
-    import numpy as np
-
     assert probe_interpolation(case, np.array([0.0, 1000.0, 1500.0])) == [(1, 0.98)]
 
 
