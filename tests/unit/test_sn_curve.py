@@ -28,7 +28,8 @@ MPA = 1e6
 
 
 def test_curve_d_check_values():
-    """SPEC check values of curve D (air, seawater CP, free corrosion) and k = 0.20."""
+    """Check values of curve D (air, seawater CP, free corrosion) and k = 0.20
+    (docs/fatigue.md#s-n-curves)."""
     air = dnv_curve("D", "air")
     assert (air.m1, air.log_a1, air.m2, air.log_a2, air.k) == (3.0, 12.164, 5.0, 15.606, 0.20)
     assert air.switch_cycles == 1e7
@@ -115,22 +116,22 @@ def test_two_blocks_on_both_slopes():
     assert damage == pytest.approx(expected, rel=1e-9)
 
 
-def test_spec_closed_form_regular1():
-    """SPEC closed form: 0.877 MN over A_s = 0.020775 m2 is 42.2 MPa; at 0.1 Hz on curve D
-    seawater CP: N = 3.02e7, 1.19e-5 per hour, 9.6 years; 0.449 MN gives 4.2e-7 per hour;
-    the ratio is (0.877/0.449)^5 = 28.4. Quoted to the SPEC's 3 digits."""
+def test_closed_form_regular1():
+    """Closed form (docs/fatigue.md#damage): 0.877 MN over A_s = 0.020775 m2 is 42.2 MPa;
+    at 0.1 Hz on curve D seawater CP: N = 3.02e7, 1.19e-5 per hour, 9.6 years; 0.449 MN gives 4.2e-7 per hour;
+    the ratio is (0.877/0.449)^5 = 28.4. Quoted there to 3 digits."""
     area = math.pi / 4 * (0.5334**2 - 0.508**2)
     assert area == pytest.approx(0.020775, abs=5e-7)
     curve = dnv_curve("D", "seawater_cp")
     per_hour = 0.1 * HOUR  # cycles in one hour at 0.1 Hz
     hyst = 0.877e6 / area
     assert hyst / MPA == pytest.approx(42.2, abs=0.05)
-    # 42.21 MPa exactly (the SPEC rounds to 42.2, then N to 3 digits): 0.3 % apart
+    # 42.21 MPa exactly (the quoted 42.2 is rounded, then N to 3 digits): 0.3 % apart
     assert curve.cycles_to_failure(np.array([hyst]))[0] == pytest.approx(3.02e7, rel=5e-3)
     signal = _sine(int(per_hour), 0.5 * hyst)
     d_h = miner_damage(*rainflow_cycles(signal), curve)
     assert d_h == pytest.approx(1.19e-5, rel=5e-3)
-    # 1 / (1.196e-5 x 8766 h) = 9.54 years at the exact area; the SPEC's 9.6 is 1/(1.19e-5 ...)
+    # 1 / (1.196e-5 x 8766 h) = 9.54 years at the exact area; the quoted 9.6 is 1/(1.19e-5 ...)
     assert life_years(d_h) == pytest.approx(1.0 / (d_h * 8766.0), rel=1e-12)
     assert life_years(d_h) == pytest.approx(9.6, abs=0.1)
     nonlinear = miner_damage(*rainflow_cycles(_sine(int(per_hour), 0.5 * 0.449e6 / area)), curve)
@@ -144,7 +145,7 @@ def test_the_brief_sine_42_2_mpa_at_0_1_hz():
     ranges, counts = rainflow_cycles(_sine(360, 0.5 * 42.2 * MPA))
     damage = miner_damage(ranges, counts, dnv_curve("D", "seawater_cp"))
     assert damage == pytest.approx(360 / (10**15.606 * 42.2**-5), rel=1e-12)
-    assert damage == pytest.approx(1.19e-5, rel=5e-3)  # SPEC's 3 digits
+    assert damage == pytest.approx(1.19e-5, rel=5e-3)  # quoted to 3 digits
 
 
 def test_user_curve_switch_from_intersection():
