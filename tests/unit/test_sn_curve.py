@@ -118,8 +118,8 @@ def test_two_blocks_on_both_slopes():
 
 def test_closed_form_regular1():
     """Closed form (docs/fatigue.md#damage): 0.877 MN over A_s = 0.020775 m2 is 42.2 MPa;
-    at 0.1 Hz on curve D seawater CP: N = 3.02e7, 1.19e-5 per hour, 9.6 years; 0.449 MN gives 4.2e-7 per hour;
-    the ratio is (0.877/0.449)^5 = 28.4. Quoted there to 3 digits."""
+    at 0.1 Hz on curve D seawater CP: N = 3.02e7, 1.19e-5 per hour, 9.6 years; 0.449 MN
+    gives 4.2e-7 per hour; the ratio is (0.877/0.449)^5 = 28.4. Quoted there to 3 digits."""
     area = math.pi / 4 * (0.5334**2 - 0.508**2)
     assert area == pytest.approx(0.020775, abs=5e-7)
     curve = dnv_curve("D", "seawater_cp")
