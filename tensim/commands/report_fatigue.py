@@ -85,8 +85,8 @@ def closed_form_rows(
         rows.append(
             Row(
                 f"{model}: axial closed form, damage per hour (stress range)",
-                f"{damage[model]:.3g} ({paper_range / area / MPA:.1f} MPa)",
-                f"{ours:.3g} ({float(summaries[model]['tension_range']) / area / MPA:.1f} MPa)",
+                f"{damage[model]:.2e} ({paper_range / area / MPA:.1f} MPa)",
+                f"{ours:.2e} ({float(summaries[model]['tension_range']) / area / MPA:.1f} MPa)",
                 "-",
                 "-",
                 None,
@@ -133,7 +133,7 @@ def fatigue_section(
                 Row(
                     f"{loc.name} ({loc.elevation:g} m): {model} damage per hour, life",
                     "-",
-                    f"{damage[model]:.3g} /h, "
+                    f"{damage[model]:.2e} /h, "
                     f"{life_years(damage[model], params.design_factor):.3g} years",
                     "-",
                     "-",
