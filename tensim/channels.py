@@ -59,16 +59,54 @@ CHANNELS: dict[str, tuple[str, str, tuple[str, ...]]] = {
         "riser node elevation: unstretched arc length above the wellhead",
         ("node",),
     ),
+    # per-step series and fatigue outputs (docs/fatigue.md#outputs)
+    "probe_effective_tension": (
+        "N",
+        "effective tension at the fatigue locations",
+        ("time", "location"),
+    ),
+    "probe_bending_moment": (
+        "N m",
+        "signed bending moment at the fatigue locations",
+        ("time", "location"),
+    ),
     "probe_elevation": (
         "m",
-        "riser probe elevation above the wellhead, unstretched",
+        "fatigue location elevation above the wellhead, unstretched",
         ("location",),
     ),
-    "probe_z": ("m", "riser probe height z at rest", ("location",)),
+    "probe_z": (
+        "m",
+        "fatigue location static depth, negative below the mean water level",
+        ("location",),
+    ),
+    "location": ("1", "fatigue location index, in the order of fatigue.locations", ("location",)),
+    "theta": (
+        "rad",
+        "angle around the riser wall from the tension side of a positive moment",
+        ("theta",),
+    ),
+    "tension_cycles": ("1", "rainflow cycles of the tensioner tension per range bin", ("bin",)),
+    "tension_cycle_range": ("N", "tension cycle-range bin edges", ("bin_edge",)),
 }
 
 PREFIXED: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "mooring_tension_": ("N", "fairlead tension of mooring line", TIME),
+}
+#: Families named by a fatigue location (``fatigue_stress_riser_top``).
+NAMED: dict[str, tuple[str, str, tuple[str, ...]]] = {
+    "fatigue_stress_": ("Pa", "fatigue fibre stress at location", ("time", "theta")),
+    "fatigue_damage_": ("1/h", "fatigue damage per hour at each point of location", ("theta",)),
+    "stress_cycles_": (
+        "1",
+        "rainflow stress cycles per range bin, worst point of location",
+        ("bin",),
+    ),
+    "stress_cycle_range_": (
+        "Pa",
+        "stress cycle-range bin edges, worst point of location",
+        ("bin_edge",),
+    ),
 }
 
 #: Coordinate variables: name -> (units, long name, dimensions). A name equal to its only
@@ -103,6 +141,9 @@ def _entry(name: str) -> tuple[str, str, tuple[str, ...]]:
         return COORDINATES[name]
     for prefix, (units, long_name, dims) in PREFIXED.items():
         if name.startswith(prefix) and name[len(prefix) :].isdigit():
+            return units, f"{long_name} {name[len(prefix) :]}", dims
+    for prefix, (units, long_name, dims) in NAMED.items():
+        if name.startswith(prefix) and name[len(prefix) :].isidentifier():
             return units, f"{long_name} {name[len(prefix) :]}", dims
     raise KeyError(f"channel {name!r} is not in tensim.channels.CHANNELS")
 

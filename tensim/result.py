@@ -31,6 +31,10 @@ class Result:
     Each channel's dimensions are those of :mod:`tensim.channels`; :meth:`coordinates` gives
     their coordinate values and :meth:`to_xarray` the labelled dataset (the same one
     ``xarray.open_dataset(file, group=name, engine="h5netcdf")`` reads from its HDF5 file).
+    ``series`` holds per-solver-step records over the statistics window
+    (``t >= output.transient``): ``series["time"]`` [s] and arrays whose first axis is that
+    time (``tension``, ``stroke``, ``probe_effective_tension``, ``probe_bending_moment``,
+    ``fatigue_stress_*``; see ``docs/fatigue.md#inputs``).
     """
 
     name: str
@@ -39,8 +43,6 @@ class Result:
     summary: dict[str, Any] = field(default_factory=dict)
     metadata: dict[str, Any] = field(default_factory=dict)
     static: dict[str, np.ndarray] = field(default_factory=dict)
-    #: Per-solver-step records of the statistics window (``time`` on the solver's step):
-    #: ``tension``, ``stroke``, ``probe_effective_tension``, ``probe_bending_moment``.
     series: dict[str, np.ndarray] = field(default_factory=dict)
 
     def __post_init__(self) -> None:

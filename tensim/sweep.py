@@ -13,6 +13,9 @@ another worker, and a point whose workers keep dying (``KilledWorker``), or any 
 error that escapes :func:`run_point`, becomes a ``failed`` row with the reason while the
 others complete. A killed client leaves complete files and rows only (atomic writes), and
 the same command resumes.
+
+When the rows carry fatigue damage, ``fatigue_totals.csv`` holds the weighted total per
+location (weights normalised to sum 1; ``docs/fatigue.md#scatter-diagram``).
 """
 
 from __future__ import annotations
@@ -318,6 +321,17 @@ def _existing_rows(summary: Path) -> dict[str, dict[str, Any]]:
     return {row["case"]: dict(row) for row in read_summary(summary)}
 
 
+def write_fatigue_totals(rows: list[dict[str, Any]], out_dir: Path) -> Path | None:
+    """``out_dir/fatigue_totals.csv``: weighted damage per hour and life per fatigue location
+    (:func:`tensim.post.fatigue.weighted_totals`); None when no row has fatigue columns."""
+    if not any(key.startswith("fatigue_damage_per_hour_") for row in rows for key in row):
+        return None
+    from tensim.io.summary import write_rows
+    from tensim.post.fatigue import weighted_totals
+
+    return write_rows(weighted_totals(rows), out_dir / "fatigue_totals.csv")
+
+
 def run_sweep(
     case_path: Path,
     points: list[Point],
@@ -352,6 +366,7 @@ def run_sweep(
 
     def flush() -> None:
         write_summary([r for r in rows if r is not None], summary_path)
+        write_fatigue_totals([r for r in rows if r is not None], out_dir)
 
     if todo:
         submit = executor(workers or os.cpu_count() or 1, scheduler, local_cluster)

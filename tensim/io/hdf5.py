@@ -11,6 +11,10 @@ Layout::
         node_z, ...   auxiliary coordinates (z at rest) on their dimension
         <channel>     (time, ...) units, long_name, dimensions from tensim.channels
         static/<name> time-independent arrays (riser_node_z, riser_node_elevation)
+        series/       per-solver-step records of the statistics window (write_series):
+          time        (m,)        dimension scale "time"
+          theta       (p,)        dimension scale "theta" (when static has theta)
+          <name>      (m, ...)    fatigue_stress_<location> is (time, theta)
 
 Every dataset of the run group is attached to HDF5 dimension scales named as in
 :mod:`tensim.channels`, so ``xarray.open_dataset(path, group=<run name>,
@@ -69,6 +73,54 @@ def _write(result: Result, target: Any) -> None:
             for name, data in result.static.items():
                 ds = static.create_dataset(name, data=data)
                 ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+        if result.series:
+            write_series(group, result.series, result.static.get("theta"))
+
+
+def write_series(group: h5py.Group, series: dict[str, np.ndarray], theta: Any = None) -> None:
+    """Write per-step ``series`` (with its own ``time``) into ``group/series``.
+
+    ``time`` is a dimension scale of axis 0; axis 1 of ``fatigue_stress_*`` is the ``theta``
+    [rad] scale (when given) and of ``probe_*`` a ``location`` index scale, so xarray
+    (h5netcdf) reads them as (time, theta) and (time, location); other arrays of more than
+    one axis carry no scales (h5netcdf refuses a mix). Units from :mod:`tensim.channels`.
+    """
+    sub = group.create_group("series")
+    scales = {"time": _scale(sub, "time", np.asarray(series["time"]))}
+    if theta is not None:
+        scales["theta"] = _scale(sub, "theta", np.asarray(theta))
+    for name, data in series.items():
+        if name == "time":
+            continue
+        data = np.asarray(data)
+        ds = sub.create_dataset(name, data=data, compression="gzip", compression_opts=1)
+        ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+        second = None
+        if data.ndim == 2 and name.startswith("fatigue_stress_"):
+            second = scales.get("theta")
+        elif data.ndim == 2 and name.startswith("probe_"):
+            if "location" not in scales:
+                scales["location"] = _scale(sub, "location", np.arange(data.shape[1]))
+            second = scales["location"]
+        if data.ndim == 1 or second is not None:
+            ds.dims[0].attach_scale(scales["time"])
+        if second is not None:
+            ds.dims[1].attach_scale(second)
+
+
+def _scale(group: h5py.Group, name: str, data: np.ndarray) -> h5py.Dataset:
+    ds = group.create_dataset(name, data=data)
+    ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+    ds.make_scale(name)
+    return ds
+
+
+def read_series(group: h5py.Group) -> dict[str, np.ndarray]:
+    """The ``series`` subgroup written by :func:`write_series` (the ``theta`` and
+    ``location`` scales left out: ``theta`` is in ``static``); empty when absent."""
+    if "series" not in group:
+        return {}
+    return {k: np.asarray(v) for k, v in group["series"].items() if k not in ("theta", "location")}
 
 
 def _write_coordinates(group: h5py.Group, result: Result) -> dict[str, h5py.Dataset]:
@@ -141,7 +193,10 @@ def read_result(path: str | Path) -> Result:
             if k not in COORDINATES and isinstance(group[k], h5py.Dataset)
         }
         static = {k: np.asarray(v) for k, v in group["static"].items()} if "static" in group else {}
-        return Result(names[0], np.asarray(group["time"]), channels, summary, metadata, static)
+        series = read_series(group)
+        return Result(
+            names[0], np.asarray(group["time"]), channels, summary, metadata, static, series
+        )
 
 
 def is_complete(path: Path) -> bool:

@@ -194,19 +194,21 @@ def _riser_fluid(
 
 def probe_nodes(arc_length: np.ndarray, elevation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(lower node, weight of the node above) [-] of each elevation [m] along the unstretched
-    riser (``arc_length`` of the nodes from the wellhead): linear interpolation."""
-    elevation = np.asarray(elevation, dtype=float)
-    node = np.clip(np.searchsorted(arc_length, elevation, side="right") - 1, 0, arc_length.size - 2)
-    weight = (elevation - arc_length[node]) / (arc_length[node + 1] - arc_length[node])
-    return node.astype(np.int64), np.clip(weight, 0.0, 1.0)
+    riser (``arc_length`` of the nodes from the wellhead): linear interpolation
+    (:func:`tensim.post.fatigue.probe_weights`)."""
+    from tensim.post.fatigue import probe_weights
+
+    pairs = [probe_weights(arc_length, float(e)) for e in np.asarray(elevation, dtype=float)]
+    node = np.array([p[0] for p in pairs], dtype=np.int64)
+    weight = np.array([p[1] for p in pairs], dtype=float)
+    return node, weight
 
 
 def _probe_elevations(case: Case) -> np.ndarray:
     """Elevations [m] of the riser probes: the fatigue locations of the case, if any."""
-    fatigue = getattr(case, "fatigue", None)
-    if fatigue is None:
+    if case.fatigue is None:
         return np.zeros(0)
-    return np.array([location.elevation for location in fatigue.locations], dtype=float)
+    return np.array([location.elevation for location in case.fatigue.locations], dtype=float)
 
 
 def _mooring(case: Case) -> MooringSystem | None:
