@@ -45,10 +45,11 @@ LOG = logging.getLogger(__name__)
 MN = 1e6
 QUICK = ("solver.duration=300", "output.transient=200")
 QUICK_IRREGULAR = ("solver.duration=300", "output.transient=100")
-CONVERGENCE = {
+CONVERGENCE = {  # the default integrator at its automatic step (20 ms), the step halved,
+    # and the riser elements doubled at the automatic step
     "base": QUICK,
-    "half_dt": (*QUICK, "solver.dt=0.001"),
-    "double_elements": (*QUICK, "solver.dt=0.001", "riser.n_elements=120"),
+    "half_dt": (*QUICK, "solver.dt=0.01"),
+    "double_elements": (*QUICK, "riser.n_elements=120"),
 }
 Runner = Callable[..., Result]  # runner(case_name, *overrides) -> Result
 
@@ -134,7 +135,6 @@ def _figures_coupled(
 ) -> list[str]:
     r1 = {m: runs[("regular1", m, 0)] for m in MODELS}
     irr = {m: runs[("irregular", m, 1)] for m in MODELS}
-    waves = tensim.load_case(cases_dir / "irregular.yaml").waves
     files = [
         figs.tension_and(
             r1["hysteretic"],
@@ -159,7 +159,9 @@ def _figures_coupled(
             {"regular1": r1["hysteretic"], "regular2": runs[("regular2", "hysteretic", 0)]},
             out / "fig12_regular_waves.png",
         ),
-        figs.fig13_spectrum(irr["hysteretic"], waves, out / "fig13_pm_spectrum.png"),
+        figs.fig13_spectrum(
+            irr["hysteretic"], irr["hysteretic"].metadata["waves"], out / "fig13_pm_spectrum.png"
+        ),
         figs.tension_and(
             irr["hysteretic"],
             "relative_displacement",
@@ -183,6 +185,11 @@ def _figures_coupled(
     return [f"![{name}]({name})\n" for name in files]
 
 
+def runs_step(runs: dict) -> float:
+    """The solver step [s] of the shipped runs (``solver.dt: auto`` resolves per run)."""
+    return float(next(iter(runs.values())).summary.get("solver_dt", float("nan")))
+
+
 def coupled_section(
     run: Runner, out: Path, quick: bool, seeds: int, cases_dir: Path
 ) -> tuple[list[str], dict]:
@@ -199,7 +206,7 @@ def coupled_section(
         "## Coupled cases (paper Sec. 4)",
         "",
         f"Shipped cases, statistics over {window} on every solver step (dt "
-        f"{base.solver.dt * 1e3:g} ms, riser {base.riser.n_elements} {base.riser.grading} "
+        f"{runs_step(runs) * 1e3:g} ms, riser {base.riser.n_elements} {base.riser.grading} "
         f"elements), 3 cylinders at 6.17 MN (calibrated to the paper). Irregular: {seeds} seed(s).",
         "",
         "### Tension targets",

@@ -263,7 +263,7 @@ def convergence_rows(results: Mapping[str, Result]) -> list[Row]:
         ),
     }
     rows = []
-    for name, reference in (("half_dt", "base"), ("double_elements", "half_dt")):
+    for name, reference in (("half_dt", "base"), ("double_elements", "base")):
         for label, get in quantities.items():
             ref, value = get(results[reference].summary), get(results[name].summary)
             change = value / ref - 1

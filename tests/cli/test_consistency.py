@@ -65,7 +65,7 @@ REFUSED = [
     (
         "riser-too-short",
         "regular1.yaml",
-        ["riser.length=10"],
+        ["riser.length=10", "fatigue=null"],
         r"riser\.length: the riser does not span(.|\n)*length 10 m(.|\n)*1497\.99 m below",
     ),
     (
