@@ -12,6 +12,7 @@ from typing import Literal
 
 from pydantic import Field, PrivateAttr, model_validator
 
+from tensim.case.disconnect_schema import DisconnectSection, MudSection, check_disconnect_case
 from tensim.case.mooring_schema import MooringSection
 from tensim.case.platform_schema import PlatformSection
 from tensim.case.riser_schema import RiserSection
@@ -87,6 +88,8 @@ class Case(StrictModel):
     mooring: MooringSection | None = None
     solver: SolverSection = SolverSection()
     output: OutputSection = OutputSection()
+    disconnect: DisconnectSection | None = None
+    mud: MudSection | None = None
     _source: str = PrivateAttr(default="")
 
     @property
@@ -107,6 +110,14 @@ class Case(StrictModel):
             raise ValueError(
                 f"output.dt must be >= solver.dt (got {self.output.dt} s < {self.solver.dt} s)"
             )
+        check_disconnect_case(
+            self.disconnect,
+            self.solver.duration,
+            self.mud,
+            self.platform is not None and self.tensioner is not None and self.riser is not None,
+            self.riser.internal_fluid_density if self.riser is not None else None,
+            self.tensioner is not None and self.tensioner.anti_recoil is not None,
+        )
         return self
 
     @property

@@ -7,6 +7,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from tensim.case.disconnect_schema import AntiRecoil
 from tensim.case.types import (
     Damping,
     Force,
@@ -101,6 +102,7 @@ class TensionerSection(StrictModel):
     lp_gas: Gas = Gas(volume=2.250, pressure=0.1e6)
     gas_exponent: float = Field(1.4, ge=1.0, le=1.67)
     friction: Friction = Friction()
+    anti_recoil: AntiRecoil | None = None  # with a disconnect only
 
     @model_validator(mode="after")
     def _consistent(self) -> TensionerSection:

@@ -1,0 +1,163 @@
+"""The implicit axial solve of the released riser (docs/theory.md#release-time-step).
+
+After the LMRP is released the riser's bottom node is free vertically: the block-tridiagonal
+system of :mod:`tensim.solver.imex_axial` gains node 0's vertical degree of freedom (its
+horizontal one stays fixed: the LMRP's lateral motion is not modelled). The trapezoidal
+scheme, the block Thomas algorithm and the ring's Delassus scalar are those of
+:func:`tensim.solver.imex_axial.implicit_axial_solve`, which this reproduces exactly with
+``free_bottom = False``.
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+from tensim.solver.imex_axial import _element_blocks
+
+
+@njit(cache=True)
+def implicit_axial_solve_free(
+    h,
+    free_bottom,
+    vx,
+    vz,
+    tangent_x,
+    tangent_z,
+    length,
+    tension,
+    stiffness,
+    damping,
+    node_mass,
+    added_mass,
+    rhs_x,
+    rhs_z,
+    top_dx,
+    top_dvx,
+    dvx,
+    dvz,
+    unit_x,
+    unit_z,
+    work,
+):
+    """:func:`tensim.solver.imex_axial.implicit_axial_solve` with node 0's vertical degree
+    of freedom free when ``free_bottom`` (the released LMRP; its horizontal motion stays
+    fixed), identical to it otherwise.
+
+    Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
+
+    ``rhs_x``, ``rhs_z`` (N+1,) hold ``H (F_slow + F_ax(n))`` [N s] on entry (the ring's
+    vertical entry includes ``H`` times the tensioner's hydraulic force); the known-motion
+    terms are added here. Element arrays (N,) come from
+    :func:`tensim.physics.riser.axial_forces_into` at the start of the step;
+    ``stiffness`` = EA/l0 [N/m], ``damping`` [N s/m]. ``top_dx`` [m] / ``top_dvx`` [m/s]:
+    the prescribed horizontal displacement and velocity change of the top node. Writes
+    ``dv`` for the step without friction into ``dvx``, ``dvz`` and ``S^-1 e`` into
+    ``unit_x``, ``unit_z`` (node 0 and the top node's horizontal entries 0); returns the
+    Delassus scalar ``w`` [1/kg]. ``work`` is (N+1, 12) scratch.
+    """
+    n = vx.size - 1
+    # known-motion terms: dr0 = H v (free) / top_dx (top, horizontal); dv0 = top_dvx (top)
+    for j in range(n):
+        s = _element_blocks(
+            tangent_x[j], tangent_z[j], length[j], tension[j], stiffness[j], damping[j], h
+        )
+        ax, axz, az, dx_, dxz = s[3], s[4], s[5], s[6], s[7]
+        r0x_a = 0.0 if j == 0 else h * vx[j]
+        r0z_a = h * vz[j] if (j > 0 or free_bottom) else 0.0
+        r0x_b = top_dx if j + 1 == n else h * vx[j + 1]
+        r0z_b = h * vz[j + 1]
+        v0x_b = top_dvx if j + 1 == n else 0.0
+        drx, drz = r0x_b - r0x_a, r0z_b - r0z_a
+        fx = 0.5 * h * (ax * drx + axz * drz + dx_ * v0x_b)
+        fz = 0.5 * h * (axz * drx + az * drz + dxz * v0x_b)
+        rhs_x[j] += fx
+        rhs_z[j] += fz
+        rhs_x[j + 1] -= fx
+        rhs_z[j + 1] -= fz
+    # block Thomas over nodes 1..n; work columns: 0-3 inverse of the reduced diagonal,
+    # 4-7 upper block S_{i,i+1}, 8-9 reduced right side
+    first = 0 if free_bottom else 1
+    for i in range(first, n + 1):
+        if i > 0:
+            below = _element_blocks(
+                tangent_x[i - 1],
+                tangent_z[i - 1],
+                length[i - 1],
+                tension[i - 1],
+                stiffness[i - 1],
+                damping[i - 1],
+                h,
+            )
+            tx = tangent_x[i - 1]
+            tz = tangent_z[i - 1]
+        else:  # the free bottom node: no element below
+            below = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            tx, tz = 0.0, 0.0
+        if i < n:
+            above = _element_blocks(
+                tangent_x[i], tangent_z[i], length[i], tension[i], stiffness[i], damping[i], h
+            )
+            tx += tangent_x[i]
+            tz += tangent_z[i]
+            sa_xx, sa_xz, sa_zz = above[0], above[1], above[2]
+        else:
+            sa_xx, sa_xz, sa_zz = 0.0, 0.0, 0.0
+        norm2 = tx * tx + tz * tz
+        m, ma = node_mass[i], added_mass[i]
+        d00 = m + ma * (1.0 - tx * tx / norm2) + below[0] + sa_xx
+        d01 = -ma * tx * tz / norm2 + below[1] + sa_xz
+        d11 = m + ma * (1.0 - tz * tz / norm2) + below[2] + sa_zz
+        d10 = d01
+        b0, b1 = rhs_x[i], rhs_z[i]
+        # lower block L_i = S_{i,i-1} = -S_below; at the top node its horizontal row is 0
+        l00, l01, l10, l11 = -below[0], -below[1], -below[1], -below[2]
+        if i == n or i == 0:  # horizontal motion prescribed: trivial first row and column
+            d00, d01, d10 = 1.0, 0.0, 0.0
+            l00, l01 = 0.0, 0.0
+            b0 = 0.0
+        if i > first:
+            p = i - 1
+            i00, i01, i10, i11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
+            u00, u01, u10, u11 = work[p, 4], work[p, 5], work[p, 6], work[p, 7]
+            # G = L D'^-1
+            g00 = l00 * i00 + l01 * i10
+            g01 = l00 * i01 + l01 * i11
+            g10 = l10 * i00 + l11 * i10
+            g11 = l10 * i01 + l11 * i11
+            d00 -= g00 * u00 + g01 * u10
+            d01 -= g00 * u01 + g01 * u11
+            d10 -= g10 * u00 + g11 * u10
+            d11 -= g10 * u01 + g11 * u11
+            b0 -= g00 * work[p, 8] + g01 * work[p, 9]
+            b1 -= g10 * work[p, 8] + g11 * work[p, 9]
+        det = d00 * d11 - d01 * d10
+        work[i, 0], work[i, 1] = d11 / det, -d01 / det
+        work[i, 2], work[i, 3] = -d10 / det, d00 / det
+        # upper block U_i = S_{i,i+1} = -S_above; towards the top node its first column is 0
+        work[i, 4], work[i, 5] = -sa_xx, -sa_xz
+        work[i, 6], work[i, 7] = -sa_xz, -sa_zz
+        if i == n - 1:
+            work[i, 4], work[i, 6] = 0.0, 0.0
+        if i == 0:  # the bottom node's horizontal row is trivial
+            work[i, 4], work[i, 5] = 0.0, 0.0
+        work[i, 8], work[i, 9] = b0, b1
+    # back substitution for the right side and for the unit ring load
+    next_x, next_z, next_ux, next_uz = 0.0, 0.0, 0.0, 0.0
+    for i in range(n, first - 1, -1):
+        r0, r1 = work[i, 8], work[i, 9]
+        e0, e1 = 0.0, 1.0 if i == n else 0.0
+        if i < n:
+            r0 -= work[i, 4] * next_x + work[i, 5] * next_z
+            r1 -= work[i, 6] * next_x + work[i, 7] * next_z
+            e0 -= work[i, 4] * next_ux + work[i, 5] * next_uz
+            e1 -= work[i, 6] * next_ux + work[i, 7] * next_uz
+        next_x = work[i, 0] * r0 + work[i, 1] * r1
+        next_z = work[i, 2] * r0 + work[i, 3] * r1
+        next_ux = work[i, 0] * e0 + work[i, 1] * e1
+        next_uz = work[i, 2] * e0 + work[i, 3] * e1
+        dvx[i], dvz[i], unit_x[i], unit_z[i] = next_x, next_z, next_ux, next_uz
+    dvx[0], unit_x[0] = 0.0, 0.0
+    if not free_bottom:
+        dvz[0], unit_z[0] = 0.0, 0.0
+    dvx[n], unit_x[n] = 0.0, 0.0
+    return unit_z[n]
