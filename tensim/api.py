@@ -29,6 +29,10 @@ def _solver_for(case: Case) -> Any:
         from tensim.solver.prescribed import run_prescribed_stroke
 
         return run_prescribed_stroke
+    if kind == "coupled" and case.disconnect is not None:  # docs/theory.md#emergency-disconnect
+        from tensim.solver.disconnect import run_disconnect
+
+        return run_disconnect
     if kind == "coupled":
         from tensim.solver.coupled import run_coupled
 

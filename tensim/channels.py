@@ -6,6 +6,8 @@ Numbered families (``mooring_tension_1`` ...) are matched by prefix.
 
 from __future__ import annotations
 
+from tensim.channels_disconnect import DISCONNECT_CHANNELS
+
 CHANNELS: dict[str, tuple[str, str]] = {
     "time": ("s", "simulated time"),
     "stroke": ("m", "tensioner stroke from mid-stroke, positive platform up relative to riser"),
@@ -38,6 +40,8 @@ CHANNELS: dict[str, tuple[str, str]] = {
     "probe_elevation": ("m", "riser probe elevation above the wellhead, unstretched"),
     "probe_z": ("m", "riser probe elevation at rest"),
 }
+
+CHANNELS.update(DISCONNECT_CHANNELS)
 
 PREFIXED: dict[str, tuple[str, str]] = {
     "mooring_tension_": ("N", "fairlead tension of mooring line"),

@@ -109,6 +109,7 @@ class DisconnectSection(StrictModel):
     safe_clearance: Positive[Length] = 5.0
     contact_stiffness: Positive[Stiffness] = 1.0e8
     contact_damping: NonNegative[Damping] = 0.0
+    riser_yield_strength: Positive[Pressure] = 552.0e6  # X80, assumed: collapse check
     criteria: tuple[Criterion, ...] = CRITERIA
 
     @model_validator(mode="after")

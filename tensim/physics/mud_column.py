@@ -25,7 +25,10 @@ from __future__ import annotations
 
 import math
 
+from numba.extending import register_jitable
 
+
+@register_jitable
 def darcy_factor_raw(reynolds, constant):
     """Darcy friction factor [-]: ``constant`` if >= 0, else Churchill (1977), smooth pipe:
     ``8 [(8/Re)^12 + (A + B)^-1.5]^(1/12)``, ``A = (2.457 ln(1 / (7/Re)^0.9))^16``,

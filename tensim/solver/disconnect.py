@@ -1,0 +1,416 @@
+"""Emergency-disconnect runs (docs/theory.md#emergency-disconnect): the connected coupled run
+to the release, then the released riser with the LMRP, valve and mud column.
+
+The connected part is :func:`tensim.solver.imex_kernel.run_imex`, unchanged, on a resumable
+state; :class:`ConnectedState` is that state at ``disconnect.settle_time`` (or the release
+time), which a phase study copies so that every phase branches from one steady state. From
+the release :func:`tensim.solver.release_kernel.run_release` advances the same state with the
+released model (docs/theory.md#lmrp-release), on a short step while the release transient
+lasts (docs/theory.md#release-time-step).
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import time as wallclock
+from dataclasses import dataclass
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from tensim.case.schema import Case
+from tensim.errors import RunError
+from tensim.physics.lmrp import lmrp_properties
+from tensim.result import Result
+from tensim.solver import coupled_kernel as kernel
+from tensim.solver import imex_inputs as inputs
+from tensim.solver import imex_kernel
+from tensim.solver import release_kernel as rk
+from tensim.solver.coupled_model import CoupledModel, build_coupled_model
+
+
+class Release(NamedTuple):
+    """Inputs of the released phase (SI); ``caps`` (n,) is scratch of the valve's cap."""
+
+    t_release: float
+    ramp: float
+    sub: int  # sub-steps per outer step while resolving the release
+    i_fine_end: int
+    lmrp_weight: float
+    lmrp_cd: float
+    lmrp_area: float
+    contact_k: float
+    contact_c: float
+    safe_clearance: float
+    rho_w: float
+    g: float
+    has_valve: bool
+    open_area: float
+    min_area: float
+    cd: float
+    lag: float
+    closing_time: float
+    trigger: int  # 0 none, 1 command, 2 stroke rate
+    threshold: float
+    rho_oil: float
+    k_line: float
+    line_area: float
+    p_floor: float
+    column: bool
+    rho_mud: float
+    bore_area: float
+    bore_diameter: float
+    viscosity: float
+    darcy: float  # < 0: Churchill
+    k_exit: float
+    collapse_pressure: float
+    caps: np.ndarray
+
+
+@dataclass
+class ConnectedState:
+    """The connected run advanced to ``step`` (copied before each branch)."""
+
+    step: int
+    state: inputs.State
+    work: inputs.Work
+    outputs: inputs.Outputs
+    tensioner: inputs.Tensioner
+    wall: float
+
+
+def collapse_pressure(outer: float, inner: float, youngs: float, yield_strength: float) -> float:
+    """Elastic-plastic collapse pressure [Pa] (API RP 1111 / 2RD form):
+    ``P_y P_e / sqrt(P_y^2 + P_e^2)``, ``P_e = 2 E (t/D)^3 / (1 - nu^2)``, ``P_y = 2 s_y t/D``,
+    nu = 0.3."""
+    t_over_d = 0.5 * (outer - inner) / outer
+    p_e = 2.0 * youngs * t_over_d**3 / (1.0 - 0.3**2)
+    p_y = 2.0 * yield_strength * t_over_d
+    return p_y * p_e / math.sqrt(p_y**2 + p_e**2)
+
+
+def released_riser(model: CoupledModel, rs: inputs.Riser, column: bool) -> tuple[inputs.Riser, Any]:
+    """The riser inputs after release: steel-only axial mass and weight when the contents are
+    a column (the contents' mass and their weight in excess of the displaced sea water
+    removed), the LMRP's mass and added mass on node 0. Returns (riser, contents per node)."""
+    case = model.case
+    assert case.disconnect is not None and case.riser is not None
+    r = model.riser
+    env = case.environment
+    bore = math.pi / 4.0 * r.inner_diameter**2
+    lumped = np.zeros(r.rest_length.size + 1)
+    lumped[:-1] += 0.5 * r.rest_length
+    lumped[1:] += 0.5 * r.rest_length
+    contents = r.internal_fluid_density * bore * lumped
+    mass = rs.node_mass.copy()
+    weight = rs.node_weight.copy()
+    if column:
+        mass -= contents
+        weight -= contents * env.gravity - env.water_density * bore * env.gravity * rs.wet_length
+    lm = case.disconnect.lmrp
+    added, _ = lmrp_properties(
+        lm.mass, lm.volume, lm.added_mass, lm.submerged_weight, env.water_density, env.gravity
+    )
+    mass[0] += lm.mass + added
+    return rs._replace(node_mass=mass, node_weight=weight), contents
+
+
+def release_inputs(
+    model: CoupledModel, rs_rel: inputs.Riser, t_release: float, i_release: int, n_cyl: int
+) -> Release:
+    """The :class:`Release` tuple of a case at release step ``i_release``."""
+    case = model.case
+    dc, mud, env = case.disconnect, case.mud, case.environment
+    assert dc is not None and case.tensioner is not None and case.riser is not None
+    r = model.riser
+    column = mud is None or mud.model == "column"
+    steel = r.steel_area * case.riser.density
+    impedance = math.sqrt(float(r.axial_stiffness[0]) * steel)
+    top_mass = float(rs_rel.node_mass[-1])
+    rule = top_mass / (5.0 * impedance)
+    if dc.ramp > 0.0:
+        rule = min(rule, dc.ramp / 5.0)
+    sub = max(1, math.ceil(model.dt / rule - 1e-9))
+    wave = math.sqrt(float(r.axial_stiffness[0]) / steel)
+    resolved = (
+        dc.resolved_time if dc.resolved_time is not None else 3.0 * case.riser.length / wave + 1.0
+    )
+    i_fine_end = i_release + math.ceil(resolved / model.dt - 1e-9)
+    lm = dc.lmrp
+    _, weight = lmrp_properties(
+        lm.mass, lm.volume, lm.added_mass, lm.submerged_weight, env.water_density, env.gravity
+    )
+    valve = case.tensioner.anti_recoil
+    trigger = {"none": 0, "command": 1, "stroke_rate": 2}[valve.trigger] if valve else 0
+    line = valve.line_loss if valve is not None else None
+    return Release(
+        t_release,
+        dc.ramp,
+        sub,
+        i_fine_end,
+        weight,
+        lm.drag_coefficient,
+        lm.drag_area,
+        dc.contact_stiffness,
+        dc.contact_damping,
+        dc.safe_clearance,
+        env.water_density,
+        env.gravity,
+        valve is not None,
+        valve.open_area if valve else 1.0,
+        valve.min_area if valve else 1.0,
+        valve.discharge_coefficient if valve else 1.0,
+        valve.lag if valve else 0.0,
+        valve.closing_time if valve else 0.0,
+        trigger,
+        valve.threshold if valve and valve.threshold is not None else math.inf,
+        valve.oil_density if valve else 850.0,
+        line.loss_coefficient if line else 0.0,
+        line.area if line else 1.0,
+        valve.cavitation_pressure if valve else 0.0,
+        column,
+        r.internal_fluid_density,
+        math.pi / 4.0 * r.inner_diameter**2,
+        r.inner_diameter,
+        mud.viscosity if mud is not None else 0.03,
+        mud.darcy_factor if mud is not None and mud.darcy_factor is not None else -1.0,
+        mud.exit_loss if mud is not None else 1.0,
+        collapse_pressure(
+            r.outer_diameter, r.inner_diameter, case.riser.youngs_modulus, dc.riser_yield_strength
+        ),
+        np.zeros(n_cyl),
+    )
+
+
+def _release_scalars(rel: Release, st: inputs.State, rs_contents: np.ndarray) -> np.ndarray:
+    """Initial release scalars: latched height, column at the pipe's velocity, extremes."""
+    rsc = np.zeros(rk.N_RELEASE_SCALARS)
+    rsc[rk.Z_LATCH] = st.rz[0]
+    h0 = float(st.rz[-1] - st.rz[0])
+    rsc[rk.H_MUD] = rsc[rk.H_MUD0] = h0
+    rsc[rk.W_COL] = float(np.sum(rs_contents * st.vz) / np.sum(rs_contents))
+    rsc[rk.T_TRIGGER] = rel.t_release if rel.trigger == 1 else math.inf
+    rsc[rk.AREA] = rel.open_area
+    for slot in (rk.CLEAR_MIN, rk.T_SAFE, rk.STROKE_MIN, rk.TEN_MIN, rk.P_MIN, rk.T_STOP):
+        rsc[slot] = math.inf
+    rsc[rk.TEN_MIN_ELEM] = -1.0
+    return rsc
+
+
+def connection_heave(model: CoupledModel, platform: np.ndarray) -> np.ndarray:
+    """Heave of the tensioner connection point [m] from sampled platform motions (n, 6)."""
+    cx, cy, cz = model.connection
+    return platform[:, 2] + platform[:, 3] * cy - platform[:, 4] * cx + cz
+
+
+def phase_release_time(
+    time: np.ndarray, heave: np.ndarray, period: float, t_fit: float, phase_deg: float, n: int
+) -> float:
+    """First time >= ``t_fit`` [s] at which the first harmonic of ``heave`` (fitted by least
+    squares over the last ``n`` periods before ``t_fit``) has phase ``phase_deg``
+    (0 deg: mean position moving up, ``A sin(w t + phi)``)."""
+    omega = 2.0 * math.pi / period
+    keep = (time > t_fit - n * period - 1e-9) & (time <= t_fit + 1e-9)
+    t = time[keep]
+    basis = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
+    (_, a, b), *_ = np.linalg.lstsq(basis, heave[keep], rcond=None)
+    phi = math.atan2(a, b)
+    now = (omega * t_fit + phi) % (2.0 * math.pi)
+    target = math.radians(phase_deg) % (2.0 * math.pi)
+    return t_fit + ((target - now) % (2.0 * math.pi)) / omega
+
+
+def _set_down_pressure(model: CoupledModel, tension: float) -> float:
+    """HP pre-charge PA0 [Pa] giving the static tension ``tension`` [N] at the operating
+    stroke (the constant ``P V^k`` lowered)."""
+    t = model.tensioner
+    s0 = model.static_stroke
+    per_cylinder = tension / t.n_active
+    lp = float(t.lp_pressure_at(s0)) * t.piston_area
+    return (per_cylinder + lp) / (
+        t.rod_annulus_area * (1.0 - t.rod_annulus_area * s0 / t.hp_volume) ** (-t.gas_exponent)
+    )
+
+
+def run_connected(model: CoupledModel, stop_time: float, compiled: bool = True) -> ConnectedState:
+    """The connected coupled run from rest to ``stop_time`` [s] (set-down applied)."""
+    case = model.case
+    dc = case.disconnect
+    assert dc is not None
+    win = inputs.window(model)
+    ten = inputs.tensioner_inputs(model)
+    pl, mo = inputs.platform_inputs(model), inputs.mooring_inputs(model)
+    rs = inputs.riser_inputs(model, model.probes)
+    st = inputs.initial_state(model, ten)
+    wk = inputs.workspace(model, ten.cyl_x.size)
+    out = inputs.outputs(model, win, model.probes[0].size)
+    function = imex_kernel.run_imex if compiled else imex_kernel.run_imex.py_func
+    i_stop = int(round(stop_time / model.dt))
+    pa0 = float(ten.gas[3])
+    down = dc.set_down
+    i_down = i_stop if down is None else int(round((stop_time - down.duration) / model.dt))
+    target = _set_down_pressure(model, down.tension) if down is not None else pa0
+    started = wallclock.perf_counter()
+    step = 0
+    chunk = max(1, int(round(20.0 / model.dt)))
+    while step < i_stop:
+        if step >= i_down:  # set-down: the pre-charge lowered linearly
+            stop = min(step + 5, i_stop)
+            fraction = (stop - i_down) / max(i_stop - i_down, 1)
+            ten.gas[3] = pa0 + (target - pa0) * fraction
+        else:
+            stop = min(step + chunk, i_down)
+        status, step, detail = function(win, pl, mo, rs, ten, st, wk, out, step, stop)
+        if status != kernel.OK:
+            raise RunError(
+                f"the connected run before the disconnect failed (status {status})",
+                time=step * model.dt,
+                state=f"stroke {detail:.4f} m",
+            )
+    return ConnectedState(step, st, wk, out, ten, wallclock.perf_counter() - started)
+
+
+def branch(model: CoupledModel, connected: ConnectedState, t_release: float) -> Result:
+    """The disconnect at ``t_release`` [s] from a copy of a connected state: the connected run
+    continued to the release step, then the released phase to ``solver.duration``."""
+    cs = copy.deepcopy(connected)
+    win = inputs.window(model)
+    pl, mo = inputs.platform_inputs(model), inputs.mooring_inputs(model)
+    rs = inputs.riser_inputs(model, model.probes)
+    ten, st, wk, out = cs.tensioner, cs.state, cs.work, cs.outputs
+    i_release = max(int(math.ceil(t_release / model.dt - 1e-9)), cs.step)
+    started = wallclock.perf_counter()
+    if i_release > cs.step:
+        status, _, _ = imex_kernel.run_imex(win, pl, mo, rs, ten, st, wk, out, cs.step, i_release)
+        if status != kernel.OK:
+            raise RunError("the connected run before the disconnect failed", time=t_release)
+    t_release = i_release * model.dt
+    column = model.case.mud is None or model.case.mud.model == "column"
+    rs_rel, contents = released_riser(model, rs, column)
+    rel = release_inputs(model, rs_rel, t_release, i_release, ten.cyl_x.size)
+    phi, gamma = model.platform.radiation.discretized(model.dt / rel.sub)
+    pl_fine = pl._replace(phi=np.ascontiguousarray(phi), gamma=np.ascontiguousarray(gamma))
+    rsc = _release_scalars(rel, st, contents)
+    n_out = model.n_steps // model.stride + 1
+    rout = np.full((n_out, len(rk.RELEASE_CHANNELS)), np.nan)
+    trace = np.full(((rel.i_fine_end - i_release) * rel.sub + 1, len(rk.TRACE)), np.nan)
+    status, steps, detail = rk.run_release(
+        win,
+        pl_fine,
+        pl,
+        mo,
+        rs_rel,
+        ten,
+        rel,
+        st,
+        wk,
+        out,
+        rsc,
+        rout,
+        trace,
+        i_release,
+        model.n_steps,
+    )
+    wall = cs.wall + wallclock.perf_counter() - started
+    return _result(model, out, rsc, rout, trace, rel, status, steps, detail, wall)
+
+
+def _result(model, out, rsc, rout, trace, rel, status, steps, detail, wall) -> Result:
+    from tensim.solver.coupled import _channels, _summary
+
+    buffers = dict(out._asdict())
+    buffers["stats"] = out.stats[: len(kernel.STATS)]
+    n_out = steps // model.stride + 1
+    time, channels = _channels(model, buffers, n_out)
+    channels["riser_bending_moment"] = buffers["moment"][:n_out]
+    for i, name in enumerate(rk.RELEASE_CHANNELS):
+        channels[name] = rout[:n_out, i]
+    summary = _summary(model, buffers, wall, steps)
+    summary.update(disconnect_summary(model, rsc, rel))
+    n_trace = int(rsc[rk.N_TRACE])
+    metadata: dict[str, Any] = {"complete": status == kernel.OK, "wall_time": wall}
+    static = {"riser_node_z": model.riser_z.copy()}
+    result = Result(model.case.name, time, channels, summary, metadata, static)
+    result.series = {name: trace[:n_trace, i] for i, name in enumerate(rk.TRACE)}
+    if status != kernel.OK:
+        raise RunError(
+            f"the released riser failed (kernel status {status})",
+            time=steps * model.dt,
+            state=f"stroke {detail:.4f} m",
+            partial=result,
+        )
+    return result
+
+
+def disconnect_summary(model: CoupledModel, rsc: np.ndarray, rel: Release) -> dict[str, Any]:
+    """Summary columns of the disconnect and ``disconnect_status`` (first failed criterion)."""
+    case = model.case
+    assert case.disconnect is not None
+    limit = model.tensioner.stroke_limit
+    element = int(rsc[rk.TEN_MIN_ELEM])
+    arc = model.riser.arc_length
+    elevation = 0.5 * (arc[element] + arc[element + 1]) if element >= 0 else math.nan
+    mud = (rsc[rk.H_MUD0] - rsc[rk.H_MUD]) * rel.bore_area if rel.column else 0.0
+    values: dict[str, Any] = {
+        "release_time": rel.t_release,
+        "lmrp_clearance_min": rsc[rk.CLEAR_MIN] if rsc[rk.LIFTED] > 0 else math.nan,
+        "recontact": int(rsc[rk.N_RECONTACT]),
+        "recontact_velocity": rsc[rk.IMPACT_V],
+        "time_to_safe_clearance": rsc[rk.T_SAFE],
+        "stroke_min": rsc[rk.STROKE_MIN],
+        "stroke_margin": rsc[rk.STROKE_MIN] + limit,
+        "end_stop_velocity": rsc[rk.STOP_V] if rsc[rk.STOP_HIT] > 0 else math.nan,
+        "end_stop_force": rsc[rk.STOP_F] if rsc[rk.STOP_HIT] > 0 else math.nan,
+        "riser_effective_tension_min": rsc[rk.TEN_MIN],
+        "riser_effective_tension_min_elevation": elevation,
+        "riser_effective_tension_min_time": rsc[rk.TEN_MIN_TIME],
+        "ring_velocity_max": rsc[rk.RING_V_MAX],
+        "ring_acceleration_max": rsc[rk.RING_A_MAX],
+        "cylinder_pressure_min": rsc[rk.P_MIN],
+        "mud_discharged": mud,
+        "collapse_utilisation_max": rsc[rk.COLLAPSE_MAX] if rel.column else math.nan,
+        "release_substeps": rel.sub,
+    }
+    failed = {
+        "safe_clearance": not math.isfinite(rsc[rk.T_SAFE]),
+        "no_recontact": rsc[rk.N_RECONTACT] > 0,
+        "no_compression": rsc[rk.TEN_MIN] < 0.0,
+        "stroke_margin": rsc[rk.STOP_HIT] > 0,
+        "no_cavitation": rel.has_valve and rsc[rk.P_MIN] <= rel.p_floor * (1 + 1e-9),
+        "collapse": rel.column and rsc[rk.COLLAPSE_MAX] >= 1.0,
+    }
+    status = "pass"
+    for name in case.disconnect.criteria:
+        if failed[name]:
+            status = name
+            break
+    values["disconnect_status"] = status
+    return values
+
+
+def release_time_of(model: CoupledModel, connected: ConnectedState) -> float:
+    """Release time [s] of the case: ``disconnect.time``, or the phase's time after the
+    settle time (fitted on the connected samples up to it)."""
+    dc = model.case.disconnect
+    assert dc is not None
+    if dc.time is not None:
+        return float(dc.time)
+    assert dc.settle_time is not None and dc.phase_deg is not None
+    n = connected.step // model.stride + 1
+    time = model.dt * model.stride * np.arange(n)
+    heave = connection_heave(model, connected.outputs.platform[:n])
+    return phase_release_time(
+        time, heave, model.cycle_period, time[-1], dc.phase_deg, dc.fit_periods
+    )
+
+
+def run_disconnect(case: Case, progress: Any = None) -> Result:
+    """A coupled case with a ``disconnect`` section (module docstring)."""
+    model = build_coupled_model(case)
+    dc = case.disconnect
+    assert dc is not None
+    start = dc.time if dc.time is not None else dc.settle_time
+    assert start is not None
+    connected = run_connected(model, start)
+    return branch(model, connected, release_time_of(model, connected))

@@ -1,0 +1,441 @@
+"""Compiled time loop of the riser after the LMRP's release (docs/theory.md#lmrp-release).
+
+The connected run is :func:`tensim.solver.imex_kernel.run_imex`, unchanged, up to the
+release step; from there this loop advances the same state with:
+
+- the bottom node free vertically (:func:`tensim.solver.release_axial.implicit_axial_solve_free`)
+  carrying the LMRP's mass and added mass, submerged weight, form drag, the wellhead's
+  reaction ramped to zero and, if it comes back, the BOP contact;
+- the axial mass and weight of the steel only and the internal fluid as its own rigid
+  column (:mod:`tensim.physics.mud_column`): its wall friction on every node it wets and the
+  exit loss at the bottom node act on the riser (explicit: their rates are below 5 1/s);
+- the anti-recoil valve's quadratic damper in the ring's implicit Moreau step with the
+  friction (:func:`tensim.solver.recoil_ring.ring_step_valve`);
+- each outer step ``H`` split into ``sub`` steps (``docs/theory.md#release-time-step``) while
+  the release transient lasts, with the platform's radiation step of that length.
+
+Outputs are sampled on the connected run's grid; the release's own scalars (``rs`` slots
+below) hold the summary extremes and a per-sub-step trace over the resolved window.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+from tensim.physics.lmrp import contact_force_raw, drag_force_raw, release_factor_raw
+from tensim.physics.mud_column import (
+    column_drive_raw,
+    column_lengths_raw,
+    exit_force_raw,
+    inflow_force_raw,
+    wall_force_raw,
+)
+from tensim.physics.recoil_valve import (
+    valve_area_raw,
+    valve_coefficient_raw,
+    valve_pressure_drop_raw,
+)
+from tensim.physics.riser import axial_forces_into
+from tensim.physics.tensioner import hp_pressure_raw
+from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK, _end_stop
+from tensim.solver.imex_kernel import (
+    FRICTION,
+    HYD_FORCE,
+    RATE,
+    STROKE,
+    TENSION,
+    TOP_TENSION,
+    _cylinder_strokes,
+    _hydraulic,
+    _platform_step,
+    _sample,
+    _slow_riser_loads,
+    _tilt,
+)
+from tensim.solver.recoil_ring import ring_step_valve
+from tensim.solver.release_axial import implicit_axial_solve_free
+
+_contact = njit(cache=True)(contact_force_raw)
+_drag = njit(cache=True)(drag_force_raw)
+_release_factor = njit(cache=True)(release_factor_raw)
+_drive = njit(cache=True)(column_drive_raw)
+_lengths = njit(cache=True)(column_lengths_raw)
+_exit = njit(cache=True)(exit_force_raw)
+_inflow = njit(cache=True)(inflow_force_raw)
+_wall = njit(cache=True)(wall_force_raw)
+_area = njit(cache=True)(valve_area_raw)
+_coefficient = njit(cache=True)(valve_coefficient_raw)
+_drop = njit(cache=True)(valve_pressure_drop_raw)
+_hp = njit(cache=True)(hp_pressure_raw)
+
+# Slots of the release scalars ``rs``.
+(STARTED, REACTION, Z_LATCH, H_MUD, H_SEA, W_COL, T_TRIGGER, AREA, DP, LIFTED) = range(10)
+(CLEAR_MIN, N_RECONTACT, IN_CONTACT, IMPACT_V, T_SAFE, STROKE_MIN, RING_V_MAX) = range(10, 17)
+(RING_A_MAX, TEN_MIN, TEN_MIN_ELEM, TEN_MIN_TIME, P_MIN, COLLAPSE_MAX) = range(17, 23)
+(STOP_HIT, STOP_V, STOP_F, H_MUD0, N_TRACE, T_STOP, EXIT_FLOW) = range(23, 30)
+N_RELEASE_SCALARS = 30
+#: Columns of the per-output-sample release channels ``rout``.
+RELEASE_CHANNELS = (
+    "lmrp_clearance",
+    "lmrp_velocity",
+    "valve_area",
+    "valve_pressure_drop",
+    "mud_level",
+    "ring_velocity",
+)
+#: Columns of the per-sub-step trace over the resolved window.
+TRACE = ("time", "lmrp_z", "lmrp_velocity", "ring_z", "ring_velocity", "stroke", "tension")
+#: Lift-off: the LMRP counts as lifted once its clearance exceeds this [m].
+LIFT_OFF = 0.05
+
+
+@njit(cache=True)
+def _column_loads(rel, rs, st, wk, rsc):
+    """Column forces: wall friction and exit loss on the riser (into ``wk.gz``); returns the
+    net force on the column [N] and its mass [kg]."""
+    nn = st.rz.size
+    area, d = rel.bore_area, rel.bore_diameter
+    h_col = rsc[H_MUD] + rsc[H_SEA]
+    mass = area * (rel.rho_mud * rsc[H_MUD] + rel.rho_w * rsc[H_SEA])
+    if mass <= 0.0:
+        return 0.0, 0.0
+    rho = mass / (area * h_col)
+    w = rsc[W_COL]
+    z0 = st.rz[0]
+    top = z0 + h_col
+    force = _drive(area, rel.g, rel.rho_w, -z0, rel.rho_mud, rsc[H_MUD], rsc[H_SEA])
+    for i in range(nn):
+        low = st.rz[i] - 0.5 * (st.rz[i] - st.rz[i - 1]) if i > 0 else st.rz[0]
+        high = st.rz[i] + 0.5 * (st.rz[i + 1] - st.rz[i]) if i < nn - 1 else st.rz[i]
+        wet = min(high, top) - low
+        if wet > 0.0:
+            f = _wall(w - st.vz[i], rho, d, wet, rel.viscosity, rel.darcy)
+            force += f
+            wk.gz[i] -= f
+    w_exit = w - st.vz[0]
+    f_exit = _exit(w_exit, rho, area, rel.k_exit)
+    force += f_exit + _inflow(w_exit, w, rel.rho_w, area)
+    wk.gz[0] -= f_exit
+    return force, mass
+
+
+@njit(cache=True)
+def _bottom_loads(rel, st, wk, rsc, t_mid):
+    """LMRP weight, drag, wellhead reaction (ramped) and BOP contact on node 0 [N]."""
+    v0 = st.vz[0]
+    clearance = st.rz[0] - rsc[Z_LATCH]
+    wk.gz[0] += (
+        -rel.lmrp_weight
+        + _drag(v0, rel.rho_w, rel.lmrp_cd, rel.lmrp_area)
+        + rsc[REACTION] * _release_factor(t_mid, rel.t_release, rel.ramp)
+        + _contact(clearance, v0, rel.contact_k, rel.contact_c)
+    )
+
+
+@njit(cache=True)
+def _valve(rel, ten, st, rsc, t):
+    """Valve coefficient [N s2/m2] at t, the caps per cylinder into ``caps``."""
+    if not rel.has_valve:
+        return 0.0
+    area = _area(t, rsc[T_TRIGGER], rel.lag, rel.closing_time, rel.open_area, rel.min_area)
+    rsc[AREA] = area
+    gas = ten.gas
+    for k in range(st.s_cyl.size):
+        p_gas = _hp(st.s_cyl[k], gas[0], gas[2], gas[3], gas[6])
+        rel.caps[k] = gas[0] * max(p_gas - rel.p_floor, 0.0)
+    return _coefficient(gas[0], rel.rho_oil, rel.cd, area, rel.k_line, rel.line_area)
+
+
+@njit(cache=True)
+def _ring_release(rel, rs, ten, st, wk, h, top_dx, top_dvx, c_valve, valve_cyl):
+    """Implicit axial solve (free bottom) and the ring's Moreau step with the valve;
+    updates the riser state. Returns the friction plus valve force of all cylinders [N]."""
+    nn = st.rx.size
+    top = nn - 1
+    for i in range(nn):
+        wk.rhs_x[i] = h * (wk.gx[i] + wk.fx[i])
+        wk.rhs_z[i] = h * (wk.gz[i] + wk.fz[i])
+    hyd = 0.0
+    for k in range(st.s_cyl.size):
+        wk.prev_rate[k] = st.rate_cyl[k]
+        st.hyd_cyl[k] = 0.0
+        if ten.active[k]:
+            s_mid = st.s_cyl[k] + 0.5 * h * st.rate_cyl[k]
+            st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
+            hyd += st.hyd_cyl[k]
+    wk.rhs_z[top] += h * hyd
+    w = implicit_axial_solve_free(
+        h,
+        True,
+        st.vx,
+        st.vz,
+        wk.tangent_x,
+        wk.tangent_z,
+        wk.length,
+        wk.tension,
+        rs.axial_spring,
+        rs.axial_damping,
+        rs.node_mass,
+        rs.added_mass,
+        wk.rhs_x,
+        wk.rhs_z,
+        top_dx,
+        top_dvx,
+        wk.dvx,
+        wk.dvz,
+        wk.unit_x,
+        wk.unit_z,
+        wk.thomas,
+    )
+    law = (ten.fs, ten.fc, ten.vl, ten.kv, ten.av, ten.stribeck, ten.viscous, ten.pressure)
+    u = ring_step_valve(
+        1.0 / w,
+        h,
+        st.vz[top] + wk.dvz[top],
+        wk.vconn_cyl,
+        0.0,
+        ten.active,
+        law,
+        c_valve,
+        rel.caps,
+        st.fric_cyl,
+        valve_cyl,
+        st.rate_cyl,
+        st.stuck_cyl,
+        wk.ring,
+    )
+    pull = 0.0
+    for k in range(st.s_cyl.size):
+        pull += st.fric_cyl[k] + valve_cyl[k]
+    impulse = h * pull
+    for i in range(top):
+        dvx = wk.dvx[i] + impulse * wk.unit_x[i]
+        dvz = wk.dvz[i] + impulse * wk.unit_z[i]
+        st.rx[i] += h * (st.vx[i] + 0.5 * dvx)
+        st.rz[i] += h * (st.vz[i] + 0.5 * dvz)
+        st.vx[i] += dvx
+        st.vz[i] += dvz
+    st.rz[top] += 0.5 * h * (st.vz[top] + u)
+    st.vz[top] = u
+    st.rx[top] += top_dx
+    st.vx[top] += top_dvx
+    return pull
+
+
+@njit(cache=True)
+def _loads(rel, pl, rs, st, wk, rsc, t, h):
+    """Axial state, slow loads and the release's extra loads at t; returns the column's
+    (force, mass)."""
+    nn = st.rx.size
+    for i in range(nn):
+        wk.fx[i] = 0.0
+        wk.fz[i] = 0.0
+    axial_forces_into(
+        st.rx,
+        st.rz,
+        st.vx,
+        st.vz,
+        rs.rest_length,
+        rs.axial_stiffness,
+        rs.axial_damping,
+        wk.fx,
+        wk.fz,
+        wk.tangent_x,
+        wk.tangent_z,
+        wk.length,
+        wk.tension,
+    )
+    d = pl.d
+    tilt = _tilt(st.x, d) + 0.5 * h * (st.v[4] * d[0] - st.v[3] * d[1])
+    _slow_riser_loads(rs, st, wk, t + 0.5 * h, h, 0.5 * math.pi - tilt)
+    if rsc[STARTED] == 0.0:  # the wellhead's reaction balances node 0 at the release
+        rsc[STARTED] = 1.0
+        rsc[REACTION] = 0.0
+        _bottom_loads(rel, st, wk, rsc, t + 0.5 * h)
+        rsc[REACTION] = -(wk.fz[0] + wk.gz[0])
+        wk.gz[0] += rsc[REACTION] * _release_factor(t + 0.5 * h, rel.t_release, rel.ramp)
+    else:
+        _bottom_loads(rel, st, wk, rsc, t + 0.5 * h)
+    if rel.column:
+        return _column_loads(rel, rs, st, wk, rsc)
+    return 0.0, 0.0
+
+
+@njit(cache=True)
+def _sub_step(rel, pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl):
+    """One step of length h [s] from t [s]; returns the mooring status (-1: ok)."""
+    top = st.rx.size - 1
+    cz = pl.connection[2]
+    f_col, m_col = _loads(rel, pl, rs, st, wk, rsc, t, h)
+    horizontal = wk.fx[top] + wk.gx[top]
+    status = _platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal, cz)
+    if status >= 0:
+        return status
+    x, v, d = st.x, st.v, pl.d
+    cx, cy = pl.connection[0], pl.connection[1]
+    gxp = x[0] + x[4] * cz - x[5] * cy + cx
+    gyp = x[1] + x[5] * cx - x[3] * cz + cy
+    new_top_x = d[0] * gxp + d[1] * gyp
+    v_conn_x = d[0] * (v[0] + v[4] * cz - v[5] * cy) + d[1] * (v[1] + v[5] * cx - v[3] * cz)
+    for k in range(st.s_cyl.size):
+        wk.vconn_cyl[k] = v[2] + v[3] * ten.cyl_y[k] - v[4] * ten.cyl_x[k]
+    v0_old = st.vz[0]
+    u_old = st.vz[top]
+    c_valve = _valve(rel, ten, st, rsc, t + h)
+    pull = _ring_release(
+        rel, rs, ten, st, wk, h, new_top_x - st.rx[top], v_conn_x - st.vx[top], c_valve, valve_cyl
+    )
+    if rel.column and m_col > 0.0:
+        w_old = rsc[W_COL]
+        rsc[W_COL] = w_old + h * f_col / m_col
+        dh = h * (0.5 * (w_old + rsc[W_COL]) - 0.5 * (v0_old + st.vz[0]))
+        if dh < 0.0:
+            rsc[EXIT_FLOW] += -dh
+        rsc[H_MUD], rsc[H_SEA] = _lengths(rsc[H_MUD], rsc[H_SEA], dh)
+    _tensioner_release(rel, pl, ten, st, rsc, pull, t + h)
+    _records(rel, rs, ten, st, wk, rsc, t + h, h, u_old, valve_cyl)
+    return -1
+
+
+@njit(cache=True)
+def _tensioner_release(rel, pl, ten, st, rsc, pull, t):
+    """Strokes, tension and the valve's stroke-rate trigger at the end of a step."""
+    top = st.rx.size - 1
+    v = st.v
+    cx, cy = pl.connection[0], pl.connection[1]
+    stroke, _ = _cylinder_strokes(st.x, st.rz[top], ten, pl.connection, st.s_cyl)
+    hyd = 0.0
+    for k in range(st.s_cyl.size):
+        if ten.active[k]:
+            hyd += _hydraulic(ten, st.s_cyl[k], st.rate_cyl[k])
+    sc = st.scalar
+    sc[TENSION], sc[STROKE] = hyd + pull, stroke
+    sc[RATE] = v[2] + v[3] * cy - v[4] * cx - st.vz[top]
+    sc[HYD_FORCE], sc[FRICTION] = hyd, pull
+    if rel.trigger == 2 and not math.isfinite(rsc[T_TRIGGER]) and sc[RATE] < -rel.threshold:
+        rsc[T_TRIGGER] = t
+
+
+@njit(cache=True)
+def _records(rel, rs, ten, st, wk, rsc, t, h, u_old, valve_cyl):
+    """Summary extremes of the released phase and the resolved-window trace."""
+    top = st.rx.size - 1
+    clearance = st.rz[0] - rsc[Z_LATCH]
+    if rsc[LIFTED] == 0.0 and clearance > LIFT_OFF:
+        rsc[LIFTED] = 1.0
+    if rsc[LIFTED] > 0.0:
+        rsc[CLEAR_MIN] = min(rsc[CLEAR_MIN], clearance)
+        if clearance < 0.0 and rsc[IN_CONTACT] == 0.0:
+            rsc[N_RECONTACT] += 1.0
+            rsc[IMPACT_V] = min(rsc[IMPACT_V], st.vz[0])
+        rsc[IN_CONTACT] = 1.0 if clearance < 0.0 else 0.0
+    if not math.isfinite(rsc[T_SAFE]) and clearance >= rel.safe_clearance:
+        rsc[T_SAFE] = t - rel.t_release
+    rsc[STROKE_MIN] = min(rsc[STROKE_MIN], st.scalar[STROKE])
+    rsc[RING_V_MAX] = max(rsc[RING_V_MAX], abs(st.vz[top]))
+    rsc[RING_A_MAX] = max(rsc[RING_A_MAX], abs(st.vz[top] - u_old) / h)
+    for e in range(wk.tension.size):
+        if wk.tension[e] < rsc[TEN_MIN]:
+            rsc[TEN_MIN], rsc[TEN_MIN_ELEM], rsc[TEN_MIN_TIME] = wk.tension[e], e, t
+    gas = ten.gas
+    dp_max = 0.0
+    for k in range(st.s_cyl.size):
+        if ten.active[k]:
+            p_gas = _hp(st.s_cyl[k], gas[0], gas[2], gas[3], gas[6])
+            dp = -valve_cyl[k] / gas[0]  # valve force = -A_r dp
+            dp_max = dp if abs(dp) > abs(dp_max) else dp_max
+            rsc[P_MIN] = min(rsc[P_MIN], max(p_gas - dp, rel.p_floor))
+            if st.s_cyl[k] < -ten.limit:
+                rsc[STOP_HIT] = 1.0
+                if not math.isfinite(rsc[T_STOP]):
+                    rsc[T_STOP] = t
+                    rsc[STOP_V] = st.rate_cyl[k]
+                force = _end_stop(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
+                rsc[STOP_F] = min(rsc[STOP_F], force)
+    rsc[DP] = dp_max
+    if rel.column:
+        level = st.rz[0] + rsc[H_MUD] + rsc[H_SEA]
+        rsc[COLLAPSE_MAX] = max(
+            rsc[COLLAPSE_MAX], rel.rho_w * rel.g * max(-level, 0.0) / rel.collapse_pressure
+        )
+
+
+@njit(cache=True)
+def _trace(rsc, st, trace, t):
+    n = int(rsc[N_TRACE])
+    if n < trace.shape[0]:
+        top = st.rx.size - 1
+        row = trace[n]
+        row[0], row[1], row[2] = t, st.rz[0], st.vz[0]
+        row[3], row[4], row[5], row[6] = (
+            st.rz[top],
+            st.vz[top],
+            st.scalar[STROKE],
+            st.scalar[TENSION],
+        )
+        rsc[N_TRACE] += 1.0
+
+
+@njit(cache=True)
+def _sample_release(j, rel, pl, rs, ten, st, wk, out, rsc, rout):
+    """Output sample j (the connected channels and the release channels)."""
+    top = st.rx.size - 1
+    cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
+    rd = st.x[2] + st.x[3] * cy - st.x[4] * cx + cz - st.rz[top]
+    st.scalar[TOP_TENSION] = wk.tension[top - 1]
+    tilt = _tilt(st.x, pl.d)
+    flex_lower = math.atan2(wk.tangent_x[0], wk.tangent_z[0])
+    flex_upper = math.atan2(wk.tangent_x[top - 1], wk.tangent_z[top - 1]) - tilt
+    _sample(
+        j, st, wk, rs, ten, out, 0.5 * math.pi - tilt, rd, flex_upper, flex_lower, wk.tension[0]
+    )
+    row = rout[j]
+    row[0], row[1] = st.rz[0] - rsc[Z_LATCH], st.vz[0]
+    row[2] = rsc[AREA] if rel.has_valve else math.nan
+    row[3] = rsc[DP] if rel.has_valve else math.nan
+    row[4] = st.rz[0] + rsc[H_MUD] + rsc[H_SEA] if rel.column else math.nan
+    row[5] = st.vz[top]
+
+
+@njit(cache=True)
+def run_release(win, pl_fine, pl, mo, rs, ten, rel, st, wk, out, rsc, rout, trace, start, stop):
+    """Advance the released system from outer step ``start`` to ``stop``.
+
+    Outer steps before ``rel.i_fine_end`` are split into ``rel.sub`` steps with the
+    platform inputs ``pl_fine`` (radiation over the short step). Returns (status, step
+    reached, detail) with the reference kernel's codes; end-stop contact is recorded, not
+    an error.
+    """
+    valve_cyl = st.fric_cyl.copy()
+    valve_cyl[:] = 0.0
+    top = st.rx.size - 1
+    for step in range(start, stop + (1 if stop == win.n_steps else 0)):
+        if step % win.stride == 0 or step == start:
+            _loads(rel, pl, rs, st, wk, rsc, step * win.dt, win.dt)
+            if step % win.stride == 0:
+                _sample_release(step // win.stride, rel, pl, rs, ten, st, wk, out, rsc, rout)
+        if step == win.n_steps:
+            break
+        fine = step < rel.i_fine_end
+        sub = rel.sub if fine else 1
+        h = win.dt / sub
+        for q in range(sub):
+            t = step * win.dt + q * h
+            status = _sub_step(
+                rel, pl_fine if fine else pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl
+            )
+            if status >= 0:
+                return MOORING_TABLE, step, float(status)
+            if fine:
+                _trace(rsc, st, trace, t + h)
+        extreme = st.scalar[STROKE]
+        if not (math.isfinite(extreme) and math.isfinite(st.rz[top // 2])):
+            return NOT_FINITE, step + 1, extreme
+        gas = ten.gas
+        for k in range(st.s_cyl.size):
+            s = st.s_cyl[k]
+            if 1.0 - gas[0] * s / gas[2] <= 0.0 or 1.0 + gas[1] * s / gas[4] <= 0.0:
+                return GAS_VOLUME, step + 1, s
+    return OK, min(stop, win.n_steps), 0.0
