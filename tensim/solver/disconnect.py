@@ -397,12 +397,11 @@ def release_time_of(model: CoupledModel, connected: ConnectedState) -> float:
     if dc.time is not None:
         return float(dc.time)
     assert dc.settle_time is not None and dc.phase_deg is not None
-    n = connected.step // model.stride + 1
+    n = (connected.step - 1) // model.stride + 1  # samples observed before the stop step
     time = model.dt * model.stride * np.arange(n)
     heave = connection_heave(model, connected.outputs.platform[:n])
-    return phase_release_time(
-        time, heave, model.cycle_period, time[-1], dc.phase_deg, dc.fit_periods
-    )
+    t_fit = connected.step * model.dt
+    return phase_release_time(time, heave, model.cycle_period, t_fit, dc.phase_deg, dc.fit_periods)
 
 
 def run_disconnect(case: Case, progress: Any = None) -> Result:
