@@ -25,6 +25,9 @@ disconnect:
   settle_time: 300                    # [s] steady in the regular sea (transient_drift ~ 4e-5)
   fit_periods: 4
   ramp: 0.05                          # [s] assumed
+  # no set-down yet: the gas alone holds the released riser beyond -7.62 m, so this case
+  # still creeps onto the end stop (stroke_margin fails by ~6 mm); 4.5 MN re-contacts. A
+  # set-down between the two is the design still to be done.
   lmrp:
     mass: 150 t                       # assumed
     volume: 19.1                      # [m3] assumed (steel)
