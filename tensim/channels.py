@@ -59,6 +59,15 @@ CHANNELS: dict[str, tuple[str, str, tuple[str, ...]]] = {
         "riser node elevation: unstretched arc length above the wellhead",
         ("node",),
     ),
+    # emergency disconnect, after release (docs/theory.md#emergency-disconnect)
+    "lmrp_clearance": ("m", "LMRP height above its latched position (after release)", TIME),
+    "lmrp_z": ("m", "LMRP (riser bottom node) height z, per release sub-step", TIME),
+    "ring_z": ("m", "tension-ring (riser top node) height z, per release sub-step", TIME),
+    "lmrp_velocity": ("m/s", "LMRP vertical velocity, up positive (after release)", TIME),
+    "valve_area": ("m2", "anti-recoil valve area of each cylinder (after release)", TIME),
+    "valve_pressure_drop": ("Pa", "anti-recoil valve pressure drop, accumulator to rod side", TIME),
+    "mud_level": ("m", "elevation of the internal fluid's free level in the riser", TIME),
+    "ring_velocity": ("m/s", "tension-ring vertical velocity, up positive (after release)", TIME),
     # per-step series and fatigue outputs (docs/fatigue.md#outputs)
     "probe_effective_tension": (
         "N",

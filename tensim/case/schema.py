@@ -12,6 +12,7 @@ from typing import Literal
 
 from pydantic import Field, PrivateAttr, model_validator
 
+from tensim.case.disconnect_schema import DisconnectSection, MudSection, check_disconnect_case
 from tensim.case.fatigue_schema import ExtremesSection, FatigueSection, fatigue_problem
 from tensim.case.mooring_schema import MooringSection
 from tensim.case.platform_schema import PlatformSection
@@ -90,6 +91,8 @@ class Case(StrictModel):
     output: OutputSection = OutputSection()
     fatigue: FatigueSection | None = None
     extremes: ExtremesSection = ExtremesSection()
+    disconnect: DisconnectSection | None = None
+    mud: MudSection | None = None
     _source: str = PrivateAttr(default="")
 
     @property
@@ -112,6 +115,14 @@ class Case(StrictModel):
             raise ValueError(
                 f"output.dt must be >= solver.dt (got {self.output.dt} s < {self.solver.dt} s)"
             )
+        check_disconnect_case(
+            self.disconnect,
+            self.solver.duration,
+            self.mud,
+            self.platform is not None and self.tensioner is not None and self.riser is not None,
+            self.riser.internal_fluid_density if self.riser is not None else None,
+            self.tensioner is not None and self.tensioner.anti_recoil is not None,
+        )
         return self
 
     @property
