@@ -77,7 +77,8 @@ class ConnectedState:
     work: inputs.Work
     outputs: inputs.Outputs
     tensioner: inputs.Tensioner
-    wall: float
+    wall: float  # [s] of the connected run that computed it
+    cached: bool = False  # read from the connected-state cache
 
 
 def collapse_pressure(outer: float, inner: float, youngs: float, yield_strength: float) -> float:
@@ -192,9 +193,10 @@ def _release_scalars(rel: Release, st: inputs.State, rs_contents: np.ndarray) ->
     rsc[rk.W_COL] = float(np.sum(rs_contents * st.vz) / np.sum(rs_contents))
     rsc[rk.T_TRIGGER] = rel.t_release if rel.trigger == 1 else math.inf
     rsc[rk.AREA] = rel.open_area
-    for slot in (rk.CLEAR_MIN, rk.T_SAFE, rk.STROKE_MIN, rk.TEN_MIN, rk.P_MIN, rk.T_STOP):
+    for slot in (rk.CLEAR_MIN, rk.CLEAR_MIN_SAFE, rk.T_SAFE, rk.STROKE_MIN, rk.TEN_MIN, rk.P_MIN, rk.T_STOP):
         rsc[slot] = math.inf
     rsc[rk.TEN_MIN_ELEM] = -1.0
+    rsc[rk.STROKE_RELEASE] = st.scalar[imex_kernel.STROKE]
     return rsc
 
 
@@ -233,26 +235,33 @@ def _set_down_pressure(model: CoupledModel, tension: float) -> float:
     )
 
 
-def run_connected(model: CoupledModel, stop_time: float, compiled: bool = True) -> ConnectedState:
-    """The connected coupled run from rest to ``stop_time`` [s] (set-down applied)."""
+def run_connected(
+    model: CoupledModel, stop_time: float, compiled: bool = True, connected: ConnectedState | None = None
+) -> ConnectedState:
+    """The connected coupled run to ``stop_time`` [s]: from rest, or continuing ``connected``
+    (advanced in place). A set-down (docs/theory.md#tension-set-down) is applied over its
+    duration ending at ``stop_time`` when that window lies in the run."""
     case = model.case
     dc = case.disconnect
     assert dc is not None
     win = inputs.window(model)
-    ten = inputs.tensioner_inputs(model)
     pl, mo = inputs.platform_inputs(model), inputs.mooring_inputs(model)
     rs = inputs.riser_inputs(model, model.probes)
-    st = inputs.initial_state(model, ten)
-    wk = inputs.workspace(model, ten.cyl_x.size)
-    out = inputs.outputs(model, win, model.probes[0].size)
+    if connected is None:
+        ten = inputs.tensioner_inputs(model)
+        st = inputs.initial_state(model, ten)
+        wk = inputs.workspace(model, ten.cyl_x.size)
+        out = inputs.outputs(model, win, model.probes[0].size)
+        connected = ConnectedState(0, st, wk, out, ten, 0.0)
+    ten, st, wk, out = connected.tensioner, connected.state, connected.work, connected.outputs
     function = imex_kernel.run_imex if compiled else imex_kernel.run_imex.py_func
     i_stop = int(round(stop_time / model.dt))
-    pa0 = float(ten.gas[3])
     down = dc.set_down
     i_down = i_stop if down is None else int(round((stop_time - down.duration) / model.dt))
+    pa0 = _free_precharge(model)
     target = _set_down_pressure(model, down.tension) if down is not None else pa0
     started = wallclock.perf_counter()
-    step = 0
+    step = connected.step
     chunk = max(1, int(round(20.0 / model.dt)))
     while step < i_stop:
         if step >= i_down:  # set-down: the pre-charge lowered linearly
@@ -268,7 +277,24 @@ def run_connected(model: CoupledModel, stop_time: float, compiled: bool = True) 
                 time=step * model.dt,
                 state=f"stroke {detail:.4f} m",
             )
-    return ConnectedState(step, st, wk, out, ten, wallclock.perf_counter() - started)
+    connected.step = step
+    connected.wall += wallclock.perf_counter() - started
+    return connected
+
+
+def _free_precharge(model: CoupledModel) -> float:
+    """HP pre-charge PA0 [Pa] of the case before any set-down."""
+    return float(inputs.tensioner_inputs(model).gas[3])
+
+
+def pre_release_time(case: Case) -> float:
+    """End [s] of the connected run that does not depend on the disconnect section: the
+    release time or settle time, minus the set-down's duration."""
+    dc = case.disconnect
+    assert dc is not None
+    start = dc.time if dc.time is not None else dc.settle_time
+    assert start is not None
+    return float(start) - (dc.set_down.duration if dc.set_down is not None else 0.0)
 
 
 def branch(model: CoupledModel, connected: ConnectedState, t_release: float) -> Result:
@@ -313,7 +339,9 @@ def branch(model: CoupledModel, connected: ConnectedState, t_release: float) -> 
         model.n_steps,
     )
     wall = cs.wall + wallclock.perf_counter() - started
-    return _result(model, out, rsc, rout, trace, rel, status, steps, detail, wall)
+    result = _result(model, out, rsc, rout, trace, rel, status, steps, detail, wall)
+    result.metadata["connected_state_cached"] = connected.cached
+    return result
 
 
 def _result(model, out, rsc, rout, trace, rel, status, steps, detail, wall) -> Result:
@@ -343,6 +371,14 @@ def _result(model, out, rsc, rout, trace, rel, status, steps, detail, wall) -> R
     return result
 
 
+def _clearance_min(rsc: np.ndarray) -> float:
+    """Smallest LMRP clearance [m] once it first reached the safe clearance (it may come
+    back down), else after lift-off (nan: never lifted off)."""
+    if math.isfinite(rsc[rk.T_SAFE]):
+        return float(rsc[rk.CLEAR_MIN_SAFE])
+    return float(rsc[rk.CLEAR_MIN]) if rsc[rk.LIFTED] > 0 else math.nan
+
+
 def disconnect_summary(model: CoupledModel, rsc: np.ndarray, rel: Release) -> dict[str, Any]:
     """Summary columns of the disconnect and ``disconnect_status`` (first failed criterion)."""
     case = model.case
@@ -354,12 +390,13 @@ def disconnect_summary(model: CoupledModel, rsc: np.ndarray, rel: Release) -> di
     mud = (rsc[rk.H_MUD0] - rsc[rk.H_MUD]) * rel.bore_area if rel.column else 0.0
     values: dict[str, Any] = {
         "release_time": rel.t_release,
-        "lmrp_clearance_min": rsc[rk.CLEAR_MIN] if rsc[rk.LIFTED] > 0 else math.nan,
+        "lmrp_clearance_min": _clearance_min(rsc),
         "recontact": int(rsc[rk.N_RECONTACT]),
         "recontact_velocity": rsc[rk.IMPACT_V],
         "time_to_safe_clearance": rsc[rk.T_SAFE],
         "stroke_min": rsc[rk.STROKE_MIN],
         "stroke_margin": rsc[rk.STROKE_MIN] + limit,
+        "stroke_travel": rsc[rk.STROKE_RELEASE] - rsc[rk.STROKE_MIN],
         "end_stop_velocity": rsc[rk.STOP_V] if rsc[rk.STOP_HIT] > 0 else math.nan,
         "end_stop_force": rsc[rk.STOP_F] if rsc[rk.STOP_HIT] > 0 else math.nan,
         "riser_effective_tension_min": rsc[rk.TEN_MIN],
@@ -367,6 +404,7 @@ def disconnect_summary(model: CoupledModel, rsc: np.ndarray, rel: Release) -> di
         "riser_effective_tension_min_time": rsc[rk.TEN_MIN_TIME],
         "ring_velocity_max": rsc[rk.RING_V_MAX],
         "ring_acceleration_max": rsc[rk.RING_A_MAX],
+        "ring_velocity_max_after_closing": rsc[rk.RING_V_CLOSED] if rel.has_valve else math.nan,
         "cylinder_pressure_min": rsc[rk.P_MIN],
         "mud_discharged": mud,
         "collapse_utilisation_max": rsc[rk.COLLAPSE_MAX] if rel.column else math.nan,
@@ -405,11 +443,16 @@ def release_time_of(model: CoupledModel, connected: ConnectedState) -> float:
 
 
 def run_disconnect(case: Case, progress: Any = None) -> Result:
-    """A coupled case with a ``disconnect`` section (module docstring)."""
+    """A coupled case with a ``disconnect`` section (module docstring): the connected state
+    before any set-down from the cache (docs/theory.md#connected-state-cache) or computed,
+    then the set-down, the phase fit and the release."""
+    from tensim.solver.connected_cache import cached_connected
+
     model = build_coupled_model(case)
     dc = case.disconnect
     assert dc is not None
     start = dc.time if dc.time is not None else dc.settle_time
     assert start is not None
-    connected = run_connected(model, start)
+    connected = cached_connected(model, pre_release_time(case), run_connected)
+    connected = run_connected(model, start, connected=connected)
     return branch(model, connected, release_time_of(model, connected))

@@ -75,7 +75,10 @@ _hp = njit(cache=True)(hp_pressure_raw)
 (CLEAR_MIN, N_RECONTACT, IN_CONTACT, IMPACT_V, T_SAFE, STROKE_MIN, RING_V_MAX) = range(10, 17)
 (RING_A_MAX, TEN_MIN, TEN_MIN_ELEM, TEN_MIN_TIME, P_MIN, COLLAPSE_MAX) = range(17, 23)
 (STOP_HIT, STOP_V, STOP_F, H_MUD0, N_TRACE, T_STOP, EXIT_FLOW) = range(23, 30)
-N_RELEASE_SCALARS = 30
+CLEAR_MIN_SAFE = 30  # clearance minimum once the safe clearance was reached
+RING_V_CLOSED = 31  # ring speed maximum once the valve has closed
+STROKE_RELEASE = 32  # stroke at release
+N_RELEASE_SCALARS = 48  # 33-47: energy accumulators
 #: Columns of the per-output-sample release channels ``rout``.
 RELEASE_CHANNELS = (
     "lmrp_clearance",
@@ -333,8 +336,12 @@ def _records(rel, rs, ten, st, wk, rsc, t, h, u_old, valve_cyl):
         rsc[IN_CONTACT] = 1.0 if clearance < 0.0 else 0.0
     if not math.isfinite(rsc[T_SAFE]) and clearance >= rel.safe_clearance:
         rsc[T_SAFE] = t - rel.t_release
+    if math.isfinite(rsc[T_SAFE]):
+        rsc[CLEAR_MIN_SAFE] = min(rsc[CLEAR_MIN_SAFE], clearance)
     rsc[STROKE_MIN] = min(rsc[STROKE_MIN], st.scalar[STROKE])
     rsc[RING_V_MAX] = max(rsc[RING_V_MAX], abs(st.vz[top]))
+    if rel.has_valve and t >= rsc[T_TRIGGER] + rel.lag + rel.closing_time:
+        rsc[RING_V_CLOSED] = max(rsc[RING_V_CLOSED], abs(st.vz[top]))
     rsc[RING_A_MAX] = max(rsc[RING_A_MAX], abs(st.vz[top] - u_old) / h)
     for e in range(wk.tension.size):
         if wk.tension[e] < rsc[TEN_MIN]:
