@@ -193,7 +193,15 @@ def _release_scalars(rel: Release, st: inputs.State, rs_contents: np.ndarray) ->
     rsc[rk.W_COL] = float(np.sum(rs_contents * st.vz) / np.sum(rs_contents))
     rsc[rk.T_TRIGGER] = rel.t_release if rel.trigger == 1 else math.inf
     rsc[rk.AREA] = rel.open_area
-    for slot in (rk.CLEAR_MIN, rk.CLEAR_MIN_SAFE, rk.T_SAFE, rk.STROKE_MIN, rk.TEN_MIN, rk.P_MIN, rk.T_STOP):
+    for slot in (
+        rk.CLEAR_MIN,
+        rk.CLEAR_MIN_SAFE,
+        rk.T_SAFE,
+        rk.STROKE_MIN,
+        rk.TEN_MIN,
+        rk.P_MIN,
+        rk.T_STOP,
+    ):
         rsc[slot] = math.inf
     rsc[rk.TEN_MIN_ELEM] = -1.0
     rsc[rk.STROKE_RELEASE] = st.scalar[imex_kernel.STROKE]
@@ -236,7 +244,10 @@ def _set_down_pressure(model: CoupledModel, tension: float) -> float:
 
 
 def run_connected(
-    model: CoupledModel, stop_time: float, compiled: bool = True, connected: ConnectedState | None = None
+    model: CoupledModel,
+    stop_time: float,
+    compiled: bool = True,
+    connected: ConnectedState | None = None,
 ) -> ConnectedState:
     """The connected coupled run to ``stop_time`` [s]: from rest, or continuing ``connected``
     (advanced in place). A set-down (docs/theory.md#tension-set-down) is applied over its
