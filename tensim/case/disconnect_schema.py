@@ -91,7 +91,9 @@ class DisconnectSection(StrictModel):
 
     Exactly one of ``time`` [s] (release instant) or ``phase_deg`` (phase of the first
     harmonic of the connection heave fitted over the last ``fit_periods`` wave periods
-    before ``settle_time`` [s]; 0 deg = mean position moving up). ``ramp`` [s]: the wellhead
+    before ``settle_time`` [s]; 0 deg = mean position moving up). With ``time``, an optional
+    ``settle_time`` is where the connected state is cached, so that releases at several
+    times of one sea share it (docs/theory.md#connected-state-cache). ``ramp`` [s]: the wellhead
     reaction goes to zero linearly over it; the run ends at ``solver.duration``.
     ``resolved_time`` [s]: the fine axial step is kept this long after release (None:
     ``3 L / c + 1 s``). ``contact_damping`` [N s/m] of the
@@ -122,10 +124,12 @@ class DisconnectSection(StrictModel):
         if self.phase_deg is not None and self.settle_time is None:
             raise ValueError("disconnect.settle_time is required with phase_deg")
         if self.time is not None and self.settle_time is not None:
-            raise ValueError(
-                "disconnect.settle_time is only used with phase_deg "
-                f"(got time = {self.time} s, settle_time = {self.settle_time} s)"
-            )
+            before = self.time - (self.set_down.duration if self.set_down else 0.0)
+            if self.settle_time > before:
+                raise ValueError(
+                    f"disconnect.settle_time ({self.settle_time} s) must not be after the "
+                    f"release time minus the set-down ({before} s)"
+                )
         if self.set_down is not None:
             start = self.time if self.time is not None else self.settle_time
             assert start is not None

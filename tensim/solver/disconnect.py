@@ -300,12 +300,16 @@ def _free_precharge(model: CoupledModel) -> float:
 
 def pre_release_time(case: Case) -> float:
     """End [s] of the connected run that does not depend on the disconnect section: the
-    release time or settle time, minus the set-down's duration."""
+    release time or settle time, minus the set-down's duration (with a release ``time`` and
+    a ``settle_time``: the settle time)."""
     dc = case.disconnect
     assert dc is not None
     start = dc.time if dc.time is not None else dc.settle_time
     assert start is not None
-    return float(start) - (dc.set_down.duration if dc.set_down is not None else 0.0)
+    before = float(start) - (dc.set_down.duration if dc.set_down is not None else 0.0)
+    if dc.time is not None and dc.settle_time is not None:
+        return float(dc.settle_time)  # several release times share the state
+    return before
 
 
 def branch(model: CoupledModel, connected: ConnectedState, t_release: float) -> Result:
