@@ -249,6 +249,7 @@ class PlotKind(StrEnum):
     sweep = "sweep"
     rainflow = "rainflow"
     exceedance = "exceedance"
+    disconnect = "disconnect"
 
 
 class PlotFormat(StrEnum):
@@ -274,7 +275,7 @@ def plot(
     end: Annotated[float | None, typer.Option("--to", help="End of the time window [s].")] = None,
 ) -> None:
     """Draw hysteresis loops, time series, spectra, friction curves, sweep results, rainflow
-    cycle histograms or peak exceedance."""
+    cycle histograms, peak exceedance or a disconnect phase study."""
     _setup_logging(quiet=True)
 
     def action() -> None:

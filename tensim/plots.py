@@ -8,7 +8,9 @@ channels vs time, Fig. 6, 9-16), ``spectrum`` (wave elevation spectrum against t
 ``sweep`` (summary columns against each other), ``rainflow`` (cycle-range histograms of
 the tension and of the fatigue stress, ``docs/fatigue.md#rainflow``), ``exceedance`` (peak
 exceedance probability with the fitted distribution and the 3-hour most probable maximum,
-``docs/fatigue.md#extremes``).
+``docs/fatigue.md#extremes``), ``disconnect`` (a disconnect sweep's clearance, stroke and
+minimum tension against the phase, with the worst point's time histories;
+:mod:`tensim.plots_disconnect`).
 
 Time window: ``hysteresis`` draws the statistics window by default (``t >= output.transient``
 of the stored case, where the summary statistics are taken); ``start`` / ``end`` [s]
@@ -366,7 +368,11 @@ def make_plot(
     the statistics window.
     """
     plt = _pyplot()
-    if kind == "sweep":
+    if kind == "disconnect":  # a disconnect sweep's summary (tensim.plots_disconnect)
+        from tensim.plots_disconnect import disconnect_figure
+
+        fig = disconnect_figure(plt, source, compare, x)
+    elif kind == "sweep":
         if not source.is_file():
             raise CaseError(f"{source}: file not found")
         fig = _sweep(plt, source, x, y)
