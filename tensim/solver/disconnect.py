@@ -321,6 +321,13 @@ def branch(model: CoupledModel, connected: ConnectedState, t_release: float) -> 
     rs = inputs.riser_inputs(model, model.probes)
     ten, st, wk, out = cs.tensioner, cs.state, cs.work, cs.outputs
     i_release = max(int(math.ceil(t_release / model.dt - 1e-9)), cs.step)
+    if i_release >= model.n_steps:
+        raise RunError(
+            f"the release at t = {i_release * model.dt:.3f} s (disconnect.phase_deg after "
+            f"settle_time, or disconnect.time) is not before solver.duration "
+            f"({model.n_steps * model.dt:.3f} s): lengthen solver.duration",
+            time=cs.step * model.dt,
+        )
     started = wallclock.perf_counter()
     if i_release > cs.step:
         status, _, _ = imex_kernel.run_imex(win, pl, mo, rs, ten, st, wk, out, cs.step, i_release)
@@ -386,6 +393,12 @@ def _result(model, out, rsc, rout, trace, rel, status, steps, detail, wall) -> R
     return result
 
 
+def _trigger_time(rsc: np.ndarray, rel: Release) -> float:
+    """Time [s] after release at which the valve was triggered (nan: never, or no valve)."""
+    t = rsc[rk.T_TRIGGER]
+    return float(t - rel.t_release) if rel.has_valve and math.isfinite(t) else math.nan
+
+
 def _clearance_min(rsc: np.ndarray) -> float:
     """Smallest LMRP clearance [m] once it first reached the safe clearance (it may come
     back down), else after lift-off (nan: never lifted off)."""
@@ -420,6 +433,7 @@ def disconnect_summary(model: CoupledModel, rsc: np.ndarray, rel: Release) -> di
         "ring_velocity_max": rsc[rk.RING_V_MAX],
         "ring_acceleration_max": rsc[rk.RING_A_MAX],
         "ring_velocity_max_after_closing": rsc[rk.RING_V_CLOSED] if rel.has_valve else math.nan,
+        "valve_trigger_time": _trigger_time(rsc, rel),
         "cylinder_pressure_min": rsc[rk.P_MIN],
         "mud_discharged": mud,
         "collapse_utilisation_max": rsc[rk.COLLAPSE_MAX] if rel.column else math.nan,

@@ -89,7 +89,16 @@ RELEASE_CHANNELS = (
     "ring_velocity",
 )
 #: Columns of the per-sub-step trace over the resolved window.
-TRACE = ("time", "lmrp_z", "lmrp_velocity", "ring_z", "ring_velocity", "stroke", "tension")
+TRACE = (
+    "time",
+    "lmrp_z",
+    "lmrp_velocity",
+    "ring_z",
+    "ring_velocity",
+    "stroke",
+    "tension",
+    "stroke_rate",
+)
 #: Lift-off: the LMRP counts as lifted once its clearance exceeds this [m].
 LIFT_OFF = 0.05
 
@@ -376,11 +385,12 @@ def _trace(rsc, st, trace, t):
         top = st.rx.size - 1
         row = trace[n]
         row[0], row[1], row[2] = t, st.rz[0], st.vz[0]
-        row[3], row[4], row[5], row[6] = (
+        row[3], row[4], row[5], row[6], row[7] = (
             st.rz[top],
             st.vz[top],
             st.scalar[STROKE],
             st.scalar[TENSION],
+            st.scalar[RATE],
         )
         rsc[N_TRACE] += 1.0
 

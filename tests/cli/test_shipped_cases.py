@@ -23,6 +23,23 @@ RUNNER = CliRunner()
 CASES = Path(__file__).resolve().parents[2] / "cases"
 SHIPPED = sorted(p.relative_to(CASES).as_posix() for p in CASES.rglob("*.yaml"))
 SHORT = ["--set", "solver.duration=30", "--set", "output.transient=10"]
+#: Disconnect cases: connected to 20 s (cached there), release at 24 s, 6 s released.
+SHORT_DISCONNECT = {
+    "disconnect.yaml": [
+        "--set",
+        "disconnect={phase_deg: 0, settle_time: 20, fit_periods: 1, "
+        "set_down: {tension: 5.0 MN, duration: 5}, lmrp: {mass: 150 t, "
+        "volume: 19.1, drag_area: 16}}",
+    ],
+    "disconnect_irregular.yaml": [
+        "--set",
+        "disconnect.time=24",
+        "--set",
+        "disconnect.settle_time=10",
+        "--set",
+        "disconnect.set_down.duration=5",
+    ],
+}
 #: Final line of ``tensim run`` by kind of case.
 FINAL_LINE = {
     "coupled": r"^\S+: tension \d+\.\d{4}-\d+\.\d{4} MN, stroke -?\d+\.\d{3} to -?\d+\.\d{3} m, "
@@ -41,7 +58,7 @@ PLOT = {
 
 def test_every_case_file_is_covered():
     assert {"regular1.yaml", "irregular.yaml", "mooring/hysy981.yaml"} <= set(SHIPPED)
-    assert len(SHIPPED) == 9, SHIPPED
+    assert len(SHIPPED) == 11, SHIPPED
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +70,8 @@ def runs(tmp_path_factory):
         if kind == "none":
             continue
         out = tmp_path_factory.mktemp(Path(name).stem)
-        result = RUNNER.invoke(app, ["run", str(CASES / name), "--out", str(out), *SHORT])
+        extra = SHORT_DISCONNECT.get(name, [])
+        result = RUNNER.invoke(app, ["run", str(CASES / name), "--out", str(out), *SHORT, *extra])
         done[name] = (kind, out, result)
     return done
 
