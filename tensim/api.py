@@ -31,9 +31,12 @@ def _solver_for(case: Case) -> Any:
 
         return run_prescribed_stroke
     if kind == "coupled" and case.disconnect is not None:  # docs/theory.md#emergency-disconnect
+        import functools
+
+        from tensim.io.state_cache import locked_arrays
         from tensim.solver.disconnect import run_disconnect
 
-        return run_disconnect
+        return functools.partial(run_disconnect, store=locked_arrays)
     if kind == "coupled":
         from tensim.solver.coupled import run_coupled
 

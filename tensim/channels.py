@@ -68,6 +68,12 @@ CHANNELS: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "valve_pressure_drop": ("Pa", "anti-recoil valve pressure drop, accumulator to rod side", TIME),
     "mud_level": ("m", "elevation of the internal fluid's free level in the riser", TIME),
     "ring_velocity": ("m/s", "tension-ring vertical velocity, up positive (after release)", TIME),
+    "release_energy": (
+        "J",
+        "mechanical energy of riser, LMRP, tensioner gas and mud column minus its value at release",
+        TIME,
+    ),
+    "release_work": ("J", "work done on the released system since release (energy balance)", TIME),
     # per-step series and fatigue outputs (docs/fatigue.md#outputs)
     "probe_effective_tension": (
         "N",

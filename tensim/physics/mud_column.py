@@ -100,3 +100,14 @@ def first_stop(length, depth, rho_m, rho_w):
         else:
             lo = mid
     return 0.5 * (lo + hi)
+
+
+def column_energy_raw(area, g, rho_w, rho_m, z_exit, h_m, h_s, w):
+    """Kinetic plus potential energy of the column [J]
+    (docs/theory.md#energy-balance-of-the-release):
+    ``1/2 m w^2 + g A [rho_w (z_e h_s + h_s^2/2) + rho_m ((z_e + h_s) h_m + h_m^2/2)]``, sea
+    water of length h_s [m] above the exit at height z_e [m], mud of length h_m above it."""
+    mass = area * (rho_m * h_m + rho_w * h_s)
+    potential = rho_w * (z_exit * h_s + 0.5 * h_s * h_s)
+    potential += rho_m * ((z_exit + h_s) * h_m + 0.5 * h_m * h_m)
+    return 0.5 * mass * w * w + g * area * potential

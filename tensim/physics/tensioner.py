@@ -39,6 +39,15 @@ def lp_pressure_raw(s, ap, vb0, pb0, k):
     return pb0 * (1.0 + ap * s / vb0) ** (-k)
 
 
+def gas_energy_raw(s, ar, ap, va0, pa0, vb0, pb0, k):
+    """Internal energy of one cylinder's adiabatic HP and LP gas [J] at stroke s [m]:
+    ``p V / (k - 1)`` of each, ``V_A = VA0 - Ar s``, ``V_B = VB0 + Ap s``; its derivative in s
+    is the gas force ``PA Ar - PB Ap`` (docs/theory.md#energy-balance-of-the-release)."""
+    va = va0 - ar * s
+    vb = vb0 + ap * s
+    return (pa0 * va0**k * va ** (1.0 - k) + pb0 * vb0**k * vb ** (1.0 - k)) / (k - 1.0)
+
+
 def hydraulic_force_raw(s, ar, ap, va0, pa0, vb0, pb0, k):
     """Gas force of one cylinder [N] (Eq. 7): ``PA Ar - PB Ap`` (self-contained for numba)."""
     return pa0 * (1.0 - ar * s / va0) ** (-k) * ar - pb0 * (1.0 + ap * s / vb0) ** (-k) * ap

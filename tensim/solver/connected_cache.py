@@ -1,42 +1,50 @@
-"""On-disk cache of the connected state before a disconnect
+"""The connected state before a disconnect as named arrays, and its cache key
 (docs/theory.md#connected-state-cache).
 
 Every disconnect of one case (a phase study's points, a set-down or valve design loop) starts
 from the same connected run up to :func:`tensim.solver.disconnect.pre_release_time`: it
 depends on neither the ``disconnect`` section nor the valve (``tensioner.anti_recoil``) nor
-``mud`` (all of them act only after that time). That state is stored once as
-``connected-<key>.npz`` in the case's cache folder (:func:`tensim.io.cache.case_cache_dir`)
-and reused. The key is the SHA-256 of
+``mud`` (all of them act only after that time). :func:`cached_connected` hands that state,
+as arrays, to a ``store`` (``tensim.io.state_cache.locked_arrays``: ``connected-<key>.npz``
+in the case's cache folder, shared by concurrent runs) and rebuilds it. The key is the
+SHA-256 of
 
 - the resolved case (``Case.model_dump(mode="json")``) without ``name``, ``description``,
   ``disconnect``, ``mud`` and ``tensioner.anti_recoil``,
 - the stop time of the stored state [s] (exact float),
 - the tensim version, the layout version below and a hash of the source of the modules that
   run the connected part, so that a code change never reads a stale state.
-
-Concurrent computations of one key (the workers of a sweep) are serialised with a lock file
-beside it: the first computes and writes, the others wait and read.
 """
 
 from __future__ import annotations
 
-import contextlib
-import fcntl
 import hashlib
-import logging
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from tensim._version import __version__
-from tensim.io.atomic import atomic_path
-from tensim.io.cache import cache_key, case_cache_dir
 from tensim.solver import imex_inputs as inputs
 from tensim.solver.coupled_model import CoupledModel
 
-LOG = logging.getLogger(__name__)
+#: store(source, prefix, payload, compute) -> (arrays, read from the cache)
+Store = Callable[[str, str, dict, Callable[[], dict[str, np.ndarray]]], tuple[dict, bool]]
+
+
+@dataclass
+class ConnectedState:
+    """The connected run advanced to ``step`` (copied before each branch)."""
+
+    step: int
+    state: inputs.State
+    work: inputs.Work
+    outputs: inputs.Outputs
+    tensioner: inputs.Tensioner
+    wall: float  # [s] of the connected run that computed it
+    cached: bool = False  # read from the connected-state cache
+
 
 #: Bumped whenever the stored layout changes (part of the key).
 LAYOUT_VERSION = 1
@@ -55,8 +63,9 @@ def _code_hash() -> str:
     return digest.hexdigest()
 
 
-def connected_key(model: CoupledModel, stop_time: float) -> str:
-    """Cache key (hex) of the connected state of ``model``'s case at ``stop_time`` [s]."""
+def connected_payload(model: CoupledModel, stop_time: float) -> dict[str, object]:
+    """What the connected state of ``model``'s case at ``stop_time`` [s] depends on (the
+    cache key is its SHA-256)."""
     data = model.case.model_dump(mode="json")
     for name in ("name", "description", "disconnect", "mud"):
         data.pop(name, None)
@@ -69,16 +78,10 @@ def connected_key(model: CoupledModel, stop_time: float) -> str:
         "layout": LAYOUT_VERSION,
         "code": _code_hash(),
     }
-    return cache_key(payload)
+    return payload
 
 
-def cache_folder(model: CoupledModel) -> Path:
-    """The case's cache folder (beside the case file, or the working folder)."""
-    source = Path(model.case.source)
-    return case_cache_dir(source if source.exists() else Path.cwd() / "case.yaml")
-
-
-def to_arrays(connected: Any) -> dict[str, np.ndarray]:
+def to_arrays(connected: ConnectedState) -> dict[str, np.ndarray]:
     """Flat ``{part.field: array}`` of a connected state (scalars as 0-d arrays)."""
     arrays: dict[str, np.ndarray] = {
         "step": np.asarray(connected.step),
@@ -91,11 +94,9 @@ def to_arrays(connected: Any) -> dict[str, np.ndarray]:
     return arrays
 
 
-def from_arrays(model: CoupledModel, arrays: dict[str, np.ndarray]) -> Any:
+def from_arrays(model: CoupledModel, arrays: dict[str, np.ndarray]) -> ConnectedState:
     """The connected state stored by :func:`to_arrays`, rebuilt on fresh inputs of ``model``
     (raises KeyError/ValueError when the layout does not match)."""
-    from tensim.solver.disconnect import ConnectedState
-
     ten = inputs.tensioner_inputs(model)
     fresh = {
         "tensioner": ten,
@@ -126,43 +127,22 @@ def from_arrays(model: CoupledModel, arrays: dict[str, np.ndarray]) -> Any:
     )
 
 
-@contextlib.contextmanager
-def _locked(path: Path) -> Iterator[None]:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "a") as stream:
-        fcntl.flock(stream, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(stream, fcntl.LOCK_UN)
-
-
 def cached_connected(
     model: CoupledModel,
     stop_time: float,
-    compute: Callable[[CoupledModel, float], Any],
-    folder: Path | None = None,
-) -> Any:
-    """The connected state at ``stop_time`` [s]: read from the cache, or ``compute(model,
-    stop_time)`` and stored. ``folder`` None: :func:`cache_folder`. Its ``wall`` is the
-    wall time of the run that computed it; ``metadata`` of the result says if it was read."""
-    folder = cache_folder(model) if folder is None else folder
-    path = folder / f"connected-{connected_key(model, stop_time)[:20]}.npz"
-    try:
-        with _locked(path.with_suffix(".lock")):
-            if path.is_file():
-                try:
-                    with np.load(path, allow_pickle=False) as stored:
-                        state = from_arrays(model, {name: stored[name] for name in stored.files})
-                    LOG.info("connected state read from %s", path)
-                    state.cached = True
-                    return state
-                except (OSError, ValueError, KeyError) as exc:
-                    LOG.warning("connected state %s unreadable (%s): recomputing", path, exc)
-            state = compute(model, stop_time)
-            with atomic_path(path) as tmp, open(tmp, "wb") as stream:
-                np.savez(stream, **to_arrays(state))  # type: ignore[arg-type]
-            return state
-    except OSError as exc:  # no writable cache folder: run without it
-        LOG.warning("connected-state cache at %s not usable (%s)", path, exc)
+    compute: Callable[[CoupledModel, float], ConnectedState],
+    store: Store | None,
+) -> ConnectedState:
+    """The connected state at ``stop_time`` [s] through ``store`` (None: computed)."""
+    if store is None:
         return compute(model, stop_time)
+    payload = connected_payload(model, stop_time)
+    arrays, read = store(
+        model.case.source, "connected", payload, lambda: to_arrays(compute(model, stop_time))
+    )
+    try:
+        state = from_arrays(model, arrays)
+    except (KeyError, ValueError):  # a stored layout that does not fit: recompute
+        return compute(model, stop_time)
+    state.cached = read
+    return state

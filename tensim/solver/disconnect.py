@@ -14,7 +14,6 @@ from __future__ import annotations
 import copy
 import math
 import time as wallclock
-from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -27,6 +26,7 @@ from tensim.solver import coupled_kernel as kernel
 from tensim.solver import imex_inputs as inputs
 from tensim.solver import imex_kernel
 from tensim.solver import release_kernel as rk
+from tensim.solver.connected_cache import ConnectedState, Store, cached_connected
 from tensim.solver.coupled_model import CoupledModel, build_coupled_model
 
 
@@ -66,19 +66,8 @@ class Release(NamedTuple):
     k_exit: float
     collapse_pressure: float
     caps: np.ndarray
-
-
-@dataclass
-class ConnectedState:
-    """The connected run advanced to ``step`` (copied before each branch)."""
-
-    step: int
-    state: inputs.State
-    work: inputs.Work
-    outputs: inputs.Outputs
-    tensioner: inputs.Tensioner
-    wall: float  # [s] of the connected run that computed it
-    cached: bool = False  # read from the connected-state cache
+    x_old: np.ndarray  # (nodes,) scratch: positions before a step (energy balance)
+    z_old: np.ndarray
 
 
 def collapse_pressure(outer: float, inner: float, youngs: float, yield_strength: float) -> float:
@@ -181,6 +170,8 @@ def release_inputs(
             r.outer_diameter, r.inner_diameter, case.riser.youngs_modulus, dc.riser_yield_strength
         ),
         np.zeros(n_cyl),
+        np.zeros(r.rest_length.size + 1),
+        np.zeros(r.rest_length.size + 1),
     )
 
 
@@ -468,20 +459,26 @@ def release_time_of(model: CoupledModel, connected: ConnectedState) -> float:
     time = model.dt * model.stride * np.arange(n)
     heave = connection_heave(model, connected.outputs.platform[:n])
     t_fit = connected.step * model.dt
-    return phase_release_time(time, heave, model.cycle_period, t_fit, dc.phase_deg, dc.fit_periods)
+    period = model.cycle_period
+    t_release = phase_release_time(time, heave, period, t_fit, dc.phase_deg, dc.fit_periods)
+    if not math.isfinite(t_release):
+        raise RunError(
+            f"disconnect.phase_deg: no heave harmonic to take a phase from (wave period "
+            f"{period} s): give disconnect.time instead",
+            time=t_fit,
+        )
+    return t_release
 
 
-def run_disconnect(case: Case, progress: Any = None) -> Result:
+def run_disconnect(case: Case, progress: Any = None, store: Store | None = None) -> Result:
     """A coupled case with a ``disconnect`` section (module docstring): the connected state
-    before any set-down from the cache (docs/theory.md#connected-state-cache) or computed,
-    then the set-down, the phase fit and the release."""
-    from tensim.solver.connected_cache import cached_connected
-
+    before any set-down through ``store`` (docs/theory.md#connected-state-cache; None:
+    computed), then the set-down, the phase fit and the release."""
     model = build_coupled_model(case)
     dc = case.disconnect
     assert dc is not None
     start = dc.time if dc.time is not None else dc.settle_time
     assert start is not None
-    connected = cached_connected(model, pre_release_time(case), run_connected)
+    connected = cached_connected(model, pre_release_time(case), run_connected, store)
     connected = run_connected(model, start, connected=connected)
     return branch(model, connected, release_time_of(model, connected))

@@ -39,6 +39,7 @@ from tensim.physics.recoil_valve import (
 )
 from tensim.physics.riser import axial_forces_into
 from tensim.physics.tensioner import hp_pressure_raw
+from tensim.solver import release_energy as energy
 from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK, _end_stop
 from tensim.solver.imex_kernel import (
     FRICTION,
@@ -87,6 +88,8 @@ RELEASE_CHANNELS = (
     "valve_pressure_drop",
     "mud_level",
     "ring_velocity",
+    "release_energy",
+    "release_work",
 )
 #: Columns of the per-sub-step trace over the resolved window.
 TRACE = (
@@ -99,6 +102,8 @@ TRACE = (
     "tension",
     "stroke_rate",
 )
+assert (energy.H_MUD, energy.H_SEA, energy.W_COL) == (H_MUD, H_SEA, W_COL)
+assert energy.E_START > STROKE_RELEASE and energy.E_FLUX < N_RELEASE_SCALARS
 #: Lift-off: the LMRP counts as lifted once its clearance exceeds this [m].
 LIFT_OFF = 0.05
 
@@ -296,6 +301,8 @@ def _sub_step(rel, pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl):
     v0_old = st.vz[0]
     u_old = st.vz[top]
     c_valve = _valve(rel, ten, st, rsc, t + h)
+    energy.save_positions(rel, st)
+    w_old, h_old = rsc[W_COL], (rsc[H_MUD], rsc[H_SEA])
     pull = _ring_release(
         rel, rs, ten, st, wk, h, new_top_x - st.rx[top], v_conn_x - st.vx[top], c_valve, valve_cyl
     )
@@ -308,6 +315,7 @@ def _sub_step(rel, pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl):
         rsc[H_MUD], rsc[H_SEA] = _lengths(rsc[H_MUD], rsc[H_SEA], dh)
     _tensioner_release(rel, pl, ten, st, rsc, pull, t + h)
     _records(rel, rs, ten, st, wk, rsc, t + h, h, u_old, valve_cyl)
+    energy.accumulate_work(rel, rs, ten, st, wk, rsc, h, f_col, m_col, w_old, h_old, valve_cyl)
     return -1
 
 
@@ -414,6 +422,8 @@ def _sample_release(j, rel, pl, rs, ten, st, wk, out, rsc, rout):
     row[3] = rsc[DP] if rel.has_valve else math.nan
     row[4] = st.rz[0] + rsc[H_MUD] + rsc[H_SEA] if rel.column else math.nan
     row[5] = st.vz[top]
+    row[6] = energy.mechanical_energy(rel, rs, ten, st, rsc) - rsc[energy.E_START]
+    row[7] = energy.work_done(rsc)
 
 
 @njit(cache=True)
@@ -431,6 +441,8 @@ def run_release(win, pl_fine, pl, mo, rs, ten, rel, st, wk, out, rsc, rout, trac
     for step in range(start, stop + (1 if stop == win.n_steps else 0)):
         if step % win.stride == 0 or step == start:
             _loads(rel, pl, rs, st, wk, rsc, step * win.dt, win.dt)
+            if step == start:
+                rsc[energy.E_START] = energy.mechanical_energy(rel, rs, ten, st, rsc)
             if step % win.stride == 0:
                 _sample_release(step // win.stride, rel, pl, rs, ten, st, wk, out, rsc, rout)
         if step == win.n_steps:

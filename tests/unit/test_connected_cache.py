@@ -11,8 +11,10 @@ import numpy as np
 import pytest
 
 import tensim
+from tensim.io.cache import cache_key
+from tensim.io.state_cache import locked_arrays
 from tensim.solver import disconnect as dc
-from tensim.solver.connected_cache import cached_connected, connected_key
+from tensim.solver.connected_cache import cached_connected, connected_payload
 from tensim.solver.coupled_model import build_coupled_model
 
 CASES = Path(__file__).resolve().parents[2] / "cases"
@@ -22,6 +24,17 @@ SHORT = [
     "disconnect={phase_deg: 90, settle_time: 20, fit_periods: 1, "
     "set_down: {tension: 5.0 MN, duration: 5}, lmrp: {mass: 150 t, volume: 19.1}}",
 ]
+
+
+def _store(folder: Path):
+    def store(source, prefix, payload, compute):
+        return locked_arrays(source, prefix, payload, compute, folder=folder)
+
+    return store
+
+
+def connected_key(model, stop_time: float) -> str:
+    return cache_key(connected_payload(model, stop_time))
 
 
 def _case(*extra: str) -> tensim.Case:
@@ -40,10 +53,10 @@ def test_a_release_from_the_cache_equals_one_from_memory(tmp_path: Path) -> None
     t_pre = dc.pre_release_time(case)
     assert t_pre == pytest.approx(15.0)
     direct = _release(model, dc.run_connected(model, t_pre))
-    computed = cached_connected(model, t_pre, dc.run_connected, folder=tmp_path)
+    computed = cached_connected(model, t_pre, dc.run_connected, _store(tmp_path))
     assert not computed.cached
     assert len(list(tmp_path.glob("connected-*.npz"))) == 1
-    read = cached_connected(model, t_pre, dc.run_connected, folder=tmp_path)
+    read = cached_connected(model, t_pre, dc.run_connected, _store(tmp_path))
     assert read.cached
     from_cache = _release(model, read)
     assert from_cache.metadata["connected_state_cached"] is True
@@ -72,10 +85,10 @@ def test_an_unreadable_cache_file_is_recomputed(tmp_path: Path) -> None:
     case = _case()
     model = build_coupled_model(case)
     t_pre = dc.pre_release_time(case)
-    cached_connected(model, t_pre, dc.run_connected, folder=tmp_path)
+    cached_connected(model, t_pre, dc.run_connected, _store(tmp_path))
     (path,) = tmp_path.glob("connected-*.npz")
     path.write_bytes(b"not an npz file")
-    again = cached_connected(model, t_pre, dc.run_connected, folder=tmp_path)
+    again = cached_connected(model, t_pre, dc.run_connected, _store(tmp_path))
     assert not again.cached and again.step == int(round(t_pre / model.dt))
 
 
