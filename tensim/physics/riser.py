@@ -725,22 +725,3 @@ def riser_internal_forces(
         bottom_axis,
         top_axis,
     )
-
-
-def wall_tension(
-    model: RiserModel,
-    z_mid: np.ndarray,
-    effective_tension: np.ndarray,
-    internal_level: float = 0.0,
-) -> np.ndarray:
-    """True wall tension [N] of elements at mid heights ``z_mid`` [m] (for stresses).
-
-    ``T_wall = T_eff + p_i A_i - p_o A_o`` (Sparks), hydrostatic pressures
-    ``p_o = rho_w g max(-z, 0)`` and ``p_i = rho_i g max(internal_level - z, 0)`` with the
-    internal fluid's free level ``internal_level`` [m] (0: open to the sea surface).
-    """
-    area_in = math.pi / 4.0 * model.inner_diameter**2
-    area_out = math.pi / 4.0 * model.outer_diameter**2
-    p_out = model.water_density * model.gravity * np.maximum(-z_mid, 0.0)
-    p_in = model.internal_fluid_density * model.gravity * np.maximum(internal_level - z_mid, 0.0)
-    return effective_tension + p_in * area_in - p_out * area_out

@@ -23,6 +23,8 @@ RUNNER = CliRunner()
 CASES = Path(__file__).resolve().parents[2] / "cases"
 SHIPPED = sorted(p.relative_to(CASES).as_posix() for p in CASES.rglob("*.yaml"))
 SHORT = ["--set", "solver.duration=30", "--set", "output.transient=10"]
+#: A disconnect case released after 20 s, its heave phase fitted over one wave period.
+SHORT_DISCONNECT = ["--set", "disconnect.settle_time=20", "--set", "disconnect.fit_periods=1"]
 #: Final line of ``tensim run`` by kind of case.
 FINAL_LINE = {
     "coupled": r"^\S+: tension \d+\.\d{4}-\d+\.\d{4} MN, stroke -?\d+\.\d{3} to -?\d+\.\d{3} m, "
@@ -40,8 +42,10 @@ PLOT = {
 
 
 def test_every_case_file_is_covered():
-    assert {"regular1.yaml", "irregular.yaml", "mooring/hysy981.yaml"} <= set(SHIPPED)
-    assert len(SHIPPED) == 9, SHIPPED
+    assert {"regular1.yaml", "irregular.yaml", "mooring/hysy981.yaml", "disconnect.yaml"} <= set(
+        SHIPPED
+    )
+    assert len(SHIPPED) == 10, SHIPPED
 
 
 @pytest.fixture(scope="module")
@@ -49,12 +53,13 @@ def runs(tmp_path_factory):
     """``tensim run`` of every runnable shipped case, shortened: {case: (kind, out, output)}."""
     done = {}
     for name in SHIPPED:
-        kind = load_case(CASES / name).kind
-        if kind == "none":
+        case = load_case(CASES / name)
+        if case.kind == "none":
             continue
         out = tmp_path_factory.mktemp(Path(name).stem)
-        result = RUNNER.invoke(app, ["run", str(CASES / name), "--out", str(out), *SHORT])
-        done[name] = (kind, out, result)
+        extra = SHORT_DISCONNECT if case.disconnect is not None else []
+        result = RUNNER.invoke(app, ["run", str(CASES / name), "--out", str(out), *SHORT, *extra])
+        done[name] = (case.kind, out, result)
     return done
 
 

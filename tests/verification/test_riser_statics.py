@@ -102,12 +102,15 @@ def test_static_state_is_at_rest_in_the_dynamic_forces() -> None:
 
 def test_wall_tension_with_seawater_inside() -> None:
     """Equal densities inside and out: T_wall = T_eff - rho g depth A_steel (Sparks)."""
-    from tensim.physics.riser import wall_tension
+    from tensim.physics.riser_stress import wall_tension_from_effective
 
     model = build_riser(RiserSection(), DEPTH, RHO, G)
     x, z, tension = riser_statics(model, TOP_TENSION)
     z_mid = 0.5 * (z[1:] + z[:-1])
-    wall = wall_tension(model, z_mid, tension)
+    pressure = RHO * G * np.maximum(-z_mid, 0.0)  # seawater inside and out
+    wall = wall_tension_from_effective(
+        tension, pressure, pressure, model.inner_diameter, model.outer_diameter
+    )
     expected = tension - RHO * G * np.maximum(-z_mid, 0.0) * (AREA_OUT - AREA_IN)
     assert wall == pytest.approx(expected, rel=1e-12)
     assert tension[0] - wall[0] == pytest.approx(RHO * G * 1500 * (AREA_OUT - AREA_IN), rel=0.01)
