@@ -30,7 +30,12 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
-from tensim.physics.riser import element_tension, hydro_loads_into, internal_forces_into
+from tensim.physics.riser import (
+    element_tension,
+    flex_joint_angles,
+    hydro_loads_into,
+    internal_forces_into,
+)
 from tensim.physics.tensioner import hydraulic_force_raw
 from tensim.solver.connection import (
     pressure_friction,
@@ -496,9 +501,9 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             ea[top - 1] * (lt - rest_length[top - 1]) / rest_length[top - 1]
             + axial_damping[top - 1] * top_rate
         )
-        flex_lower = math.atan2(dx0, dz0)  # chord angles of the end elements from vertical
-        top_angle = math.atan2(dxt, dzt)
-        flex_upper = top_angle - tilt
+        top_angle, flex_upper, flex_lower = flex_joint_angles(  # docs/theory.md#flex-joint-angles
+            rx, rz, rest_length, bend_stiffness, top_t, bottom_t, tilt
+        )
         z_conn = x[2] + x[3] * cy - x[4] * cx + cz
         rd = z_conn - rz[top]
         if has_mooring:

@@ -33,7 +33,12 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
-from tensim.physics.riser import axial_forces_into, bending_forces_into, hydro_loads_into
+from tensim.physics.riser import (
+    axial_forces_into,
+    bending_forces_into,
+    flex_joint_angles,
+    hydro_loads_into,
+)
 from tensim.solver.connection import ring_step
 from tensim.solver.coupled_kernel import (
     END_STOP_TRAVEL,
@@ -400,9 +405,9 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     sc[TOP_TENSION] = wk.tension[top - 1]
     bottom_t = wk.tension[0]
     tilt = _tilt(st.x, d)
-    flex_lower = math.atan2(wk.tangent_x[0], wk.tangent_z[0])
-    top_angle = math.atan2(wk.tangent_x[top - 1], wk.tangent_z[top - 1])
-    flex_upper = top_angle - tilt
+    top_angle, flex_upper, flex_lower = flex_joint_angles(  # docs/theory.md#flex-joint-angles
+        st.rx, st.rz, rs.rest_length, rs.bend_stiffness, wk.tension[top - 1], bottom_t, tilt
+    )
     rd = st.x[2] + st.x[3] * cy - st.x[4] * cx + cz - st.rz[top]
     mid_tilt = tilt + 0.5 * h * (st.v[4] * d[0] - st.v[3] * d[1])
     _slow_riser_loads(rs, st, wk, (step + 0.5) * h, h, 0.5 * math.pi - mid_tilt)

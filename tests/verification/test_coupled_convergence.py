@@ -64,16 +64,12 @@ def _check(name, reference, quantity, record_property):
 
 
 MESH_XFAIL = {
-    "riser_top_angle_range": (
-        "60 -> 120 graded elements (9 m -> 4.5 m top elements) changes the top-element chord "
-        "angle range by +3.1 % (7.727e-3 -> 7.964e-3 rad, measured; 240 elements: about "
-        "8.05e-3): the chord converges only as the top element shortens against the 4.9 m "
-        "bending boundary layer. A tangent fitted to the pinned end's boundary-layer solution "
-        "over the top two chords was tried and over-corrects (8.536e-3 -> 8.188e-3, -4.1 %)"
-    ),
     "flex_joint_angle_max": (
-        "the upper flex-joint angle is the same top-element chord less the platform tilt: "
-        "60 -> 120 elements moves its maximum by +0.8 % (0.050048 -> 0.050450 rad, measured)"
+        "the upper flex-joint angle (end tangent less the platform tilt, "
+        "docs/theory.md#flex-joint-angles) moves its maximum by +0.60 % from 60 to 120 elements "
+        "(0.050131 -> 0.050433 rad; 240: 0.050521, measured): the riser's response to the "
+        "wave-zone loads near the surface, not the angle definition (the chord over 27-36 m "
+        "below the top changes by +10 % from 60 to 120 elements there)"
     ),
 }
 
