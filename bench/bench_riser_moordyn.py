@@ -7,7 +7,7 @@ piercing enters), top tension 6.17 MN. Top node driven horizontally by
 ``X = 5 sin(2 pi t / 10)`` m (2-period ramp); vertically on a linear spring of 3 x 70 kN/m
 (the tensioner's linear stiffness) preloaded to the static tension, in both codes (MoorDyn:
 the fairlead is a coupled point whose vertical motion is integrated with MoorDyn's fairlead
-force, see :func:`tensim.solver.riser_driven.run_moordyn`). 200 s after the ramp;
+force, see :func:`riser_driven.run_moordyn` in this folder). 200 s after the ramp;
 ranges over the last 100 s.
 
 Printed, one line per figure with its target beside it: wall time of tensim (JIT warm,
@@ -49,9 +49,10 @@ def _difference(tensim_value: float, moordyn_value: float) -> float:
 
 def bench_riser_moordyn(vertical: str = "spring") -> list[str]:
     """Figures of the riser benchmark (module docstring), one printable line each."""
+    from riser_driven import TopMotion, driven_riser, run_driven, run_moordyn
+
     from tensim.case.riser_schema import RiserSection
     from tensim.physics.riser import build_riser
-    from tensim.solver.riser_driven import TopMotion, driven_riser, run_driven, run_moordyn
 
     if importlib.util.find_spec("moordyn") is None:
         return ["riser vs MoorDyn: skipped (the moordyn package is not installed)"]

@@ -34,11 +34,6 @@ CURVE_POINTS = 81
 CURVE_FRACTION = 0.8
 
 
-#: Kept for tensim/solver/coupled_model.py, which imports it from here; the cache location
-#: is :func:`tensim.io.cache.case_cache_dir` (delete this alias when that import changes).
-mooring_cache_dir = case_cache_dir
-
-
 def _write_csv(path: Path, header: list[str], rows: list[list[object]]) -> None:
     text = io.StringIO()
     writer = csv.writer(text, lineterminator="\n")

@@ -25,7 +25,6 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numba import njit
@@ -321,17 +320,3 @@ def mooring_force_kernel(
         np.empty((9, 4)),
     )
     return force, tensions, status
-
-
-# ----------------------------------------------------------------------------------------
-# Transition: tensim/solver/coupled_model.py still imports build_mooring from here. It moved
-# to tensim.model.mooring; delete this when that import changes (the architecture test lists
-# it in its allow-list).
-# ----------------------------------------------------------------------------------------
-
-
-def build_mooring(*args: Any, **kwargs: Any) -> MooringSystem:
-    """Moved: :func:`tensim.model.mooring.build_mooring`."""
-    from tensim.model.mooring import build_mooring as build
-
-    return build(*args, **kwargs)

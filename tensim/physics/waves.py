@@ -42,7 +42,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -463,24 +462,3 @@ def sampled_kinematics(
         if accel is not None:
             accel[start : start + count] = a
     return velocity, accel
-
-
-# ----------------------------------------------------------------------------------------
-# Transition: tensim/solver/coupled_model.py still imports these two builders from here.
-# They moved to tensim.model.waves; delete both when that import changes (the architecture
-# test lists them in its allow-list).
-# ----------------------------------------------------------------------------------------
-
-
-def build_wave_field(*args: Any, **kwargs: Any) -> WaveField:
-    """Moved: :func:`tensim.model.waves.build_wave_field`."""
-    from tensim.model.waves import build_wave_field as build
-
-    return build(*args, **kwargs)
-
-
-def spectrum_of(waves: Any) -> WaveSpectrum:
-    """Moved: :func:`tensim.model.waves.spectrum_of`."""
-    from tensim.model.waves import spectrum_of as spectrum
-
-    return spectrum(waves)

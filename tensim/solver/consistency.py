@@ -163,7 +163,7 @@ def longest_wave(case: Case, db: HydroDatabase) -> tuple[float, str]:
     if waves.kind in ("airy", "stokes2"):
         assert waves.period is not None
         return waves.period, "the regular wave"
-    from tensim.physics.waves import spectrum_of
+    from tensim.model.waves import spectrum_of
 
     spectrum = spectrum_of(waves)
     f = np.linspace(waves.f_min, waves.f_max, 2001)

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from tensim.case.schema import Case
-from tensim.model.platform import PlatformModel, build_platform_model, hull_geometry
+from tensim.model.platform import PlatformModel, build_platform_model
 from tensim.model.waves import build_wave_field
 from tensim.physics.base import DOF_NAMES
 from tensim.physics.excitation import SampledForce
@@ -36,18 +36,6 @@ from tensim.physics.hull_drag import DragElements, drag_force
 from tensim.physics.waves import ramp_factor
 from tensim.result import Result
 from tensim.solver import platform_kernel as kernel
-
-#: The assembled model lives in tensim.model.platform; tensim/solver/coupled_model.py and
-#: commands import these names from here until they import that module.
-__all__ = [
-    "PlatformModel",
-    "build_platform_model",
-    "force_models",
-    "hull_geometry",
-    "run_platform",
-    "simulate",
-    "simulate_numpy",
-]
 
 LOG = logging.getLogger(__name__)
 

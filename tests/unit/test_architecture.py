@@ -54,18 +54,10 @@ FORBIDDEN: dict[str, tuple[str, ...]] = {
 ALLOWED_IMPORTS: set[tuple[str, str]] = {
     # build_riser reads the riser section: moves to tensim/model/ with the kernel rewrite.
     ("tensim.physics.riser", "tensim.case.riser_schema"),
-    # Transition shims for solver/coupled_model.py, which still imports build_wave_field,
-    # spectrum_of and build_mooring from physics; delete the shims when it imports
-    # tensim.model.waves and tensim.model.mooring.
-    ("tensim.physics.waves", "tensim.model.waves"),
-    ("tensim.physics.mooring", "tensim.model.mooring"),
 }
 
 #: Import cycles still allowed (as sets of modules): the two shims above.
-ALLOWED_CYCLES: list[frozenset[str]] = [
-    frozenset({"tensim.physics.waves", "tensim.model.waves"}),
-    frozenset({"tensim.physics.mooring", "tensim.model.mooring"}),
-]
+ALLOWED_CYCLES: list[frozenset[str]] = []
 
 
 def _module_name(path: Path) -> str:

@@ -1,5 +1,5 @@
-"""Riser-only loop with a driven top node (``tensim.solver.riser_driven``,
-docs/validation.md#riser-and-moordyn).
+"""Riser-only loop with a driven top node (``bench/riser_driven.py``, the harness shared with
+the MoorDyn benchmark; docs/validation.md#riser-and-moordyn).
 
 - Zero motion: the static state is a rest state of the dynamic forces, so the tensions
   stay at the statics (to 1e-6 relative: the loop adds only round-off).
@@ -17,6 +17,8 @@ docs/validation.md#riser-and-moordyn).
 from __future__ import annotations
 
 import math
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -24,7 +26,9 @@ import pytest
 from tensim.case.riser_schema import RiserSection
 from tensim.physics.riser import build_riser
 from tensim.physics.riser_statics import riser_statics
-from tensim.solver.riser_driven import TopMotion, driven_riser, run_driven
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
+from riser_driven import TopMotion, driven_riser, run_driven
 
 DEPTH = 1510.0  # [m] every node wet
 TOP_TENSION = 6.17e6  # [N]
@@ -83,7 +87,7 @@ def test_too_large_time_step_is_refused(model) -> None:
 
 def test_agrees_with_moordyn(spring_setup) -> None:
     pytest.importorskip("moordyn", reason="moordyn (MoorDyn v2) is not installed")
-    from tensim.solver.riser_driven import run_moordyn
+    from riser_driven import run_moordyn
 
     motion = TopMotion(amplitude=5.0, period=10.0, ramp=20.0)
     duration = 60.0

@@ -195,7 +195,7 @@ def run_driven(
 
 
 @njit(cache=True)
-def _observe(rx, rz, rest_length, ea, row):  # noqa: ANN001, ANN202
+def _observe(rx, rz, rest_length, ea, row):
     """Top tension, bottom tension [N] and top angle [rad] of the state into ``row``."""
     top = rx.size - 1
     dx0, dz0 = rx[1] - rx[0], rz[1] - rz[0]
@@ -207,7 +207,7 @@ def _observe(rx, rz, rest_length, ea, row):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _element_directions(rx, rz, ux, uz):  # noqa: ANN001, ANN202
+def _element_directions(rx, rz, ux, uz):
     """Unit vector of each element into ``ux``, ``uz`` (N,)."""
     for j in range(ux.size):
         dx, dz = rx[j + 1] - rx[j], rz[j + 1] - rz[j]
@@ -216,7 +216,7 @@ def _element_directions(rx, rz, ux, uz):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def _acceleration(gx, gz, tx, tz, mass, added):  # noqa: ANN001, ANN202
+def _acceleration(gx, gz, tx, tz, mass, added):
     """``M^-1 g`` for ``M = m I + m_a (I - t t^T)`` (:func:`node_mass_matrices`), [m/s2].
 
     ``(tx, tz)`` is the node tangent up to its norm (the sum of the adjacent element unit
@@ -229,7 +229,7 @@ def _acceleration(gx, gz, tx, tz, mass, added):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True)
-def driven_kernel(  # noqa: PLR0913
+def driven_kernel(
     n_steps,
     dt,
     rx,
@@ -257,7 +257,7 @@ def driven_kernel(  # noqa: PLR0913
     omega,
     ramp,
     out,
-):  # noqa: ANN001, ANN201
+):
     """The driven loop (module docstring); advances ``rx``, ``rz`` in place, fills ``out``."""
     nn = rx.size
     top = nn - 1
@@ -345,7 +345,7 @@ def moordyn_input(setup: DrivenRiser, dt: float, scheme: str = "RK2") -> str:
     return "\n".join(
         [
             "--------------------- MoorDyn Input File ------------------------------------",
-            "tensim riser (tensim.solver.riser_driven)",
+            "tensim riser (bench/riser_driven.py)",
             "---------------------- LINE TYPES ----------------------------------------------",
             "TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx",
             "(name) (m) (kg/m) (N) (N-s/-) (N-m^2) (-) (-) (-) (-)",
