@@ -52,7 +52,7 @@ def bench_riser_moordyn(vertical: str = "spring") -> list[str]:
     from riser_driven import TopMotion, driven_riser, run_driven, run_moordyn
 
     from tensim.case.riser_schema import RiserSection
-    from tensim.physics.riser import build_riser
+    from tensim.model.riser import build_riser
 
     if importlib.util.find_spec("moordyn") is None:
         return ["riser vs MoorDyn: skipped (the moordyn package is not installed)"]

@@ -8,8 +8,10 @@ mooring-table caches) are read through :mod:`tensim.io`.
 - :mod:`tensim.model.waves`: the wave field of a ``waves`` section, its spectrum, the
   breaking check that needs the case's depth, the wave metadata stored with a result;
 - :mod:`tensim.model.mooring`: the mooring system of a ``mooring`` section;
-- :mod:`tensim.model.platform`: the platform's equation-of-motion arrays of a case.
+- :mod:`tensim.model.platform`: the platform's equation-of-motion arrays of a case;
+- :mod:`tensim.model.riser`: the riser model of a ``riser`` section;
+- :mod:`tensim.model.time_step`: the solver step of a case.
 
-The riser builder (``tensim.physics.riser.build_riser``) and the tensioner's operating point
-(:mod:`tensim.solver.operating_point`) have not moved here yet.
+The tensioner's operating point (:mod:`tensim.solver.operating_point`) has not moved here
+yet.
 """

@@ -10,7 +10,7 @@ the force models of each part:
   velocities sampled on the *load grid*), with the weight-buoyancy balance but without the
   platform-only stand-in ``vertical_load``: here the mooring and the tensioner act for real;
 - mooring: :func:`tensim.physics.mooring.build_mooring` tables (numba arrays);
-- riser: :func:`tensim.physics.riser.build_riser` in the wave plane, with Morison fluid
+- riser: :func:`tensim.model.riser.build_riser` in the wave plane, with Morison fluid
   kinematics at the static node positions on the load grid (waves + current);
 - tensioner: :func:`tensim.solver.operating_point.tensioner_from_section`.
 
@@ -35,11 +35,12 @@ from tensim.case.schema import Case
 from tensim.errors import CaseError
 from tensim.model.mooring import mooring_of_case
 from tensim.model.platform import PlatformModel, build_platform_model
+from tensim.model.riser import build_riser
 from tensim.model.time_step import coupled_time_step
 from tensim.model.waves import build_wave_field
 from tensim.physics.current import current_velocity
 from tensim.physics.mooring import MooringSystem
-from tensim.physics.riser import RiserModel, build_riser, wetted
+from tensim.physics.riser import RiserModel, wetted
 from tensim.physics.riser_statics import riser_statics
 from tensim.physics.tensioner import Tensioner
 from tensim.physics.waves import WaveField, ramp_factor, sampled_kinematics

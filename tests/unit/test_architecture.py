@@ -50,13 +50,11 @@ FORBIDDEN: dict[str, tuple[str, ...]] = {
     "tensim.plots": ("tensim.case",),
 }
 
-#: (importing module, imported module) pairs still allowed. Empty it entry by entry.
-ALLOWED_IMPORTS: set[tuple[str, str]] = {
-    # build_riser reads the riser section: moves to tensim/model/ with the kernel rewrite.
-    ("tensim.physics.riser", "tensim.case.riser_schema"),
-}
+#: (importing module, imported module) pairs still allowed: none left (add one only with the
+#: reason beside it).
+ALLOWED_IMPORTS: set[tuple[str, str]] = set()
 
-#: Import cycles still allowed (as sets of modules): the two shims above.
+#: Import cycles still allowed (as sets of modules): none.
 ALLOWED_CYCLES: list[frozenset[str]] = []
 
 

@@ -10,10 +10,10 @@ import pytest
 from pydantic import ValidationError
 
 from tensim.case.riser_schema import RiserSection
+from tensim.model.riser import build_riser
 from tensim.physics.riser import (
     GRADING_RATIO,
     bending_moment,
-    build_riser,
     element_lengths,
     hydro_loads,
     node_mass_matrices,

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from tensim.case.riser_schema import RiserSection
-from tensim.physics.riser import build_riser
+from tensim.model.riser import build_riser
 from tensim.physics.riser_statics import (
     linearise,
     riser_modes,

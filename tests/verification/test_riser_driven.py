@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 from tensim.case.riser_schema import RiserSection
-from tensim.physics.riser import build_riser
+from tensim.model.riser import build_riser
 from tensim.physics.riser_statics import riser_statics
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))

@@ -27,7 +27,7 @@ from scipy.optimize import brentq
 
 from tensim.case.riser_schema import RiserSection
 from tensim.case.tensioner_schema import TensionerSection
-from tensim.physics.riser import build_riser
+from tensim.model.riser import build_riser
 from tensim.physics.riser_statics import riser_modes, riser_statics
 from tensim.solver.operating_point import tensioner_from_section
 

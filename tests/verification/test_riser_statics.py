@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from tensim.case.riser_schema import RiserSection
-from tensim.physics.riser import build_riser
+from tensim.model.riser import build_riser
 from tensim.physics.riser_statics import riser_statics
 
 RHO, G, DEPTH = 1025.0, 9.80665, 1500.0
