@@ -26,7 +26,8 @@ Internal forces (all in :func:`internal_forces`, compiled with numba):
 External loads: submerged weight per node (pipe + contents + modules in air, minus the
 displaced water of its wetted part), Morison loads (:func:`hydro_loads`, via
 ``physics/morison.py``) with the normal added mass kept on the left side
-(:func:`node_mass_matrices`). Masses are lumped: each node carries half of each adjacent
+(:func:`node_mass_matrices`). The model of a case's riser section is built by
+:func:`tensim.model.riser.build_riser`. Masses are lumped: each node carries half of each adjacent
 element (steel + internal fluid, which moves with the pipe, + modules); the top node also
 carries the tension ring ``top_mass``.
 """
@@ -39,7 +40,6 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numba import njit
 
-from tensim.case.riser_schema import RiserSection
 from tensim.physics.morison import morison_force, morison_point
 
 _morison = njit(cache=True)(morison_force)
@@ -127,112 +127,10 @@ def element_lengths(length: float, n_elements: int, grading: str) -> np.ndarray:
     return np.diff(nodes)
 
 
-def _module_cover(section: RiserSection, arc_mid: np.ndarray) -> np.ndarray:
-    """1 where an element's midpoint lies in the buoyancy-module zone, else 0."""
-    modules = section.buoyancy
-    if modules is None:
-        return np.zeros_like(arc_mid)
-    from_top = section.length - arc_mid
-    start = modules.distance_from_top
-    return ((from_top >= start) & (from_top <= start + modules.covered_length)).astype(float)
-
-
 def _wet_fraction(z_low: np.ndarray, z_high: np.ndarray, water_level: float) -> np.ndarray:
     """Fraction of each element (straight between its end heights) below ``water_level``."""
     span = np.maximum(z_high - z_low, 1e-12)
     return np.clip((water_level - z_low) / span, 0.0, 1.0)
-
-
-def _mass_and_diameter(section: RiserSection, arc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per element: mass per length [kg/m] (steel + contents + modules), Morison diameter [m]."""
-    area_out = math.pi / 4.0 * section.outer_diameter**2
-    area_in = math.pi / 4.0 * section.inner_diameter**2
-    mass = section.density * (area_out - area_in) + section.internal_fluid_density * area_in
-    n = arc.size - 1
-    diameter = np.full(n, section.outer_diameter)
-    mass_per_length = np.full(n, mass)
-    modules = section.buoyancy
-    if modules is not None:
-        cover = _module_cover(section, 0.5 * (arc[1:] + arc[:-1]))
-        module_area = math.pi / 4.0 * (modules.outer_diameter**2 - section.outer_diameter**2)
-        mass_per_length += cover * modules.density * module_area
-        diameter = np.where(cover > 0.0, modules.outer_diameter, section.outer_diameter)
-    return mass_per_length, diameter
-
-
-def build_riser(
-    section: RiserSection,
-    water_depth: float,
-    water_density: float,
-    gravity: float,
-    top_stiffness: float = 0.0,
-) -> RiserModel:
-    """The riser model of a validated section, vertical and unstretched, at rest.
-
-    water_depth [m], water_density [kg/m3], gravity [m/s2]. ``top_stiffness`` [N/m] (the
-    tensioner's linear stiffness, e.g. ``n gas_stiffness(s0)``) only sets the mode at which
-    the Rayleigh damping is ``damping_ratio``: the first mode of the axial bar
-    (:func:`axial_bar_mode`), ``beta = 2 zeta / (w_1 e_1)`` with ``e_1`` the riser's share
-    of that mode's strain energy (the tensioner spring is undamped). The wetted length is
-    that of the rest position below the mean free surface (:func:`wetted` updates it for
-    another shape).
-    """
-    lengths = element_lengths(section.length, section.n_elements, section.grading)
-    arc = np.concatenate([[0.0], np.cumsum(lengths)])
-    z = -water_depth + section.wellhead_height + arc
-    mass_per_length, diameter = _mass_and_diameter(section, arc)
-    area_out = math.pi / 4.0 * section.outer_diameter**2
-    area_in = math.pi / 4.0 * section.inner_diameter**2
-    ea = np.full(lengths.size, section.youngs_modulus * (area_out - area_in))
-    ei = (
-        section.youngs_modulus
-        * math.pi
-        / 64.0
-        * (section.outer_diameter**4 - section.inner_diameter**4)
-    )
-    bend = np.empty(lengths.size + 1)
-    bend[1:-1] = ei / (0.5 * (lengths[1:] + lengths[:-1]))
-    bend[0], bend[-1] = section.flex_joint_stiffness_lower, section.flex_joint_stiffness_upper
-    node_mass = _lump(mass_per_length * lengths)
-    node_mass[-1] += section.top_mass
-    omega_1, share = axial_bar_mode(
-        float(ea[0]),
-        float(mass_per_length.mean()),
-        section.length,
-        section.top_mass,
-        top_stiffness,
-    )
-    beta = 2.0 * section.damping_ratio / (omega_1 * share)
-    model = RiserModel(
-        node_x=np.zeros(arc.size),
-        node_z=z,
-        arc_length=arc,
-        rest_length=lengths,
-        axial_stiffness=ea,
-        bending_stiffness=ei,
-        bend_stiffness=bend,
-        axial_damping=beta * ea / lengths,
-        bend_damping=beta * bend,
-        mass_per_length=mass_per_length,
-        node_mass=node_mass,
-        added_mass=np.zeros(arc.size),
-        hydro_diameter=_lump_mean(diameter, lengths),
-        hydro_length=np.zeros(arc.size),
-        node_weight=np.zeros(arc.size),
-        drag_coefficient=section.drag_coefficient,
-        added_mass_coefficient=section.added_mass_coefficient,
-        axial_drag_coefficient=section.axial_drag_coefficient,
-        flex_lower=section.flex_joint_stiffness_lower,
-        flex_upper=section.flex_joint_stiffness_upper,
-        rayleigh_beta=beta,
-        top_mass=section.top_mass,
-        inner_diameter=section.inner_diameter,
-        outer_diameter=section.outer_diameter,
-        water_density=water_density,
-        internal_fluid_density=section.internal_fluid_density,
-        gravity=gravity,
-    )
-    return wetted(model, z, diameter, 0.0)
 
 
 def wetted(
@@ -562,6 +460,88 @@ def bending_moment(
 
 
 @njit(cache=True)
+def end_shape_factors(x: float) -> tuple[float, float]:
+    """Shape factors (f_adj, f_end) [-] of the end tangent for ``x = T h^2 / EI`` [-].
+
+    With ``r = sqrt(x)`` (docs/theory.md#flex-joint-angles): ``f_adj = (1 - r / sinh r) / r^2``
+    and ``f_end = (r coth r - 1) / r^2``; both tend to the cubic-beam values 1/6 and 1/3 as
+    ``x -> 0`` (series below ``x = 1e-3``); a compressed element (``x < 0``) takes the
+    untensioned beam (``x = 0``).
+    """
+    if x < 1e-3:
+        x = max(x, 0.0)
+        f_adj = 1.0 / 6.0 - 7.0 * x / 360.0 + 31.0 * x * x / 15120.0
+        return f_adj, 1.0 / 3.0 - x / 45.0 + 2.0 * x * x / 945.0
+    r = math.sqrt(x)
+    e2 = math.exp(-2.0 * r)
+    r_over_sinh = 2.0 * r * math.exp(-r) / (1.0 - e2)
+    r_coth = r * (1.0 + e2) / (1.0 - e2)
+    return (1.0 - r_over_sinh) / x, (r_coth - 1.0) / x
+
+
+@njit(cache=True)
+def end_tangent_offset(
+    length: float, tension: float, ei: float, end_moment: float, adjacent_moment: float
+) -> float:
+    """End tangent minus chord of an end element [rad] (docs/theory.md#flex-joint-angles).
+
+    The element of length ``h`` [m] under effective tension ``T`` [N] carries no load between
+    its nodes (the model lumps loads and masses on the nodes), so its lateral deflection
+    solves ``EI w'''' - T w'' = 0`` between the bending moments ``M_end`` at the end node (the
+    flex joint's) and ``M_adj`` at the adjacent node [N m]. With ``s`` from the end node
+    and the curvature ``kappa = w''``: ``w'(0) - chord = -h (kappa_adj f_adj + kappa_end
+    f_end)`` (:func:`end_shape_factors`). Returns ``h (M_adj f_adj + M_end f_end) / EI``
+    with ``EI`` [N m2]; the caller gives it the sign of its frame.
+    """
+    f_adj, f_end = end_shape_factors(tension * length * length / ei)
+    return length * (adjacent_moment * f_adj + end_moment * f_end) / ei
+
+
+@njit(cache=True)
+def flex_joint_angles(
+    x: np.ndarray,
+    z: np.ndarray,
+    rest_length: np.ndarray,
+    bend_stiffness: np.ndarray,
+    top_tension: float,
+    bottom_tension: float,
+    tilt: float,
+) -> tuple[float, float, float]:
+    """(top angle, upper flex-joint angle, lower flex-joint angle) [rad] of node positions.
+
+    Angles from the vertical towards +x of the riser's end tangents
+    (docs/theory.md#flex-joint-angles): each end element's chord corrected by
+    :func:`end_tangent_offset` with the model's own moments ``k_i theta_i``
+    (:func:`turning_angles`) and ``EI = k_i l*_i`` at the adjacent node. The upper angle is
+    the top tangent less the platform ``tilt`` [rad] (top axis ``pi/2 - tilt`` from +x);
+    the lower one is from the vertical wellhead axis. ``top_tension``, ``bottom_tension``
+    [N]: effective tensions of the end elements.
+    """
+    n = x.size - 1
+    dxt, dzt = x[n] - x[n - 1], z[n] - z[n - 1]
+    dx0, dz0 = x[1] - x[0], z[1] - z[0]
+    top_chord = math.atan2(dxt, dzt)
+    bottom_chord = math.atan2(dx0, dz0)
+    if n < 2:
+        return top_chord, top_chord - tilt, bottom_chord
+    phi_top = math.atan2(dzt, dxt)
+    phi_below = math.atan2(z[n - 1] - z[n - 2], x[n - 1] - x[n - 2])
+    phi_0 = math.atan2(dz0, dx0)
+    phi_1 = math.atan2(z[2] - z[1], x[2] - x[1])
+    m_top = bend_stiffness[n] * _wrap(0.5 * math.pi - tilt - phi_top)
+    m_below = bend_stiffness[n - 1] * _wrap(phi_top - phi_below)
+    ei_top = bend_stiffness[n - 1] * 0.5 * (rest_length[n - 1] + rest_length[n - 2])
+    m_0 = bend_stiffness[0] * _wrap(phi_0 - 0.5 * math.pi)
+    m_1 = bend_stiffness[1] * _wrap(phi_1 - phi_0)
+    ei_bottom = bend_stiffness[1] * 0.5 * (rest_length[0] + rest_length[1])
+    top_length = math.sqrt(dxt * dxt + dzt * dzt)
+    bottom_length = math.sqrt(dx0 * dx0 + dz0 * dz0)
+    top = top_chord - end_tangent_offset(top_length, top_tension, ei_top, m_top, m_below)
+    lower = bottom_chord + end_tangent_offset(bottom_length, bottom_tension, ei_bottom, m_0, m_1)
+    return top, top - tilt, lower
+
+
+@njit(cache=True)
 def node_tangents(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unit tangent at each node [-], (N+1,) x 2: the mean of the adjacent element directions."""
     n = x.size - 1
@@ -725,22 +705,3 @@ def riser_internal_forces(
         bottom_axis,
         top_axis,
     )
-
-
-def wall_tension(
-    model: RiserModel,
-    z_mid: np.ndarray,
-    effective_tension: np.ndarray,
-    internal_level: float = 0.0,
-) -> np.ndarray:
-    """True wall tension [N] of elements at mid heights ``z_mid`` [m] (for stresses).
-
-    ``T_wall = T_eff + p_i A_i - p_o A_o`` (Sparks), hydrostatic pressures
-    ``p_o = rho_w g max(-z, 0)`` and ``p_i = rho_i g max(internal_level - z, 0)`` with the
-    internal fluid's free level ``internal_level`` [m] (0: open to the sea surface).
-    """
-    area_in = math.pi / 4.0 * model.inner_diameter**2
-    area_out = math.pi / 4.0 * model.outer_diameter**2
-    p_out = model.water_density * model.gravity * np.maximum(-z_mid, 0.0)
-    p_in = model.internal_fluid_density * model.gravity * np.maximum(internal_level - z_mid, 0.0)
-    return effective_tension + p_in * area_in - p_out * area_out

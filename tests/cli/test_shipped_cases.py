@@ -57,7 +57,9 @@ PLOT = {
 
 
 def test_every_case_file_is_covered():
-    assert {"regular1.yaml", "irregular.yaml", "mooring/hysy981.yaml"} <= set(SHIPPED)
+    assert {"regular1.yaml", "irregular.yaml", "mooring/hysy981.yaml", "disconnect.yaml"} <= set(
+        SHIPPED
+    )
     assert len(SHIPPED) == 11, SHIPPED
 
 
@@ -66,13 +68,13 @@ def runs(tmp_path_factory):
     """``tensim run`` of every runnable shipped case, shortened: {case: (kind, out, output)}."""
     done = {}
     for name in SHIPPED:
-        kind = load_case(CASES / name).kind
-        if kind == "none":
+        case = load_case(CASES / name)
+        if case.kind == "none":
             continue
         out = tmp_path_factory.mktemp(Path(name).stem)
         extra = SHORT_DISCONNECT.get(name, [])
         result = RUNNER.invoke(app, ["run", str(CASES / name), "--out", str(out), *SHORT, *extra])
-        done[name] = (kind, out, result)
+        done[name] = (case.kind, out, result)
     return done
 
 
