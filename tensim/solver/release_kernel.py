@@ -37,7 +37,7 @@ from tensim.physics.recoil_valve import (
     valve_coefficient_raw,
     valve_pressure_drop_raw,
 )
-from tensim.physics.riser import axial_forces_into
+from tensim.physics.riser import axial_forces_into, flex_joint_angles
 from tensim.physics.tensioner import hp_pressure_raw
 from tensim.solver import release_energy as energy
 from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK, _end_stop
@@ -411,8 +411,9 @@ def _sample_release(j, rel, pl, rs, ten, st, wk, out, rsc, rout):
     rd = st.x[2] + st.x[3] * cy - st.x[4] * cx + cz - st.rz[top]
     st.scalar[TOP_TENSION] = wk.tension[top - 1]
     tilt = _tilt(st.x, pl.d)
-    flex_lower = math.atan2(wk.tangent_x[0], wk.tangent_z[0])
-    flex_upper = math.atan2(wk.tangent_x[top - 1], wk.tangent_z[top - 1]) - tilt
+    _, flex_upper, flex_lower = flex_joint_angles(  # docs/theory.md#flex-joint-angles
+        st.rx, st.rz, rs.rest_length, rs.bend_stiffness, wk.tension[top - 1], wk.tension[0], tilt
+    )
     _sample(
         j, st, wk, rs, ten, out, 0.5 * math.pi - tilt, rd, flex_upper, flex_lower, wk.tension[0]
     )
