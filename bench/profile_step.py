@@ -1,0 +1,266 @@
+"""Profile of the coupled step and of the start-up (``python bench/profile_step.py``).
+
+Per part of the imex step (docs/theory.md#coupled-integrator): each compiled step helper is
+called ``REPEAT`` times on the state of a running regular1 case (the state is restored
+between calls where the helper advances it; the cost of the restore is measured alone and
+subtracted), then the whole loop is timed and compared with the sum of the parts. The
+reference scheme (``symplectic_euler``) is timed as a whole per step. The start-up part
+times the stages of ``tensim run`` outside the loop. A benchmark, never a test.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+
+REPO = Path(__file__).resolve().parents[1]
+REPEAT = 20000
+
+
+@njit(cache=False)
+def _restore(st, saved):
+    for k in range(6):
+        st.x[k] = saved.x[k]
+        st.v[k] = saved.v[k]
+    for k in range(st.zr.size):
+        st.zr[k] = saved.zr[k]
+    for i in range(st.rx.size):
+        st.rx[i] = saved.rx[i]
+        st.rz[i] = saved.rz[i]
+        st.vx[i] = saved.vx[i]
+        st.vz[i] = saved.vz[i]
+    for k in range(st.s_cyl.size):
+        st.s_cyl[k] = saved.s_cyl[k]
+        st.rate_cyl[k] = saved.rate_cyl[k]
+        st.stuck_cyl[k] = saved.stuck_cyl[k]
+        st.fric_cyl[k] = saved.fric_cyl[k]
+    for k in range(st.scalar.size):
+        st.scalar[k] = saved.scalar[k]
+
+
+def _parts():  # noqa: ANN202
+    """Compiled loops, one per part, each returning nothing (timed from Python)."""
+    from tensim.physics.mooring import mooring_force_into
+    from tensim.physics.riser import axial_forces_into, bending_forces_into, hydro_loads_into
+    from tensim.solver import imex_kernel as k
+    from tensim.solver.coupled_kernel import _interp_into, _radiation_step, _statistics
+    from tensim.solver.imex_axial import implicit_axial_solve
+    from tensim.solver.platform_kernel import _loads
+
+    @njit
+    def restore(n, st, saved):
+        for _ in range(n):
+            _restore(st, saved)
+
+    @njit
+    def axial(n, rs, st, wk):
+        for _ in range(n):
+            axial_forces_into(
+                st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness,
+                rs.axial_damping, wk.fx, wk.fz, wk.tangent_x, wk.tangent_z, wk.length,
+                wk.tension,
+            )  # fmt: skip
+
+    @njit
+    def bending(n, rs, st, wk):
+        for _ in range(n):
+            bending_forces_into(
+                wk.mx, wk.mz, st.vx, st.vz, rs.bend_stiffness, rs.bend_damping,
+                0.5 * math.pi, 0.5 * math.pi, wk.gx, wk.gz, wk.theta, wk.theta_rate,
+            )  # fmt: skip
+
+    @njit
+    def kinematics(n, rs, wk, t):
+        for i in range(n):
+            _interp_into(rs.fluid, (t + 1e-6 * i) / rs.load_dt, wk.kin)
+
+    @njit
+    def morison(n, rs, st, wk):
+        for _ in range(n):
+            hydro_loads_into(
+                wk.mx, wk.mz, st.vx, st.vz, wk.kin, rs.diameter, rs.wet_length, rs.cd,
+                rs.ca, rs.cdax, rs.rho, wk.gx, wk.gz,
+            )  # fmt: skip
+
+    @njit
+    def slow(n, rs, st, wk, t, h):
+        for _ in range(n):
+            k._slow_riser_loads(rs, st, wk, t, h, 0.5 * math.pi)
+
+    @njit
+    def mooring(n, mo, st, wk):
+        for _ in range(n):
+            mooring_force_into(
+                st.x, mo.fairleads, mo.anchors, mo.type_index, mo.knots_x, mo.knots_z,
+                mo.coef_h, mo.coef_v, mo.bounds, wk.f_moor, wk.moor_t, wk.spline,
+            )  # fmt: skip
+
+    @njit
+    def hull(n, pl, st, wk, t):
+        for _ in range(n):
+            hh = t / pl.half_dt
+            _interp_into(pl.exc, hh, wk.fexc)
+            _interp_into(pl.ufl, hh, wk.uhull)
+            _loads(
+                st.x, st.v, wk.fexc, wk.uhull, pl.stiffness, pl.fconst, pl.blin, pl.bquad,
+                pl.pos, pl.area, pl.cd, pl.mask, pl.rho,
+            )  # fmt: skip
+
+    @njit
+    def radiation(n, pl, st, saved, wk, f):
+        for _ in range(n):
+            _restore(st, saved)
+            _radiation_step(
+                pl.phi, pl.gamma, pl.cr, pl.block_start, pl.block_in, pl.block_out, st.zr,
+                wk.zwork, st.v, f,
+            )  # fmt: skip
+
+    @njit
+    def platform(n, pl, mo, ten, st, saved, wk, t, h, tension):
+        for _ in range(n):
+            _restore(st, saved)
+            k._platform_step(pl, mo, ten, st, wk, t, h, tension, 0.0, pl.connection[2])
+
+    @njit
+    def axial_solve(n, rs, st, wk, h):
+        for _ in range(n):
+            implicit_axial_solve(
+                h, st.vx, st.vz, wk.tangent_x, wk.tangent_z, wk.length, wk.tension,
+                rs.axial_spring, rs.axial_damping, rs.node_mass, rs.added_mass, wk.rhs_x,
+                wk.rhs_z, 0.0, 0.0, wk.dvx, wk.dvz, wk.unit_x, wk.unit_z, wk.thomas,
+            )  # fmt: skip
+
+    @njit
+    def ring(n, rs, ten, st, saved, wk, h):
+        for _ in range(n):
+            _restore(st, saved)
+            k._ring_update(st, wk, rs, ten, h, 0.0, 0.0)
+
+    @njit
+    def tensioner(n, step, win, pl, ten, st, saved, wk, out):
+        for _ in range(n):
+            _restore(st, saved)
+            k._tensioner_state(step, win, pl, ten, st, wk, out, 0.0, False)
+
+    @njit
+    def statistics(n, step, win, rs, ten, st, wk, out):
+        for _ in range(n):
+            _statistics(
+                out.stats, True, 6e6, -3.0, 6.3, 6e6, 5e6, wk.moor_t, 0.01, 0.01, 0.01,
+                st.stuck_cyl, ten.active, ten.n_active,
+            )  # fmt: skip
+            for e in range(st.rx.size):
+                moment = abs(rs.bend_stiffness[e] * wk.theta[e])
+                if moment > out.stats[k.STAT_MOMENT_MAX]:
+                    out.stats[k.STAT_MOMENT_MAX] = moment
+            k._series(0, st, wk, rs, out)
+            k._energy(out.stats, st, wk, rs, h=0.02)
+            k._end_stop_events(out.stats, st, ten, out, 1.0)
+
+    @njit
+    def sample(n, st, wk, rs, ten, out):
+        for _ in range(n):
+            k._sample(0, st, wk, rs, ten, out, 0.5 * math.pi, 6.3, 0.0, 0.0, 5e6)
+
+    return locals()
+
+
+def _time(function, *args) -> float:  # noqa: ANN001
+    """Seconds per call of a compiled loop ``function(n, *args)``: best of 3."""
+    function(10, *args)
+    best = math.inf
+    for _ in range(3):
+        started = time.perf_counter()
+        function(REPEAT, *args)
+        best = min(best, (time.perf_counter() - started) / REPEAT)
+    return best
+
+
+def profile_step(case_path: Path, overrides: list[str]) -> list[tuple[str, float]]:
+    """(part, microseconds per step) of the imex step on ``case_path``."""
+    import tensim
+    from tensim.solver import imex_inputs as inputs
+    from tensim.solver import imex_kernel
+    from tensim.solver.coupled_model import build_coupled_model
+
+    case = tensim.load_case(case_path, overrides)
+    model = build_coupled_model(case)
+    win = inputs.window(model)
+    ten = inputs.tensioner_inputs(model)
+    pl, mo = inputs.platform_inputs(model), inputs.mooring_inputs(model)
+    rs = inputs.riser_inputs(model, model.probes)
+    st, wk = inputs.initial_state(model, ten), inputs.workspace(model, ten.cyl_x.size)
+    out = inputs.outputs(model, win, model.probes[0].size)
+    # a state in the waves: run to 300 s
+    n_warm = int(300.0 / model.dt)
+    imex_kernel.run_imex(win, pl, mo, rs, ten, st, wk, out, 0, n_warm)
+    started = time.perf_counter()
+    n_run = int(200.0 / model.dt)
+    imex_kernel.run_imex(win, pl, mo, rs, ten, st, wk, out, n_warm, n_warm + n_run)
+    whole = (time.perf_counter() - started) / n_run
+    imex_kernel._observe(n_warm + n_run, win, pl, mo, rs, ten, st, wk, out)
+    saved = st._replace(**{name: getattr(st, name).copy() for name in st._fields})
+    p = _parts()
+    t, h = (n_warm + n_run) * model.dt, model.dt
+    restore = _time(p["restore"], st, saved)
+    f = np.zeros(6)
+    rows = [
+        ("axial forces (state at t_n)", _time(p["axial"], rs, st, wk)),
+        ("axial implicit solve (block Thomas, 2 rhs)", _time(p["axial_solve"], rs, st, wk, h)),
+        ("bending springs + dashpots", _time(p["bending"], rs, st, wk)),
+        ("wave kinematics interpolation", _time(p["kinematics"], rs, wk, t)),
+        ("Morison loads", _time(p["morison"], rs, st, wk)),
+        ("mooring (8 lines, bicubic tables)", _time(p["mooring"], mo, st, wk)),
+        ("hull loads (excitation, drag strips)", _time(p["hull"], pl, st, wk, t)),
+        ("radiation ZOH step", _time(p["radiation"], pl, st, saved, wk, f) - restore),
+    ]
+    platform = _time(p["platform"], pl, mo, ten, st, saved, wk, t, h, 6.17e6) - restore
+    rows.append(("platform step (all of the above 3 + Euler)", platform))
+    ring = _time(p["ring"], rs, ten, st, saved, wk, h) - restore
+    rows.append(("ring update (axial solve + Moreau step)", ring))
+    tens = _time(p["tensioner"], n_warm, win, pl, ten, st, saved, wk, out) - restore
+    rows.append(("tensioner state (strokes, gas, events)", tens))
+    rows.append(("statistics, energy, series", _time(p["statistics"], 0, win, rs, ten, st, wk, out)))
+    rows.append(
+        (f"output sample (1 in {win.stride} steps)", _time(p["sample"], st, wk, rs, ten, out) / win.stride)
+    )
+    slow = _time(p["slow"], rs, st, wk, t, h)
+    rows.append(("slow riser loads (bending+kinematics+Morison)", slow))
+    rows.append(("whole step (run_imex)", whole))
+    _restore(st, saved)
+    return [(name, 1e6 * value) for name, value in rows]
+
+
+def profile_reference(case_path: Path, overrides: list[str]) -> float:
+    """Microseconds per step of the reference kernel (symplectic_euler)."""
+    import tensim
+
+    warm = tensim.load_case(
+        case_path, [*overrides, "solver.integrator=symplectic_euler", "solver.duration=2", "output.transient=0"]
+    )
+    tensim.run(warm)
+    case = tensim.load_case(
+        case_path, [*overrides, "solver.integrator=symplectic_euler", "solver.duration=100", "output.transient=50"]
+    )
+    result = tensim.run(case)
+    return 1e6 * result.summary["wall_time"] / (100.0 / result.summary["solver_dt"])
+
+
+def main() -> int:
+    case = REPO / "cases" / "regular1.yaml"
+    rows = profile_step(case, [])
+    print(f"imex step on {case.name} (us per step of 20 ms):")
+    for name, us in rows:
+        print(f"  {name:48s} {us:8.2f}")
+    if "--reference" in sys.argv:
+        print(f"reference step (symplectic_euler): {profile_reference(case, []):.2f} us")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
