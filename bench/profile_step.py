@@ -19,7 +19,8 @@ import numpy as np
 from numba import njit
 
 REPO = Path(__file__).resolve().parents[1]
-REPEAT = 20000
+REPEAT = 2000
+TRIALS = 25
 
 
 @njit(cache=False)
@@ -48,7 +49,7 @@ def _parts():  # noqa: ANN202
     from tensim.physics.mooring import mooring_force_into
     from tensim.physics.riser import axial_forces_into, bending_forces_into, hydro_loads_into
     from tensim.solver import imex_kernel as k
-    from tensim.solver.coupled_kernel import _interp_into, _radiation_step, _statistics
+    from tensim.solver.coupled_kernel import _interp_into, _statistics
     from tensim.solver.imex_axial import implicit_axial_solve
     from tensim.solver.platform_kernel import _loads
 
@@ -115,10 +116,7 @@ def _parts():  # noqa: ANN202
     def radiation(n, pl, st, saved, wk, f):
         for _ in range(n):
             _restore(st, saved)
-            _radiation_step(
-                pl.phi, pl.gamma, pl.cr, pl.block_start, pl.block_in, pl.block_out, st.zr,
-                wk.zwork, st.v, f,
-            )  # fmt: skip
+            k._modal_radiation_step(pl, st.zr, wk.zwork, st.v, f)
 
     @njit
     def platform(n, pl, mo, ten, st, saved, wk, t, h, tension):
@@ -171,10 +169,11 @@ def _parts():  # noqa: ANN202
 
 
 def _time(function, *args) -> float:  # noqa: ANN001
-    """Seconds per call of a compiled loop ``function(n, *args)``: best of 3."""
+    """Seconds per call of a compiled loop ``function(n, *args)``: best of ``TRIALS``
+    (the least disturbed by other processes)."""
     function(10, *args)
     best = math.inf
-    for _ in range(3):
+    for _ in range(TRIALS):
         started = time.perf_counter()
         function(REPEAT, *args)
         best = min(best, (time.perf_counter() - started) / REPEAT)
@@ -199,10 +198,19 @@ def profile_step(case_path: Path, overrides: list[str]) -> list[tuple[str, float
     # a state in the waves: run to 300 s
     n_warm = int(300.0 / model.dt)
     imex_kernel.run_imex(win, pl, mo, rs, ten, st, wk, out, 0, n_warm)
-    started = time.perf_counter()
     n_run = int(200.0 / model.dt)
-    imex_kernel.run_imex(win, pl, mo, rs, ten, st, wk, out, n_warm, n_warm + n_run)
-    whole = (time.perf_counter() - started) / n_run
+    chunk = 50
+    whole = 0.0  # the sum over chunks of 1 s of the best of 5 runs of each chunk
+    saved_run = st._replace(**{name: getattr(st, name).copy() for name in st._fields})
+    for start in range(n_warm, n_warm + n_run, chunk):
+        best = math.inf
+        for _ in range(5):
+            _restore(st, saved_run)
+            started = time.perf_counter()
+            imex_kernel.run_imex(win, pl, mo, rs, ten, st, wk, out, start, start + chunk)
+            best = min(best, time.perf_counter() - started)
+        whole += best / n_run
+        saved_run = st._replace(**{name: getattr(st, name).copy() for name in st._fields})
     imex_kernel._observe(n_warm + n_run, win, pl, mo, rs, ten, st, wk, out)
     saved = st._replace(**{name: getattr(st, name).copy() for name in st._fields})
     p = _parts()

@@ -227,7 +227,7 @@ class MooringSystem:
             raise RunError(f"mooring line {status + 1} left its table at {_format_offset(x)}")
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mooring_force_into(
     x: np.ndarray,
     fairleads_body: np.ndarray,
@@ -287,7 +287,7 @@ def mooring_force_into(
     return status
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mooring_force_kernel(
     x: np.ndarray,
     fairleads_body: np.ndarray,

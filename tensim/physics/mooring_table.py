@@ -142,7 +142,7 @@ def tabulate(
     return FairleadForceTable(line_type, spans, heights, horizontal, vertical)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _cubic_basis_into(
     knots: np.ndarray,
     x: float,
@@ -192,7 +192,46 @@ def _cubic_basis_into(
     return span
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
+def _span(knots: np.ndarray, x: float) -> int:
+    """Knot span ``l`` with ``knots[l] <= x < knots[l+1]`` (the last span closed)."""
+    n_coef = knots.size - _DEGREE - 1
+    if x >= knots[n_coef]:
+        return n_coef - 1
+    low = _DEGREE
+    high = n_coef
+    while high - low > 1:
+        mid = (low + high) // 2
+        if x < knots[mid]:
+            high = mid
+        else:
+            low = mid
+    return low
+
+
+@njit(cache=True, error_model="numpy")
+def _cubic_values(knots: np.ndarray, x: float) -> tuple[int, float, float, float, float]:
+    """Knot span ``l`` and ``N_{l-3..l}(x)``: the values of :func:`_cubic_basis_into`
+    (the same operations, unrolled on scalars, without the slopes; for the time loop)."""
+    s = _span(knots, x)
+    l1, l2, l3 = x - knots[s], x - knots[s - 1], x - knots[s - 2]
+    r1, r2, r3 = knots[s + 1] - x, knots[s + 2] - x, knots[s + 3] - x
+    temp = 1.0 / (r1 + l1)
+    n0, n1 = r1 * temp, l1 * temp
+    temp = n0 / (r1 + l2)
+    m0, saved = r1 * temp, l2 * temp
+    temp = n1 / (r2 + l1)
+    m1, m2 = saved + r2 * temp, l1 * temp
+    temp = m0 / (r1 + l3)
+    p0, saved = r1 * temp, l3 * temp
+    temp = m1 / (r2 + l2)
+    p1, saved = saved + r2 * temp, l2 * temp
+    temp = m2 / (r3 + l1)
+    p2, p3 = saved + r3 * temp, l1 * temp
+    return s, p0, p1, p2, p3
+
+
+@njit(cache=True, error_model="numpy")
 def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarray]:
     """Knot span ``l`` and the 4 non-zero cubic B-splines ``N_{l-3..l}`` and derivatives at x.
 
@@ -212,7 +251,7 @@ def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarr
     return span, values, slopes
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bicubic_pair_into(
     knots_x: np.ndarray,
     knots_z: np.ndarray,
@@ -224,27 +263,26 @@ def bicubic_pair_into(
 ) -> tuple[float, float]:
     """Values of two splines on the same knots at (x, z), sharing one basis evaluation.
 
-    ``work`` (9, 4): scratch rows (ndu 0-3, left 4, right 5, x basis 6, z basis 7, slopes
-    8); no allocation.
+    ``work`` (9, 4): kept for the callers' signature (the basis is evaluated on scalars by
+    :func:`_cubic_values`); no allocation.
     """
     n_z = knots_z.size - _DEGREE - 1
-    ndu, left, right, slopes = work[0:4], work[4], work[5], work[8]
-    span_x = _cubic_basis_into(knots_x, x, ndu, left, right, work[6], slopes)
-    nx0, nx1, nx2, nx3 = work[6, 0], work[6, 1], work[6, 2], work[6, 3]
-    span_z = _cubic_basis_into(knots_z, z, ndu, left, right, work[7], slopes)
+    span_x, nx0, nx1, nx2, nx3 = _cubic_values(knots_x, x)
+    span_z, nz0, nz1, nz2, nz3 = _cubic_values(knots_z, z)
     value_a = 0.0
     value_b = 0.0
     for a in range(_DEGREE + 1):
         na = nx0 if a == 0 else (nx1 if a == 1 else (nx2 if a == 2 else nx3))
         row = (span_x - _DEGREE + a) * n_z + span_z - _DEGREE
         for b in range(_DEGREE + 1):
-            weight = na * work[7, b]
+            nb = nz0 if b == 0 else (nz1 if b == 1 else (nz2 if b == 2 else nz3))
+            weight = na * nb
             value_a += coefficients_a[row + b] * weight
             value_b += coefficients_b[row + b] * weight
     return value_a, value_b
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bicubic(
     knots_x: np.ndarray, knots_z: np.ndarray, coefficients: np.ndarray, x: float, z: float
 ) -> tuple[float, float, float]:

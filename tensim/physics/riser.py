@@ -318,13 +318,13 @@ def axial_bar_mode(
 # --- compiled kernels for the time loop ------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _wrap(angle: float) -> float:
     """Angle wrapped to (-pi, pi] [rad]."""
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def turning_angles_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -352,7 +352,7 @@ def turning_angles_into(
         previous, previous_rate = phi, phi_rate
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def turning_angles(
     x: np.ndarray,
     z: np.ndarray,
@@ -373,7 +373,7 @@ def turning_angles(
     return theta, rate
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def axial_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -408,7 +408,7 @@ def axial_forces_into(
         fz[j + 1] -= t_j * tz
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bending_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -444,7 +444,7 @@ def bending_forces_into(
         fz[j + 1] += gz
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def internal_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -477,7 +477,7 @@ def internal_forces_into(
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def internal_forces(
     x: np.ndarray,
     z: np.ndarray,
@@ -522,7 +522,7 @@ def internal_forces(
     return fx, fz
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def element_tension(
     x: np.ndarray,
     z: np.ndarray,
@@ -543,7 +543,7 @@ def element_tension(
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bending_moment(
     x: np.ndarray,
     z: np.ndarray,
@@ -561,7 +561,7 @@ def bending_moment(
     return bend_stiffness * theta
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def node_tangents(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unit tangent at each node [-], (N+1,) x 2: the mean of the adjacent element directions."""
     n = x.size - 1
@@ -577,7 +577,7 @@ def node_tangents(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     return tx / norm, tz / norm
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def node_mass_matrices(
     x: np.ndarray, z: np.ndarray, node_mass: np.ndarray, added_mass: np.ndarray
 ) -> np.ndarray:
@@ -596,7 +596,7 @@ def node_mass_matrices(
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hydro_loads(
     x: np.ndarray,
     z: np.ndarray,
@@ -648,7 +648,7 @@ def hydro_loads(
     return force[:, 0].copy(), force[:, 2].copy()
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hydro_loads_into(
     x: np.ndarray,
     z: np.ndarray,

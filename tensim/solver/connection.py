@@ -55,12 +55,12 @@ from tensim.physics.tensioner import (
 
 _MAX_ITERATIONS = 100
 #: The friction part laws of :mod:`tensim.physics.tensioner`, compiled for the kernels.
-stribeck_friction = njit(cache=True)(stribeck_raw)
-viscous_friction = njit(cache=True)(viscous_raw)
-pressure_friction = njit(cache=True)(pressure_friction_raw)
+stribeck_friction = njit(cache=True, error_model="numpy")(stribeck_raw)
+viscous_friction = njit(cache=True, error_model="numpy")(viscous_raw)
+pressure_friction = njit(cache=True, error_model="numpy")(pressure_friction_raw)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def slip_friction_raw(
     v: float,
     n: float,
@@ -83,20 +83,21 @@ def slip_friction_raw(
     force = 0.0
     slope = 0.0
     if stribeck:
-        force += stribeck_friction(v, fs, fc, vl)
-        slope -= (fs - fc) / vl * math.exp(-speed / vl)
+        part = stribeck_friction(v, fs, fc, vl)
+        force += part
+        slope -= (abs(part) - fc) / vl  # (Fs - Fc) exp(-|v|/vl) / vl
     if viscous:
         force += viscous_friction(v, kv, av)
-        if speed > 0.0:
-            slope += kv * av * speed ** (av - 1.0)
-        elif av == 1.0:
+        if av == 1.0:
             slope += kv
+        elif speed > 0.0:
+            slope += kv * av * speed ** (av - 1.0)
     if pressure:
         force += pressure_friction(v, fs)
     return n * force, n * slope
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def static_friction_bound_raw(n: float, fs: float, stribeck: bool, pressure: bool) -> float:
     """Largest friction of ``n`` cylinders at rest [N]: ``n (Fs [Stribeck] + Fs [pressure])``."""
     total = 0.0
@@ -107,7 +108,7 @@ def static_friction_bound_raw(n: float, fs: float, stribeck: bool, pressure: boo
     return n * total
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def friction_step(
     v_free: float,
     effective_mass: float,
@@ -161,7 +162,7 @@ def friction_step(
     return force, v, False
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def riser_top_step(
     mass: float,
     dt: float,
@@ -206,41 +207,58 @@ def riser_top_step(
     return friction, v, stuck, platform_velocity - v
 
 
-@njit(cache=True)
-def _ring_residual(u, mass, dt, v_free, v_conn, active, skip, law):  # noqa: ANN001, ANN202
+@njit(cache=True, error_model="numpy")
+def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, ANN202
     """``G(u) = m (u - v_free) / dt - sum_k F_k(v_conn_k - u)`` and ``dG/du``.
 
-    The sum runs over the active cylinders not ``skip``-ped, each with the slip law of one
-    cylinder (``law`` = (fs, fc, vl, kv, av, stribeck, viscous, pressure); F(0) = 0).
+    The sum runs over the cylinders with ``weight[k] > 0``, each with the slip law of one
+    cylinder (``law`` = (fs, fc, vl, kv, av, stribeck, viscous, pressure); F(0) = 0) times
+    its weight: cylinders with equal ``v_conn`` are evaluated once (:func:`_weights`).
     """
     value = mass * (u - v_free) / dt
     slope = mass / dt
     for k in range(v_conn.size):
         v = v_conn[k] - u
-        if active[k] and not skip[k] and v != 0.0:
-            force, d_force = slip_friction_raw(v, 1.0, *law)
+        if weight[k] > 0.0 and v != 0.0:
+            force, d_force = slip_friction_raw(v, weight[k], *law)
             value -= force
             slope += d_force
     return value, slope
 
 
-@njit(cache=True)
-def _outward(u, direction, mass, dt, v_free, v_conn, active, skip, law):  # noqa: ANN001, ANN202
+@njit(cache=True, error_model="numpy")
+def _weights(v_conn, active, skip, weight):  # noqa: ANN001, ANN202
+    """Multiplicity of each active, not ``skip``-ped cylinder among those with the same
+    ``v_conn`` (the first of a group counts them all, the others 0)."""
+    for k in range(v_conn.size):
+        weight[k] = 0.0
+        if not active[k] or skip[k]:
+            continue
+        first = k
+        for j in range(k):
+            if active[j] and not skip[j] and v_conn[j] == v_conn[k]:
+                first = j
+                break
+        weight[first] += 1.0
+
+
+@njit(cache=True, error_model="numpy")
+def _outward(u, direction, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, ANN202
     """A point beyond ``u`` in ``direction`` (-1 or +1) where G has that direction's sign."""
     step = max(abs(v_free - u), 1e-3)
     point = u + direction * step
-    while _ring_residual(point, mass, dt, v_free, v_conn, active, skip, law)[0] * direction < 0:
+    while _ring_residual(point, mass, dt, v_free, v_conn, weight, law)[0] * direction < 0:
         step *= 2.0
         point += direction * step
     return point
 
 
-@njit(cache=True)
-def _root(lo, hi, mass, dt, v_free, v_conn, active, skip, law):  # noqa: ANN001, ANN202
+@njit(cache=True, error_model="numpy")
+def _root(lo, hi, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, ANN202
     """Root of the smooth G on (lo, hi) (G(lo) < 0 < G(hi)): Newton safeguarded by bisection."""
     u = 0.5 * (lo + hi)
     for _ in range(_MAX_ITERATIONS):
-        g, dg = _ring_residual(u, mass, dt, v_free, v_conn, active, skip, law)
+        g, dg = _ring_residual(u, mass, dt, v_free, v_conn, weight, law)
         if g > 0.0:
             hi = u
         else:
@@ -254,7 +272,7 @@ def _root(lo, hi, mass, dt, v_free, v_conn, active, skip, law):  # noqa: ANN001,
     return u
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def ring_step(  # noqa: PLR0913
     mass: float,
     dt: float,
@@ -299,6 +317,7 @@ def ring_step(  # noqa: PLR0913
     v_free = ring_velocity + dt * (other_force + np.sum(hydraulic * active)) / mass
     bound = (fs if stribeck else 0.0) + (fs if pressure else 0.0)
     group = np.zeros(n, dtype=np.bool_)
+    weight = np.zeros(n)
     count = 0  # breakpoints in increasing order (insertion sort)
     for k in range(n):
         if active[k]:
@@ -322,7 +341,8 @@ def ring_step(  # noqa: PLR0913
         for k in range(n):
             group[k] = active[k] and v_conn[k] == point
             size += 1 if group[k] else 0
-        g_mid, _ = _ring_residual(point, mass, dt, v_free, v_conn, active, group, law)
+        _weights(v_conn, active, group, weight)
+        g_mid, _ = _ring_residual(point, mass, dt, v_free, v_conn, weight, law)
         if bound > 0.0 and g_mid - size * bound <= 0.0 <= g_mid + size * bound:
             solution, share = point, g_mid / size  # the group sticks and closes the balance
             break
@@ -332,6 +352,7 @@ def ring_step(  # noqa: PLR0913
         lower = point
     if not math.isfinite(solution):  # all slip: the root of the smooth G in (lower, upper)
         group[:] = False
+        _weights(v_conn, active, group, weight)
         upper = work[i] if solution == -np.inf else np.inf
         lo = (
             lower
@@ -343,17 +364,16 @@ def ring_step(  # noqa: PLR0913
                 dt,
                 v_free,
                 v_conn,
-                active,
-                group,
+                weight,
                 law,
             )
         )
         hi = (
             upper
             if upper < np.inf
-            else _outward(lo, 1.0, mass, dt, v_free, v_conn, active, group, law)
+            else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law)
         )
-        solution = _root(lo, hi, mass, dt, v_free, v_conn, active, group, law)
+        solution = _root(lo, hi, mass, dt, v_free, v_conn, weight, law)
     for k in range(n):
         friction[k] = 0.0
         rate[k] = 0.0
@@ -363,12 +383,14 @@ def ring_step(  # noqa: PLR0913
             stuck[k] = True
         elif active[k]:
             rate[k] = v_conn[k] - solution
-            if rate[k] != 0.0:
+            if k > 0 and active[k - 1] and not group[k - 1] and rate[k - 1] == rate[k]:
+                friction[k] = friction[k - 1]  # the same law at the same rate
+            elif rate[k] != 0.0:
                 friction[k], _ = slip_friction_raw(rate[k], 1.0, *law)
     return solution
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def stick_onset_tension(hydraulic_force: float, approach_stroke_rate: float, bound: float) -> float:
     """Continuous-time tension extreme at a slip-to-stick transition [N].
 
@@ -424,14 +446,14 @@ def gas_arguments(tensioner: Tensioner) -> tuple[float, ...]:
     )
 
 
-_hydraulic_force = njit(cache=True)(hydraulic_force_raw)
-_hydraulic_stiffness = njit(cache=True)(hydraulic_stiffness_raw)
+_hydraulic_force = njit(cache=True, error_model="numpy")(hydraulic_force_raw)
+_hydraulic_stiffness = njit(cache=True, error_model="numpy")(hydraulic_stiffness_raw)
 
 
 # --- one-degree-of-freedom reference (docs/theory.md) ----------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _end_stop(s: float, v: float, limit: float, stiffness: float, damping: float) -> float:
     """Scalar end-stop force of one cylinder [N] (same law as ``tensioner.end_stop_raw``)."""
     if s > limit:
@@ -441,7 +463,7 @@ def _end_stop(s: float, v: float, limit: float, stiffness: float, damping: float
     return 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _platform_heave(t: float, amplitude: float, omega: float, ramp_time: float) -> float:
     """Prescribed heave at the connection [m]: ``r(t) A sin(w t)``, half-cosine ramp r."""
     ramp = 1.0
@@ -450,7 +472,7 @@ def _platform_heave(t: float, amplitude: float, omega: float, ramp_time: float) 
     return ramp * amplitude * math.sin(omega * t)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _one_dof_kernel(
     amplitude,
     period,

@@ -100,7 +100,7 @@ STAT = {name: i for i, name in enumerate(STATS)}
 OK, NOT_FINITE, GAS_VOLUME, END_STOP_TRAVEL, MOORING_TABLE = 0, 1, 2, 3, 4
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _interp_into(table: np.ndarray, position: float, out: np.ndarray) -> None:
     """Row-linear interpolation of ``table`` (n, ...) at fractional index ``position``,
     written into ``out`` (the shape of one row); the last row holds beyond the end."""
@@ -115,7 +115,7 @@ def _interp_into(table: np.ndarray, position: float, out: np.ndarray) -> None:
         flat[k] = (1.0 - f) * a[k] + f * b[k]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, work, v, force):  # noqa: ANN001, ANN202
     """Block state-space radiation: ``z_b = Phi_b z_b + Gamma_b v_j`` per (i, j) entry, then
     ``force_i -= C_b z_b``; each block drives one force DOF from one velocity DOF."""
@@ -134,7 +134,7 @@ def _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, work, 
         force[i] -= acc
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _implicit_axial_damping(
     vx,
     vz,
@@ -216,7 +216,7 @@ def _implicit_axial_damping(
 _hydraulic_force = njit(cache=True)(hydraulic_force_raw)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _gas_force(s, gas, linear, f_lin, k_lin, s_lin):  # noqa: ANN001, ANN202
     """Gas force of one cylinder [N]: Eq. (7) (``gas`` = Ar, Ap, VA0, PA0, VB0, PB0, k), or
     the tangent ``f_lin + k_lin (s - s_lin)`` of the ``linear`` model."""
@@ -225,7 +225,7 @@ def _gas_force(s, gas, linear, f_lin, k_lin, s_lin):  # noqa: ANN001, ANN202
     return _hydraulic_force(s, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _end_stop(s, v, limit, stiffness, damping):  # noqa: ANN001, ANN202
     if s > limit:
         return max(stiffness * (s - limit) + damping * v, 0.0)
@@ -234,7 +234,7 @@ def _end_stop(s, v, limit, stiffness, damping):  # noqa: ANN001, ANN202
     return 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _friction_parts(friction, v, stuck, fs, fc, vl, kv, av, stribeck, viscous, pressure):  # noqa: ANN001, ANN202
     """(Stribeck, viscous, pressure) split of one cylinder's friction [N].
 
@@ -254,7 +254,7 @@ def _friction_parts(friction, v, stuck, fs, fc, vl, kv, av, stribeck, viscous, p
     return a, b, c
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _minmax(stats, i_min, value):  # noqa: ANN001, ANN202
     if value < stats[i_min]:
         stats[i_min] = value
@@ -262,7 +262,7 @@ def _minmax(stats, i_min, value):  # noqa: ANN001, ANN202
         stats[i_min + 1] = value
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _statistics(
     stats,
     first_half,
@@ -303,7 +303,7 @@ def _statistics(
     _minmax(stats, 25, top_angle)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def run_kernel(  # noqa: PLR0913, PLR0915
     n_steps,
     dt,

@@ -26,7 +26,7 @@ from __future__ import annotations
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _element_blocks(tx, tz, length, tension, k, c, h):
     """(S block, A = stiffness, D = damping) entries (xx, xz, zz) of one element."""
     g = tension / length  # geometric (string) stiffness [N/m]
@@ -43,7 +43,7 @@ def _element_blocks(tx, tz, length, tension, k, c, h):
     return s_xx, s_xz, s_zz, a_xx, a_xz, a_zz, d_xx, d_xz, d_zz
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def implicit_axial_solve(
     h,
     vx,
@@ -76,7 +76,8 @@ def implicit_axial_solve(
     the prescribed horizontal displacement and velocity change of the top node. Writes
     ``dv`` for the step without friction into ``dvx``, ``dvz`` and ``S^-1 e`` into
     ``unit_x``, ``unit_z`` (node 0 and the top node's horizontal entries 0); returns the
-    Delassus scalar ``w`` [1/kg]. ``work`` is (N+1, 12) scratch.
+    Delassus scalar ``w`` [1/kg]. ``work`` is (N+1, 15) scratch (columns 12-14: the
+    elements' ``S`` blocks).
     """
     n = vx.size - 1
     # known-motion terms: dr0 = H v (free) / top_dx (top, horizontal); dv0 = top_dvx (top)
@@ -85,6 +86,7 @@ def implicit_axial_solve(
             tangent_x[j], tangent_z[j], length[j], tension[j], stiffness[j], damping[j], h
         )
         ax, axz, az, dx_, dxz = s[3], s[4], s[5], s[6], s[7]
+        work[j, 12], work[j, 13], work[j, 14] = s[0], s[1], s[2]  # S block, for the solve
         r0x_a = 0.0 if j == 0 else h * vx[j]
         r0z_a = 0.0 if j == 0 else h * vz[j]
         r0x_b = top_dx if j + 1 == n else h * vx[j + 1]
@@ -98,37 +100,26 @@ def implicit_axial_solve(
         rhs_x[j + 1] -= fx
         rhs_z[j + 1] -= fz
     # block Thomas over nodes 1..n; work columns: 0-3 inverse of the reduced diagonal,
-    # 4-7 upper block S_{i,i+1}, 8-9 reduced right side
+    # 4-7 upper block S_{i,i+1}, 8-9 reduced right side, 12-14 element j's S block
     for i in range(1, n + 1):
-        below = _element_blocks(
-            tangent_x[i - 1],
-            tangent_z[i - 1],
-            length[i - 1],
-            tension[i - 1],
-            stiffness[i - 1],
-            damping[i - 1],
-            h,
-        )
+        sb_xx, sb_xz, sb_zz = work[i - 1, 12], work[i - 1, 13], work[i - 1, 14]
         tx = tangent_x[i - 1]
         tz = tangent_z[i - 1]
         if i < n:
-            above = _element_blocks(
-                tangent_x[i], tangent_z[i], length[i], tension[i], stiffness[i], damping[i], h
-            )
             tx += tangent_x[i]
             tz += tangent_z[i]
-            sa_xx, sa_xz, sa_zz = above[0], above[1], above[2]
+            sa_xx, sa_xz, sa_zz = work[i, 12], work[i, 13], work[i, 14]
         else:
             sa_xx, sa_xz, sa_zz = 0.0, 0.0, 0.0
         norm2 = tx * tx + tz * tz
         m, ma = node_mass[i], added_mass[i]
-        d00 = m + ma * (1.0 - tx * tx / norm2) + below[0] + sa_xx
-        d01 = -ma * tx * tz / norm2 + below[1] + sa_xz
-        d11 = m + ma * (1.0 - tz * tz / norm2) + below[2] + sa_zz
+        d00 = m + ma * (1.0 - tx * tx / norm2) + sb_xx + sa_xx
+        d01 = -ma * tx * tz / norm2 + sb_xz + sa_xz
+        d11 = m + ma * (1.0 - tz * tz / norm2) + sb_zz + sa_zz
         d10 = d01
         b0, b1 = rhs_x[i], rhs_z[i]
         # lower block L_i = S_{i,i-1} = -S_below; at the top node its horizontal row is 0
-        l00, l01, l10, l11 = -below[0], -below[1], -below[1], -below[2]
+        l00, l01, l10, l11 = -sb_xx, -sb_xz, -sb_xz, -sb_zz
         if i == n:  # horizontal motion prescribed: trivial first row, first column dropped
             d00, d01, d10 = 1.0, 0.0, 0.0
             l00, l01 = 0.0, 0.0

@@ -17,6 +17,7 @@ from tensim.solver import coupled_kernel as reference
 from tensim.solver import imex_kernel as kernel
 from tensim.solver.connection import friction_arguments, gas_arguments
 from tensim.solver.coupled_model import CoupledModel, cylinder_arguments
+from tensim.solver.radiation_modal import modal_step
 
 MAX_STICK_EVENTS = 20000
 MAX_STOP_EVENTS = 1000
@@ -53,6 +54,12 @@ class Platform(NamedTuple):
     half_dt: float
     connection: np.ndarray  # (3,) body frame [m]
     d: np.ndarray  # (2,) heading vector of the riser plane
+    # the same ZOH step in real modal coordinates, sparse rows (radiation_modal.modal_step)
+    rad_ptr: np.ndarray
+    rad_col: np.ndarray
+    rad_val: np.ndarray
+    rad_gamma: np.ndarray
+    rad_c: np.ndarray
 
 
 class Mooring(NamedTuple):
@@ -221,10 +228,13 @@ def window(model: CoupledModel) -> Window:
     return Window(model.dt, model.n_steps, model.stride, i_stats, i_energy, i_half)
 
 
-def platform_inputs(model: CoupledModel) -> Platform:
+def platform_inputs(model: CoupledModel, dt: float | None = None) -> Platform:
+    """Platform arrays; the radiation step is discretised over ``dt`` [s] (default: the
+    model's step; a step change at an event re-derives it here)."""
     p = model.platform
-    phi, gamma = p.radiation.discretized(model.dt)
+    phi, gamma = p.radiation.discretized(model.dt if dt is None else dt)
     blocks = p.radiation.blocks
+    modal = modal_step(phi, gamma, p.radiation.c, blocks)
     drag = p.drag
     return Platform(
         np.linalg.inv(p.inertia),
@@ -248,6 +258,7 @@ def platform_inputs(model: CoupledModel) -> Platform:
         p.dt / 2.0,
         np.asarray(model.connection, dtype=float),
         np.asarray(model.heading_vector, dtype=float),
+        *modal,
     )
 
 
@@ -375,7 +386,7 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         *(node() for _ in range(16)),
         *(element() for _ in range(4)),
         *(node() for _ in range(6)),
-        np.zeros((nn, 12)),
+        np.zeros((nn, 15)),
         np.zeros((nn, 4)),
         np.zeros(6),
         np.zeros((strips, 3)),

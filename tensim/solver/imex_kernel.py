@@ -46,7 +46,6 @@ from tensim.solver.coupled_kernel import (
     _gas_force,
     _interp_into,
     _minmax,
-    _radiation_step,
     _statistics,
 )
 from tensim.solver.imex_axial import implicit_axial_solve
@@ -60,12 +59,12 @@ N_SCALARS = 13
 STAT_MOMENT_MAX = 35
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _tilt(x, d):
     return x[4] * d[0] - x[3] * d[1]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _cylinder_strokes(x, top_z, ten, connection, s_cyl):
     """Stroke of each cylinder [m]; returns the stroke and relative displacement [m] at the
     moonpool centre."""
@@ -80,7 +79,7 @@ def _cylinder_strokes(x, top_z, ten, connection, s_cyl):
     return ten.s_ref + (z_conn - top_z) - ten.rd_ref, z_conn - top_z
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _hydraulic(ten, s, v):
     """Gas plus end-stop force of one cylinder [N] at stroke s [m], stroke rate v [m/s]."""
     return _gas_force(s, ten.gas, ten.linear, ten.f_lin, ten.k_lin, ten.s_lin) + _end_stop(
@@ -88,7 +87,19 @@ def _hydraulic(ten, s, v):
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
+def _same_cylinder(st, ten, k):
+    """Whether cylinder k has the previous one's stroke and rate (both active): the same
+    hydraulic force (cylinders on one ring with no tilt lever arm)."""
+    return (
+        k > 0
+        and ten.active[k - 1]
+        and st.s_cyl[k] == st.s_cyl[k - 1]
+        and st.rate_cyl[k] == st.rate_cyl[k - 1]
+    )
+
+
+@njit(cache=True, error_model="numpy")
 def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
     """Bending, Morison and weight at the predicted mid-step state into ``wk.gx``, ``wk.gz``."""
     nn = st.rx.size
@@ -135,7 +146,7 @@ def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
         wk.hz[i] += wk.gz[i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
     """Semi-implicit Euler step of the platform; returns the mooring status (-1: ok)."""
     x, v = st.x, st.v
@@ -195,9 +206,7 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
     f[5] += cx * fyp - cy * fxp
     for k in range(6):
         wk.f_rad[k] = -f[k]
-    _radiation_step(
-        pl.phi, pl.gamma, pl.cr, pl.block_start, pl.block_in, pl.block_out, st.zr, wk.zwork, v, f
-    )
+    _modal_radiation_step(pl, st.zr, wk.zwork, v, f)
     for k in range(6):
         wk.f_rad[k] += f[k]
         wk.v_old[k] = v[k]
@@ -211,7 +220,26 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
     return status
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
+def _modal_radiation_step(pl, zr, work, v, force):
+    """Radiation ZOH step in modal coordinates (:mod:`tensim.solver.radiation_modal`):
+    ``z'_r <- sum val z'_col + gamma_r v_j`` per block, then ``force_i -= sum c_r z'_r``."""
+    for b in range(pl.block_in.size):
+        s0, s1, j = pl.block_start[b], pl.block_start[b + 1], pl.block_in[b]
+        vj = v[j]
+        for r in range(s0, s1):
+            acc = pl.rad_gamma[r] * vj
+            for p in range(pl.rad_ptr[r], pl.rad_ptr[r + 1]):
+                acc += pl.rad_val[p] * zr[pl.rad_col[p]]
+            work[r] = acc
+        acc = 0.0
+        for r in range(s0, s1):
+            zr[r] = work[r]
+            acc += pl.rad_c[r] * work[r]
+        force[pl.block_out[b]] -= acc
+
+
+@njit(cache=True, error_model="numpy")
 def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):
     """Output sample j of the state at the start of the step."""
     out.platform[j] = st.x
@@ -261,7 +289,7 @@ def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, botto
         out.moment[j, e] = rs.bend_stiffness[e] * wk.theta_out[e]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _series(i, st, wk, rs, out):
     """Per-step records of the statistics window (tension, stroke, riser probes)."""
     out.series_tension[i] = st.scalar[TENSION]
@@ -277,7 +305,7 @@ def _series(i, st, wk, rs, out):
         out.probe_moment[i, p] = (1.0 - w) * moment_a + w * moment_b
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _node_tension(tension, node):
     """Effective tension at a node [N]: the mean of its elements' (one at the ends)."""
     if node == 0:
@@ -287,7 +315,7 @@ def _node_tension(tension, node):
     return 0.5 * (tension[node - 1] + tension[node])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
     """Implicit axial solve and the stick/slip step of the ring; updates the riser state.
 
@@ -304,8 +332,11 @@ def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
         wk.zero[k] = 0.0
         st.hyd_cyl[k] = 0.0
         if ten.active[k]:
-            s_mid = st.s_cyl[k] + 0.5 * h * st.rate_cyl[k]
-            st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
+            if _same_cylinder(st, ten, k):
+                st.hyd_cyl[k] = st.hyd_cyl[k - 1]
+            else:
+                s_mid = st.s_cyl[k] + 0.5 * h * st.rate_cyl[k]
+                st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
             hyd += st.hyd_cyl[k]
     wk.rhs_z[top] += h * hyd
     w = implicit_axial_solve(
@@ -370,7 +401,7 @@ def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
     return friction
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     """Axial state and slow loads of the state at step ``step``; its sample and statistics."""
     h = win.dt
@@ -445,7 +476,7 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
         _series(step - win.i_stats, st, wk, rs, out)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     """Strokes, tension, stick onsets and stick/slip events at the end of a step."""
     h = win.dt
@@ -458,13 +489,16 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     stats = out.stats
     stroke, _ = _cylinder_strokes(x, st.rz[top], ten, pl.connection, st.s_cyl)
     hyd_force = 0.0
+    hyd_k = 0.0
     any_stuck = False
     onset_shift = 0.0
     newly_stuck = False
     for k in range(st.s_cyl.size):
-        hyd_k = 0.0
-        if ten.active[k]:
+        if not ten.active[k]:
+            hyd_k = 0.0
+        elif not _same_cylinder(st, ten, k):  # else the previous cylinder's force
             hyd_k = _hydraulic(ten, st.s_cyl[k], st.rate_cyl[k])
+        if ten.active[k]:
             if st.stuck_cyl[k]:
                 any_stuck = True
                 if not wk.prev_stuck[k] and wk.prev_rate[k] != 0.0:
@@ -497,7 +531,7 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
             sc[LAST_STUCK_TENSION] = tension
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _extreme_stroke(st, ten):
     """The stroke [m] of the active cylinder farthest from mid-stroke."""
     extreme = 0.0
@@ -507,7 +541,7 @@ def _extreme_stroke(st, ten):
     return extreme
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _failure(st, ten):
     """(status, detail) of the state after a step: finite, gas volumes, end-stop travel."""
     top = st.rx.size - 1
@@ -523,7 +557,7 @@ def _failure(st, ten):
     return OK, 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     """Advance the coupled state from step ``start`` to ``stop`` (module docstring).
 
@@ -567,7 +601,7 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     return OK, stop, 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _energy(stats, st, wk, rs, h):
     """Work of each load over one step with the mid-step velocities (second-order rule)."""
     for k in range(st.tens_cyl.size):
@@ -597,7 +631,7 @@ def _energy(stats, st, wk, rs, h):
     stats[34] += power * h
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _end_stop_events(stats, st, ten, out, t):
     """End-stop contacts: one event per contact with its largest stroke and force."""
     extreme = _extreme_stroke(st, ten)

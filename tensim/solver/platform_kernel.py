@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     from tensim.model.platform import PlatformModel
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho):
     """Sum of the non-radiation loads (6,) at one instant.
 
@@ -59,7 +59,7 @@ def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask,
     return f
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _run_state_space(
     n,
     dt,
@@ -127,7 +127,7 @@ def _run_state_space(
     return out
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _memory(kernel, history, n, lag_half, dt):
     """Trapezoidal sum over accepted steps: dt sum_k w_k K((n-k) dt + lag) v_k."""
     mu = np.zeros(6)
@@ -139,7 +139,7 @@ def _memory(kernel, history, n, lag_half, dt):
     return dt * mu
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _run_convolution(
     n,
     dt,

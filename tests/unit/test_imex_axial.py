@@ -110,7 +110,7 @@ def test_block_solve_equals_dense_trapezoidal_step(h):
         dvz,
         ux,
         uz,
-        np.zeros((n + 1, 12)),
+        np.zeros((n + 1, 15)),
     )
     scale = np.abs(dv_ref).max()
     assert np.abs(dvx - dv_ref[0::2]).max() < 1e-10 * scale
