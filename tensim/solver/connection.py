@@ -228,15 +228,15 @@ def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, A
 
 @njit(cache=True, error_model="numpy")
 def _weights(v_conn, active, skip, weight):  # noqa: ANN001, ANN202
-    """Multiplicity of each active, not ``skip``-ped cylinder among those with the same
-    ``v_conn`` (the first of a group counts them all, the others 0)."""
+    """Multiplicity of each active, not ``skip``-ped (``skip[k] != 0``) cylinder among those
+    with the same ``v_conn`` (the first of a group counts them all, the others 0)."""
     for k in range(v_conn.size):
         weight[k] = 0.0
-        if not active[k] or skip[k]:
+        if not active[k] or skip[k] != 0.0:
             continue
         first = k
         for j in range(k):
-            if active[j] and not skip[j] and v_conn[j] == v_conn[k]:
+            if active[j] and skip[j] == 0.0 and v_conn[j] == v_conn[k]:
                 first = j
                 break
         weight[first] += 1.0
@@ -310,14 +310,20 @@ def ring_step(  # noqa: PLR0913
     the smooth G between two breakpoints (all slipping). With all cylinders at one point
     this is exactly :func:`riser_top_step` with ``n`` cylinders. Writes ``friction``,
     ``rate`` and ``stuck`` (per cylinder) and returns the ring's velocity at the end of the
-    step; ``work`` (n,) is scratch. Inactive (failed) cylinders get zeros.
+    step; ``work`` (3 n,) is scratch. Inactive (failed) cylinders get zeros.
     """
     law = (fs, fc, vl, kv, av, stribeck, viscous, pressure)
     n = v_conn.size
-    v_free = ring_velocity + dt * (other_force + np.sum(hydraulic * active)) / mass
+    pulled = 0.0
+    for k in range(n):
+        if active[k]:
+            pulled += hydraulic[k]
+    v_free = ring_velocity + dt * (other_force + pulled) / mass
     bound = (fs if stribeck else 0.0) + (fs if pressure else 0.0)
-    group = np.zeros(n, dtype=np.bool_)
-    weight = np.zeros(n)
+    group = work[n : 2 * n]  # 1.0: in the sticking group
+    weight = work[2 * n : 3 * n]
+    for k in range(n):
+        group[k] = 0.0
     count = 0  # breakpoints in increasing order (insertion sort)
     for k in range(n):
         if active[k]:
@@ -339,8 +345,8 @@ def ring_step(  # noqa: PLR0913
         point = work[i]
         size = 0
         for k in range(n):
-            group[k] = active[k] and v_conn[k] == point
-            size += 1 if group[k] else 0
+            group[k] = 1.0 if active[k] and v_conn[k] == point else 0.0
+            size += 1 if group[k] != 0.0 else 0
         _weights(v_conn, active, group, weight)
         g_mid, _ = _ring_residual(point, mass, dt, v_free, v_conn, weight, law)
         if bound > 0.0 and g_mid - size * bound <= 0.0 <= g_mid + size * bound:
@@ -351,7 +357,8 @@ def ring_step(  # noqa: PLR0913
             break
         lower = point
     if not math.isfinite(solution):  # all slip: the root of the smooth G in (lower, upper)
-        group[:] = False
+        for k in range(n):
+            group[k] = 0.0
         _weights(v_conn, active, group, weight)
         upper = work[i] if solution == -np.inf else np.inf
         lo = (
@@ -378,12 +385,12 @@ def ring_step(  # noqa: PLR0913
         friction[k] = 0.0
         rate[k] = 0.0
         stuck[k] = False
-        if group[k]:
+        if group[k] != 0.0:
             friction[k] = share
             stuck[k] = True
         elif active[k]:
             rate[k] = v_conn[k] - solution
-            if k > 0 and active[k - 1] and not group[k - 1] and rate[k - 1] == rate[k]:
+            if k > 0 and active[k - 1] and group[k - 1] == 0.0 and rate[k - 1] == rate[k]:
                 friction[k] = friction[k - 1]  # the same law at the same rate
             elif rate[k] != 0.0:
                 friction[k], _ = slip_friction_raw(rate[k], 1.0, *law)

@@ -435,7 +435,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     hyd_cyl = np.zeros(n_cyl)
     tens_cyl = np.zeros(n_cyl)
     vconn_cyl = np.zeros(n_cyl)
-    ring_work = np.zeros(n_cyl)
+    ring_work = np.zeros(3 * n_cyl)
     for k in range(n_cyl):
         if active[k]:
             hyd_cyl[k] = _gas_force(s_cyl[k], gas, linear, f_lin, k_lin, s_lin)

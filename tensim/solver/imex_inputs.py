@@ -182,7 +182,8 @@ class Work(NamedTuple):
     prev_rate: np.ndarray
     prev_stuck: np.ndarray
     zero: np.ndarray
-    ring: np.ndarray
+    ring: np.ndarray  # (3 n_cyl,) scratch of the ring's Moreau step
+    f_total: np.ndarray  # (6,) platform load
 
 
 #: The outputs the reference kernel fills too (all but the per-step series).
@@ -401,7 +402,8 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         np.zeros(n_cyl),
         np.zeros(n_cyl, dtype=np.bool_),
         np.zeros(n_cyl),
-        np.zeros(n_cyl),
+        np.zeros(3 * n_cyl),
+        np.zeros(6),
     )
 
 

@@ -44,12 +44,11 @@ from tensim.solver.coupled_kernel import (
     _end_stop,
     _friction_parts,
     _gas_force,
-    _interp_into,
     _minmax,
     _statistics,
 )
 from tensim.solver.imex_axial import implicit_axial_solve
-from tensim.solver.platform_kernel import _loads
+from tensim.solver.platform_kernel import _loads_into
 
 # Scalars of the resumable state (``state.scalar``).
 TENSION, STROKE, RATE, HYD_FORCE, ANY_STUCK, N_EVENTS, N_STOP, IN_CONTACT = range(8)
@@ -85,6 +84,34 @@ def _hydraulic(ten, s, v):
     return _gas_force(s, ten.gas, ten.linear, ten.f_lin, ten.k_lin, ten.s_lin) + _end_stop(
         s, v, ten.limit, ten.es_k, ten.es_c
     )
+
+
+@njit(cache=True, error_model="numpy")
+def _row_weights(n, position):
+    """(row i, weight f of row i+1) of a fractional row index; the last row beyond the end."""
+    i = int(position)
+    f = position - i
+    if i >= n - 1:
+        i, f = n - 2, 1.0
+    return i, f
+
+
+@njit(cache=True, error_model="numpy")
+def _interp_2d(table, position, out):
+    """Row-linear interpolation of ``table`` (n, a) at a fractional row into ``out`` (a,)
+    (as :func:`tensim.solver.coupled_kernel._interp_into`, without views)."""
+    i, f = _row_weights(table.shape[0], position)
+    for a in range(table.shape[1]):
+        out[a] = (1.0 - f) * table[i, a] + f * table[i + 1, a]
+
+
+@njit(cache=True, error_model="numpy")
+def _interp_3d(table, position, out):
+    """Row-linear interpolation of ``table`` (n, a, b) into ``out`` (a, b)."""
+    i, f = _row_weights(table.shape[0], position)
+    for a in range(table.shape[1]):
+        for b in range(table.shape[2]):
+            out[a, b] = (1.0 - f) * table[i, a, b] + f * table[i + 1, a, b]
 
 
 @njit(cache=True, error_model="numpy")
@@ -125,7 +152,7 @@ def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
     for i in range(nn):
         wk.hx[i] = -wk.gx[i]
         wk.hz[i] = -wk.gz[i]
-    _interp_into(rs.fluid, t_mid / rs.load_dt, wk.kin)
+    _interp_3d(rs.fluid, t_mid / rs.load_dt, wk.kin)
     hydro_loads_into(
         wk.mx,
         wk.mz,
@@ -169,9 +196,10 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
         if status >= 0:
             return status
     hh = t / pl.half_dt
-    _interp_into(pl.exc, hh, wk.fexc)
-    _interp_into(pl.ufl, hh, wk.uhull)
-    f = _loads(
+    _interp_2d(pl.exc, hh, wk.fexc)
+    _interp_3d(pl.ufl, hh, wk.uhull)
+    f = wk.f_total
+    _loads_into(
         x,
         v,
         wk.fexc,
@@ -185,6 +213,7 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
         pl.cd,
         pl.mask,
         pl.rho,
+        f,
     )
     for k in range(6):
         restoring = 0.0
@@ -242,7 +271,8 @@ def _modal_radiation_step(pl, zr, work, v, force):
 @njit(cache=True, error_model="numpy")
 def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):
     """Output sample j of the state at the start of the step."""
-    out.platform[j] = st.x
+    for k in range(6):
+        out.platform[j, k] = st.x[k]
     es, fa, fb, fcp = 0.0, 0.0, 0.0, 0.0
     for k in range(st.s_cyl.size):
         out.cylinder[j, k] = st.s_cyl[k] if ten.active[k] else np.nan
@@ -268,8 +298,10 @@ def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, botto
     row[4], row[5], row[6], row[7] = sc[HYD_FORCE] - es, fa, fb, fcp
     row[8], row[9], row[10], row[11] = es, rd, st.rz[-1], bottom_t
     row[12], row[13] = flex_upper, flex_lower
-    out.mooring[j] = wk.moor_t
-    out.tension[j] = wk.tension
+    for m in range(wk.moor_t.size):
+        out.mooring[j, m] = wk.moor_t[m]
+    for e in range(wk.tension.size):
+        out.tension[j, e] = wk.tension[e]
     # moments of the state at t (not the mid-step state the loads use)
     bending_forces_into(
         st.rx,
@@ -557,7 +589,7 @@ def _failure(st, ten):
     return OK, 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     """Advance the coupled state from step ``start`` to ``stop`` (module docstring).
 

@@ -25,14 +25,21 @@ if TYPE_CHECKING:
 
 @numba.njit(cache=True, error_model="numpy")
 def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho):
-    """Sum of the non-radiation loads (6,) at one instant.
+    """Sum of the non-radiation loads (6,) at one instant (:func:`_loads_into`; one
+    allocation: the result)."""
+    f = np.empty(6)
+    _loads_into(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho, f)
+    return f
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _loads_into(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho, f):
+    """Sum of the non-radiation loads (6,) at one instant, written into ``f``.
 
     ``fexc + fconst - C x - B1 v - B2 |v| v`` plus the Morison drag of each hull element
     ``1/2 rho Cd A |u_rel| u_rel`` (per axis, speed from the masked components) with the
-    relative velocity ``u_rel = u_fluid - (v_t + w x r)``; written on scalars (one
-    allocation: the result).
+    relative velocity ``u_rel = u_fluid - (v_t + w x r)``; written on scalars.
     """
-    f = np.empty(6)
     for i in range(6):
         acc = fexc[i] + fconst[i]
         for j in range(6):
@@ -56,7 +63,6 @@ def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask,
         f[3] += r1 * fe2 - r2 * fe1
         f[4] += r2 * fe0 - r0 * fe2
         f[5] += r0 * fe1 - r1 * fe0
-    return f
 
 
 @numba.njit(cache=True, error_model="numpy")

@@ -42,7 +42,7 @@ def _ring(u0, v_conn, other, hydraulic, active):
         friction,
         rate,
         stuck,
-        np.zeros(n),
+        np.zeros(3 * n),
     )
     return u, friction, rate, stuck
 
