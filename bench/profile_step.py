@@ -44,7 +44,7 @@ def _restore(st, saved):
         st.scalar[k] = saved.scalar[k]
 
 
-def _parts():  # noqa: ANN202
+def _parts():
     """Compiled loops, one per part, each returning nothing (timed from Python)."""
     from tensim.physics.mooring import mooring_force_into
     from tensim.physics.riser import axial_forces_into, bending_forces_into, hydro_loads_into
@@ -168,7 +168,7 @@ def _parts():  # noqa: ANN202
     return locals()
 
 
-def _time(function, *args) -> float:  # noqa: ANN001
+def _time(function, *args) -> float:
     """Seconds per call of a compiled loop ``function(n, *args)``: best of ``TRIALS``
     (the least disturbed by other processes)."""
     function(10, *args)
@@ -233,10 +233,10 @@ def profile_step(case_path: Path, overrides: list[str]) -> list[tuple[str, float
     rows.append(("ring update (axial solve + Moreau step)", ring))
     tens = _time(p["tensioner"], n_warm, win, pl, ten, st, saved, wk, out) - restore
     rows.append(("tensioner state (strokes, gas, events)", tens))
-    rows.append(("statistics, energy, series", _time(p["statistics"], 0, win, rs, ten, st, wk, out)))
-    rows.append(
-        (f"output sample (1 in {win.stride} steps)", _time(p["sample"], st, wk, rs, ten, out) / win.stride)
-    )
+    stats = _time(p["statistics"], 0, win, rs, ten, st, wk, out)
+    rows.append(("statistics, energy, series", stats))
+    sample = _time(p["sample"], st, wk, rs, ten, out) / win.stride
+    rows.append((f"output sample (1 in {win.stride} steps)", sample))
     slow = _time(p["slow"], rs, st, wk, t, h)
     rows.append(("slow riser loads (bending+kinematics+Morison)", slow))
     rows.append(("whole step (run_imex)", whole))
@@ -248,13 +248,10 @@ def profile_reference(case_path: Path, overrides: list[str]) -> float:
     """Microseconds per step of the reference kernel (symplectic_euler)."""
     import tensim
 
-    warm = tensim.load_case(
-        case_path, [*overrides, "solver.integrator=symplectic_euler", "solver.duration=2", "output.transient=0"]
-    )
+    reference = [*overrides, "solver.integrator=symplectic_euler"]
+    warm = tensim.load_case(case_path, [*reference, "solver.duration=2", "output.transient=0"])
     tensim.run(warm)
-    case = tensim.load_case(
-        case_path, [*overrides, "solver.integrator=symplectic_euler", "solver.duration=100", "output.transient=50"]
-    )
+    case = tensim.load_case(case_path, [*reference, "solver.duration=100", "output.transient=50"])
     result = tensim.run(case)
     return 1e6 * result.summary["wall_time"] / (100.0 / result.summary["solver_dt"])
 

@@ -375,11 +375,7 @@ def ring_step(  # noqa: PLR0913
                 law,
             )
         )
-        hi = (
-            upper
-            if upper < np.inf
-            else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law)
-        )
+        hi = upper if upper < np.inf else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law)
         solution = _root(lo, hi, mass, dt, v_free, v_conn, weight, law)
     for k in range(n):
         friction[k] = 0.0
