@@ -33,6 +33,8 @@ CACHE_ENV = "TENSIM_CACHE"
 NUMBA_CACHE_ENV = "NUMBA_CACHE_DIR"
 #: Folder created beside the case file when ``$TENSIM_CACHE`` is not set.
 CACHE_FOLDER = ".tensim-cache"
+#: Entry of each cache file holding its full key (checked on reading).
+KEY_ENTRY = "_cache_key"
 
 
 def case_cache_dir(case_path: Path) -> Path:
@@ -60,6 +62,8 @@ def cache_key(payload: dict[str, object]) -> str:
 
 def _jsonable(value: object) -> object:
     if isinstance(value, np.ndarray):
+        if np.iscomplexobj(value):
+            return [[float(v.real).hex(), float(v.imag).hex()] for v in value.ravel()]
         return [float(v).hex() for v in value.ravel()]
     if isinstance(value, float):
         return value.hex()
@@ -76,22 +80,28 @@ def cached_arrays(
 ) -> dict[str, np.ndarray]:
     """Arrays from ``<cache_dir>/<prefix>-<hash>.npz``, computed and stored when absent.
 
+    The file holds the full key (entry ``KEY_ENTRY``); a file whose key differs is
+    recomputed.
+
     ``cache_dir`` None disables the cache. A file that cannot be read is recomputed, one
     that cannot be written is skipped (both with a warning).
     """
     if cache_dir is None:
         return compute()
-    path = Path(cache_dir) / f"{prefix}-{cache_key(payload)[:20]}.npz"
+    key = cache_key(payload)
+    path = Path(cache_dir) / f"{prefix}-{key[:20]}.npz"
     if path.is_file():
         try:
             with np.load(path, allow_pickle=False) as stored:
-                return {name: stored[name] for name in stored.files}
+                if KEY_ENTRY not in stored.files or str(stored[KEY_ENTRY]) == key:
+                    return {name: stored[name] for name in stored.files if name != KEY_ENTRY}
+            LOG.warning("cache %s holds another key: recomputing", path)
         except (OSError, ValueError) as exc:
             LOG.warning("cache %s unreadable (%s): recomputing", path, exc)
     arrays = compute()
     try:
         with atomic_path(path) as tmp, open(tmp, "wb") as stream:
-            np.savez(stream, **arrays)  # type: ignore[arg-type]
+            np.savez(stream, **arrays, **{KEY_ENTRY: np.array(key)})  # type: ignore[arg-type]
     except OSError as exc:
         LOG.warning("cache %s not written (%s)", path, exc)
     return arrays

@@ -73,16 +73,27 @@ def load_or_tabulate(
 
     def compute() -> dict[str, np.ndarray]:
         table = tabulate(line_type, spans, heights, water_density, gravity)
-        return {"horizontal": table.horizontal, "vertical": table.vertical}
+        tx, tz, ch, cv = table.spline_arrays()
+        return {
+            "horizontal": table.horizontal,
+            "vertical": table.vertical,
+            "knots_x": tx,
+            "knots_z": tz,
+            "coefficients_h": ch,
+            "coefficients_v": cv,
+        }
 
     name = "".join(c if c.isalnum() or c in "-_" else "_" for c in line_type.name)
     arrays = cached_arrays(cache_dir, f"mooring-table-{name}", _versioned(payload), compute)
+    names = ("knots_x", "knots_z", "coefficients_h", "coefficients_v")
+    splines = tuple(arrays[k] for k in names) if all(k in arrays for k in names) else None
     return FairleadForceTable(
         line_type,
         np.array(spans, dtype=float),  # copies: the table freezes its arrays
         np.array(heights, dtype=float),
         np.array(arrays["horizontal"], dtype=float),
         np.array(arrays["vertical"], dtype=float),
+        splines,
     )
 
 

@@ -189,9 +189,9 @@ def build_platform_model(
     excitation = excitation_series(db, field_.components, field_.ramp_duration, 0.0, dt / 2, n_half)
     drift = _mean_drift(case, db, field_)
     drag = _drag_elements(platform)
-    fluid = _fluid_velocity(field_, drag, dt / 2, n_half)
+    fluid = _cached_fluid_velocity(case.source, field_, drag, dt / 2, n_half)
     rad = platform.radiation
-    ss = fit_state_space(db, memory=rad.memory, tolerance=rad.fit_tolerance)
+    ss = _cached_state_space(case.source, db, rad.memory, rad.fit_tolerance)
     t_kernel = np.arange(0.0, rad.memory + 1e-9, dt / KERNEL_SAMPLES_PER_STEP)
     kernel = impulse_response(db, t_kernel) if rad.method == "convolution" else np.zeros((1, 6, 6))
     return PlatformModel(
@@ -256,6 +256,34 @@ def _drag_elements(platform: PlatformSection) -> DragElements:
     return hull_drag_elements(
         hull_geometry(platform.hull), d.column_cd, d.pontoon_heave_cd, d.strip_length
     )
+
+
+def _cached_state_space(
+    source: str, db: HydroDatabase, memory: float, tolerance: float
+) -> RadiationStateSpace:
+    """:func:`fit_state_space` through the case's cache (tensim.model.cached)."""
+    from tensim.model.cached import cached_case_arrays
+
+    def compute() -> dict[str, np.ndarray]:
+        ss = fit_state_space(db, memory=memory, tolerance=tolerance)
+        return {"a": ss.a, "b": ss.b, "c": ss.c, "blocks": np.array(ss.blocks, dtype=np.int64)}
+
+    payload = {"kind": "radiation_fit", "database": db, "memory": memory, "tolerance": tolerance}
+    arrays = cached_case_arrays(source, "radiation-fit", payload, compute)
+    blocks = tuple((int(i), int(j), int(m)) for i, j, m in arrays["blocks"].reshape(-1, 3))
+    return RadiationStateSpace(arrays["a"], arrays["b"], arrays["c"], blocks)
+
+
+def _cached_fluid_velocity(
+    source: str, field_: WaveField, drag: DragElements, dt: float, n: int
+) -> np.ndarray:
+    """:func:`_fluid_velocity` through the case's cache (tensim.model.cached)."""
+    from tensim.model.cached import cached_case_arrays
+
+    payload = {"kind": "hull_fluid_velocity", "field": field_, "drag": drag, "dt": dt, "n": n}
+    return cached_case_arrays(
+        source, "hull-fluid", payload, lambda: {"u": _fluid_velocity(field_, drag, dt, n)}
+    )["u"]
 
 
 def _fluid_velocity(field_: WaveField, drag: DragElements, dt: float, n: int) -> np.ndarray:

@@ -30,7 +30,7 @@ from tensim.physics.mooring_line import LineType, MoorPyLine
 LOG = logging.getLogger(__name__)
 
 #: Bumped whenever the table contents or the cache layout change (part of the cache key).
-TABLE_FORMAT = 1
+TABLE_FORMAT = 2  # 2: the spline knots and coefficients are stored too
 _DEGREE = 3
 
 
@@ -51,15 +51,13 @@ class FairleadForceTable:
     heights: np.ndarray
     horizontal: np.ndarray
     vertical: np.ndarray
-    _splines: tuple[Any, Any] = field(init=False, repr=False)  # scipy RectBivariateSpline
+    #: (knots_x, knots_z, coefficients_H, coefficients_V) of the interpolating splines, when
+    #: known (a cached table); otherwise fitted with scipy on first use.
+    coefficients: tuple[np.ndarray, ...] | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for array in (self.spans, self.heights, self.horizontal, self.vertical):
             array.flags.writeable = False  # parameters are immutable (DESIGN rule 3)
-        splines = tuple(
-            _spline(self.spans, self.heights, values) for values in (self.horizontal, self.vertical)
-        )
-        object.__setattr__(self, "_splines", splines)
 
     @property
     def span_range(self) -> tuple[float, float]:
@@ -77,38 +75,54 @@ class FairleadForceTable:
         z0, z1 = self.height_range
         return (span >= x0) & (span <= x1) & (height >= z0) & (height <= z1)
 
-    def evaluate(self, span: np.ndarray, height: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Interpolated ``(H, V)`` [N] at points inside the table (not checked here)."""
+    def _points(self, span: np.ndarray, height: np.ndarray) -> tuple[np.ndarray, ...]:
+        """(H, dH/dX, dH/dZ, V, dV/dX, dV/dZ) at the points, by :func:`bicubic`."""
         span = np.asarray(span, dtype=float)
         height = np.asarray(height, dtype=float)
-        h_spline, v_spline = self._splines
-        return h_spline.ev(span, height), v_spline.ev(span, height)
+        shape = np.broadcast(span, height).shape
+        tx, tz, ch, cv = self.spline_arrays()
+        values = _bicubic_points(
+            tx,
+            tz,
+            ch,
+            cv,
+            np.broadcast_to(span, shape).ravel(),
+            np.broadcast_to(height, shape).ravel(),
+        )
+        return tuple(v.reshape(shape) for v in values)
+
+    def evaluate(self, span: np.ndarray, height: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Interpolated ``(H, V)`` [N] at points inside the table (not checked here)."""
+        h, _, _, v, _, _ = self._points(span, height)
+        return h, v
 
     def derivatives(
         self, span: np.ndarray, height: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(dH/dX, dH/dZ, dV/dX, dV/dZ)`` [N/m] from the splines."""
-        h_spline, v_spline = self._splines
-        return (
-            h_spline.ev(span, height, dx=1),
-            h_spline.ev(span, height, dy=1),
-            v_spline.ev(span, height, dx=1),
-            v_spline.ev(span, height, dy=1),
-        )
+        _, h_x, h_z, _, v_x, v_z = self._points(span, height)
+        return h_x, h_z, v_x, v_z
 
     def spline_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(knots_x, knots_z, coefficients_H, coefficients_V)`` for :func:`bicubic`.
 
         Coefficients are flattened FITPACK order: index ``i * (len(knots_z) - 4) + j``.
         """
-        h_spline, v_spline = self._splines
-        tx, tz = h_spline.get_knots()
-        return (
-            np.ascontiguousarray(tx, dtype=np.float64),
-            np.ascontiguousarray(tz, dtype=np.float64),
-            np.ascontiguousarray(h_spline.get_coeffs(), dtype=np.float64),
-            np.ascontiguousarray(v_spline.get_coeffs(), dtype=np.float64),
-        )
+        if self.coefficients is None:
+            h_spline, v_spline = (
+                _spline(self.spans, self.heights, values)
+                for values in (self.horizontal, self.vertical)
+            )
+            tx, tz = h_spline.get_knots()
+            arrays = (
+                np.ascontiguousarray(tx, dtype=np.float64),
+                np.ascontiguousarray(tz, dtype=np.float64),
+                np.ascontiguousarray(h_spline.get_coeffs(), dtype=np.float64),
+                np.ascontiguousarray(v_spline.get_coeffs(), dtype=np.float64),
+            )
+            object.__setattr__(self, "coefficients", arrays)
+        tx, tz, ch, cv = self.coefficients  # type: ignore[misc]
+        return tx, tz, ch, cv
 
 
 def tabulate(
@@ -304,6 +318,16 @@ def bicubic(
             d_x += c * dnx[a] * nz[b]
             d_z += c * nx[a] * dnz[b]
     return value, d_x, d_z
+
+
+@njit(cache=True, error_model="numpy")
+def _bicubic_points(knots_x, knots_z, coef_h, coef_v, xs, zs):
+    """:func:`bicubic` of both splines at each point: six arrays (H, dH/dX, dH/dZ, V, ...)."""
+    out = np.empty((6, xs.size))
+    for k in range(xs.size):
+        out[0, k], out[1, k], out[2, k] = bicubic(knots_x, knots_z, coef_h, xs[k], zs[k])
+        out[3, k], out[4, k], out[5, k] = bicubic(knots_x, knots_z, coef_v, xs[k], zs[k])
+    return out[0], out[1], out[2], out[3], out[4], out[5]
 
 
 def _spline(spans: np.ndarray, heights: np.ndarray, values: np.ndarray) -> Any:

@@ -28,7 +28,6 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
 
 from tensim.physics.hydro import HydroDatabase
 
@@ -52,6 +51,8 @@ def damping_spline(db: HydroDatabase) -> tuple[np.ndarray, np.ndarray]:
     values = np.concatenate([np.zeros((1, 6, 6)), db.radiation_damping])
     inside = w <= w_max
     b = np.empty((w.size, 6, 6))
+    from scipy.interpolate import PchipInterpolator  # only when a kernel is computed
+
     b[inside] = PchipInterpolator(grid, values, axis=0)(w[inside])
     b[~inside] = db.radiation_damping[-1] * (w_max / w[~inside])[:, None, None] ** TAIL_POWER
     return w, b

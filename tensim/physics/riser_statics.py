@@ -23,7 +23,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from tensim.physics.riser import (
     RiserModel,
@@ -90,6 +89,8 @@ def linearise(
     stiffness = _jacobian(model, q, v, wrt_velocity=False)
     damping = _jacobian(model, q, v, wrt_velocity=True)
     blocks = node_mass_matrices(x, z, model.node_mass, model.added_mass)
+    import scipy.linalg  # imported where used: start-up (docs/validation.md#performance)
+
     mass = scipy.linalg.block_diag(*blocks)
     return stiffness, damping, mass
 
@@ -204,6 +205,8 @@ def riser_modes(
     k_ff = stiffness[np.ix_(free, free)]
     k_ff = 0.5 * (k_ff + k_ff.T)  # conservative forces: symmetric up to the FD error
     m_ff = mass[np.ix_(free, free)]
+    import scipy.linalg
+
     omega2, vectors = scipy.linalg.eigh(k_ff, m_ff)
     shapes = np.zeros((stiffness.shape[0], omega2.size))
     shapes[free] = vectors

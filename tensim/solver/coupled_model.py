@@ -192,6 +192,38 @@ def _riser_fluid(
     return out
 
 
+def _cached_riser_fluid(
+    case: Case,
+    field_: WaveField,
+    x: np.ndarray,
+    z: np.ndarray,
+    d: np.ndarray,
+    n_load: int,
+    load_dt: float,
+) -> np.ndarray:
+    """:func:`_riser_fluid` through the case's cache (tensim.model.cached)."""
+    from tensim.model.cached import cached_case_arrays
+
+    env = case.environment
+    current = env.current.model_dump(mode="json") if env.current is not None else None
+    payload = {
+        "kind": "riser_fluid",
+        "field": field_,
+        "x": x,
+        "z": z,
+        "d": d,
+        "n_load": n_load,
+        "load_dt": load_dt,
+        "current": current,
+        "water_depth": env.water_depth,
+    }
+
+    def compute() -> dict[str, np.ndarray]:
+        return {"fluid": _riser_fluid(case, field_, x, z, d, n_load, load_dt)}
+
+    return cached_case_arrays(case.source, "riser-fluid", payload, compute)["fluid"]
+
+
 def probe_nodes(arc_length: np.ndarray, elevation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(lower node, weight of the node above) [-] of each elevation [m] along the unstretched
     riser (``arc_length`` of the nodes from the wellhead): linear interpolation."""
@@ -241,6 +273,21 @@ def _failed_state(
     )
 
 
+def _riser_statics(
+    source: str, riser: RiserModel, tension: float, top_x: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`riser_statics` (x, z) [m] through the case's cache (tensim.model.cached)."""
+    from tensim.model.cached import cached_case_arrays
+
+    def compute() -> dict[str, np.ndarray]:
+        x, z, _ = riser_statics(riser, tension, top_x)
+        return {"x": x, "z": z}
+
+    payload = {"kind": "riser_statics", "riser": riser, "tension": tension, "top_x": top_x}
+    arrays = cached_case_arrays(source, "riser-statics", payload, compute)
+    return arrays["x"], arrays["z"]
+
+
 def _static_state(
     platform: PlatformModel,
     constant: np.ndarray,
@@ -250,6 +297,7 @@ def _static_state(
     intact_tension: float,
     connection: np.ndarray,
     d: np.ndarray,
+    source: str = "",
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float, tuple[float, float]]:
     """Static equilibrium: (platform offset, riser x, z, tension, stroke, (rd_ref, s_ref)).
 
@@ -261,7 +309,8 @@ def _static_state(
     """
     tension = intact_tension
     offset = _platform_equilibrium(platform, constant, mooring, tension, connection, np.zeros(6))
-    x, z, _ = riser_statics(riser, tension, connection_horizontal(offset, connection, d))
+    top_x = connection_horizontal(offset, connection, d)
+    x, z = _riser_statics(source, riser, float(tension), float(top_x))
     reference = (connection_height(offset, connection) - float(z[-1]), tensioner.operating_stroke)
     stroke = tensioner.operating_stroke
     if tensioner.n_failed:
@@ -307,7 +356,7 @@ def build_coupled_model(case: Case) -> CoupledModel:
     constant[2] = platform.buoyancy - platform.mass * platform.database.g
 
     offset, x, z, tension, stroke, reference = _static_state(
-        platform, constant, mooring, riser, tensioner, intact_tension, connection, d
+        platform, constant, mooring, riser, tensioner, intact_tension, connection, d, case.source
     )
     rd = connection_height(offset, connection) - float(z[-1])
     riser = wetted(riser, z)
@@ -324,7 +373,7 @@ def build_coupled_model(case: Case) -> CoupledModel:
         case.waves, env.water_depth, env.gravity, solver.duration, solver.ramp, env.water_density
     )
     n_load = int(math.ceil(solver.duration / LOAD_DT)) + 2
-    fluid = _riser_fluid(case, field_, x, z, d, n_load, LOAD_DT)
+    fluid = _cached_riser_fluid(case, field_, x, z, d, n_load, LOAD_DT)
     eta = field_.elevation(0.0, LOAD_DT, n_load, np.zeros(1), np.zeros(1))[:, 0]
     eta = eta * np.asarray(ramp_factor(LOAD_DT * np.arange(n_load), field_.ramp_duration))
     return CoupledModel(

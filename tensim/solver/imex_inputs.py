@@ -229,11 +229,26 @@ def window(model: CoupledModel) -> Window:
     return Window(model.dt, model.n_steps, model.stride, i_stats, i_energy, i_half)
 
 
+def _discretized(model: CoupledModel, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """The radiation ZOH step (Phi, Gamma) over ``dt`` [s] through the case's cache."""
+    from tensim.model.cached import cached_case_arrays
+
+    radiation = model.platform.radiation
+
+    def compute() -> dict[str, np.ndarray]:
+        phi, gamma = radiation.discretized(dt)
+        return {"phi": phi, "gamma": gamma}
+
+    payload = {"kind": "radiation_zoh", "a": radiation.a, "b": radiation.b, "dt": dt}
+    arrays = cached_case_arrays(model.case.source, "radiation-zoh", payload, compute)
+    return arrays["phi"], arrays["gamma"]
+
+
 def platform_inputs(model: CoupledModel, dt: float | None = None) -> Platform:
     """Platform arrays; the radiation step is discretised over ``dt`` [s] (default: the
     model's step; a step change at an event re-derives it here)."""
     p = model.platform
-    phi, gamma = p.radiation.discretized(model.dt if dt is None else dt)
+    phi, gamma = _discretized(model, model.dt if dt is None else dt)
     blocks = p.radiation.blocks
     modal = modal_step(phi, gamma, p.radiation.c, blocks)
     drag = p.drag
