@@ -162,13 +162,18 @@ def mass_properties(
 
 
 def build_platform_model(
-    case: Case, external_vertical_load: float | None = None, database: HydroDatabase | None = None
+    case: Case,
+    external_vertical_load: float | None = None,
+    database: HydroDatabase | None = None,
+    fluid_velocity: bool = True,
 ) -> PlatformModel:
     """All arrays of the platform's equation of motion for ``case`` (see :class:`PlatformModel`).
 
     ``external_vertical_load`` [N, downward]: static load of riser tensioner and mooring at
     the operating point (None: ``platform.vertical_load``). ``database``: an already loaded
-    database (otherwise ``platform.hydro_database`` is read).
+    database (otherwise ``platform.hydro_database`` is read). ``fluid_velocity`` False:
+    the hull-drag fluid velocities are left empty (0 samples) for a caller that tabulates
+    them per block of time (:func:`hull_fluid_block`).
     """
     platform = case.platform
     if platform is None:
@@ -189,7 +194,10 @@ def build_platform_model(
     excitation = excitation_series(db, field_.components, field_.ramp_duration, 0.0, dt / 2, n_half)
     drift = _mean_drift(case, db, field_)
     drag = _drag_elements(platform)
-    fluid = _cached_fluid_velocity(case.source, field_, drag, dt / 2, n_half)
+    if fluid_velocity:
+        fluid = _cached_fluid_velocity(case.source, field_, drag, dt / 2, n_half)
+    else:
+        fluid = np.zeros((0, drag.size, 3))
     rad = platform.radiation
     ss = _cached_state_space(case.source, db, rad.memory, rad.fit_tolerance)
     t_kernel = np.arange(0.0, rad.memory + 1e-9, dt / KERNEL_SAMPLES_PER_STEP)
@@ -286,9 +294,20 @@ def _cached_fluid_velocity(
     )["u"]
 
 
-def _fluid_velocity(field_: WaveField, drag: DragElements, dt: float, n: int) -> np.ndarray:
+def _fluid_velocity(
+    field_: WaveField, drag: DragElements, dt: float, n: int, row0: int = 0
+) -> np.ndarray:
+    """Ramped fluid velocity (n, n_drag, 3) [m/s] at the drag strips on ``(row0 + k) dt``."""
     if drag.size == 0 or field_.components.size == 0:
         return np.zeros((n, drag.size, 3))
-    velocity, _ = sampled_kinematics(field_, 0.0, dt, n, drag.positions, acceleration=False)
-    velocity *= np.asarray(ramp_factor(dt * np.arange(n), field_.ramp_duration)).reshape(n, 1, 1)
+    t = dt * (row0 + np.arange(n))
+    velocity, _ = sampled_kinematics(field_, t[0], dt, n, drag.positions, acceleration=False)
+    velocity *= np.asarray(ramp_factor(t, field_.ramp_duration)).reshape(n, 1, 1)
     return velocity
+
+
+def hull_fluid_block(model: PlatformModel, field_: WaveField, row0: int, n: int) -> np.ndarray:
+    """Rows ``row0 .. row0 + n - 1`` of the hull-drag fluid velocity in the sea ``field_`` on
+    the half-step grid (the rows :attr:`PlatformModel.fluid_velocity` holds for a whole
+    run) [m/s]."""
+    return _fluid_velocity(field_, model.drag, model.dt / 2, n, row0)

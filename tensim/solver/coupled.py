@@ -25,12 +25,16 @@ from tensim.physics.riser import wall_tension
 from tensim.post.stats import summary_defaults
 from tensim.result import Result
 from tensim.solver import coupled_kernel as kernel
-from tensim.solver.coupled_model import CoupledModel, build_coupled_model
+from tensim.solver.coupled_model import CoupledModel, build_coupled_model, kinematics_block
 
 LOG = logging.getLogger(__name__)
 
 #: Simulated time per chunk of the imex loop [s] (progress and interruption points).
 CHUNK_TIME = 20.0
+#: Simulated time per kinematics table of a long run [s] (``kinematics_blocked``).
+BLOCK_TIME = 800.0
+#: Output samples per block of the riser envelopes (bounded memory on long runs).
+ENVELOPE_ROWS = 4096
 #: Status of a run stopped by Ctrl-C.
 INTERRUPTED = 99
 Progress = Callable[[float, float, float], None]
@@ -48,6 +52,9 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
     pl = inputs.platform_inputs(model)
     mo = inputs.mooring_inputs(model)
     rs = inputs.riser_inputs(model, model.probes)
+    if model.kinematics_blocked:  # the reference kernel reads whole-run tables
+        _, fluid, _, ufl = kinematics_block(model, 0.0, model.duration)
+        pl, rs = pl._replace(ufl=ufl), rs._replace(fluid=fluid)
     ten = inputs.tensioner_inputs(model)
     return (
         win.n_steps,
@@ -157,6 +164,8 @@ def simulate_imex(
     try:
         while step < model.n_steps and status == kernel.OK:
             stop = min(step + chunk, model.n_steps)
+            if model.kinematics_blocked:
+                args = _with_block(model, args, step, stop)
             status, step, detail = function(*args, step, stop)
             if progress is not None:
                 progress(step * model.dt, model.duration, wallclock.perf_counter() - started)
@@ -168,6 +177,28 @@ def simulate_imex(
     buffers["moment_max"] = np.array([out.stats[imex_kernel.STAT_MOMENT_MAX]])
     buffers["stats"] = out.stats[: len(kernel.STATS)]
     return buffers, int(status), int(step), float(detail), wall
+
+
+def _with_block(model: CoupledModel, args: tuple[Any, ...], start: int, stop: int) -> tuple:
+    """The loop's inputs with kinematics tables covering steps ``start .. stop`` (the last
+    observed state at ``stop`` included) for a model with ``kinematics_blocked``: the
+    current tables when they cover them, else new ones over ``BLOCK_TIME`` from ``start``
+    (long blocks: the chirp-z synthesis costs about the same for 200 or 8000 samples)."""
+    win, pl, mo, rs, *rest = args
+    t_start, t_stop = start * model.dt, (stop + 1) * model.dt
+    covered = rs.fluid.shape[0] > 0 and (
+        (rs.fluid_row0 + 1) * model.load_dt <= t_start
+        and (rs.fluid_row0 + rs.fluid.shape[0] - 3) * model.load_dt >= t_stop
+        and (pl.ufl_row0 + 1) * pl.half_dt <= t_start
+        and (pl.ufl_row0 + pl.ufl.shape[0] - 3) * pl.half_dt >= t_stop
+    )
+    if covered:
+        return args
+    end = min(max(t_stop, t_start + BLOCK_TIME), model.duration + model.dt)
+    r0, fluid, h0, ufl = kinematics_block(model, t_start, end)
+    pl = pl._replace(ufl=ufl, ufl_row0=float(h0))
+    rs = rs._replace(fluid=fluid, fluid_row0=float(r0))
+    return (win, pl, mo, rs, *rest)
 
 
 _FAILURES = {
@@ -217,17 +248,22 @@ def _riser_envelopes(
     """Bending moment and von Mises stress maxima over the kept output samples [N m, Pa]."""
     riser = model.riser
     z_mid = 0.5 * (model.riser_z[1:] + model.riser_z[:-1])
-    tension = channels["riser_effective_tension"][keep]
-    wall = wall_tension(riser, z_mid, tension)
     area = riser.steel_area
     outer, inner = riser.outer_diameter, riser.inner_diameter
     inertia = math.pi / 64.0 * (outer**4 - inner**4)
-    moment = np.abs(channels["riser_bending_moment"][keep])
-    node_moment = np.maximum(moment[:, 1:], moment[:, :-1])
-    axial = np.abs(wall / area) + node_moment * outer / 2.0 / inertia
+    rows = np.flatnonzero(keep)
+    stress, moment_max = -math.inf, -math.inf
+    for start in range(0, rows.size, ENVELOPE_ROWS):  # in blocks: bounded memory
+        block = rows[start : start + ENVELOPE_ROWS]
+        wall = wall_tension(riser, z_mid, channels["riser_effective_tension"][block])
+        moment = np.abs(channels["riser_bending_moment"][block])
+        node_moment = np.maximum(moment[:, 1:], moment[:, :-1])
+        axial = np.abs(wall / area) + node_moment * outer / 2.0 / inertia
+        stress = max(stress, float(np.max(axial)))
+        moment_max = max(moment_max, float(np.max(moment)))
     return {
-        "riser_stress_max": float(np.max(axial)) if axial.size else math.nan,
-        "riser_bending_moment_max": float(np.max(moment)) if moment.size else math.nan,
+        "riser_stress_max": stress if rows.size else math.nan,
+        "riser_bending_moment_max": moment_max if rows.size else math.nan,
     }
 
 

@@ -51,6 +51,9 @@ LOG = logging.getLogger(__name__)
 LOAD_DT = 0.1
 #: Static iterations between platform and riser (the coupling is weak: 3-4 suffice).
 STATIC_ITERATIONS = 8
+#: Whole-run kinematics tables (riser nodes and hull strips, single precision) above this
+#: size [bytes] are tabulated per block of the run instead (:func:`kinematics_block`).
+KINEMATICS_TABLE_LIMIT = 100e6
 
 
 @dataclass(frozen=True)
@@ -89,6 +92,9 @@ class CoupledModel:
     platform_constant_force: np.ndarray  # (6,) buoyancy - weight (no stand-in load)
     probes: tuple[np.ndarray, np.ndarray]  # riser probes: (lower node, weight of the upper)
     probe_elevation: np.ndarray  # (k,) [m] above the wellhead, unstretched
+    #: True: ``riser_fluid`` and the platform's ``fluid_velocity`` are empty and the loop
+    #: takes them per block of time from :func:`kinematics_block` (long runs).
+    kinematics_blocked: bool = False
 
     @property
     def duration(self) -> float:
@@ -165,14 +171,17 @@ def _riser_fluid(
     d: np.ndarray,
     n_load: int,
     load_dt: float,
+    row0: int = 0,
 ) -> np.ndarray:
-    """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] at static riser nodes."""
+    """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] at static riser nodes on
+    the load grid ``(row0 + k) load_dt``."""
     points = np.column_stack([x * d[0], x * d[1], z])
     out = np.zeros((n_load, x.size, 4), dtype=np.float32)  # 7 digits: ample for kinematics
     if field_.components.size:
-        velocity, acceleration = sampled_kinematics(field_, 0.0, load_dt, n_load, points)
+        t = load_dt * (row0 + np.arange(n_load))
+        velocity, acceleration = sampled_kinematics(field_, t[0], load_dt, n_load, points)
         assert acceleration is not None
-        ramp = np.asarray(ramp_factor(load_dt * np.arange(n_load), field_.ramp_duration))
+        ramp = np.asarray(ramp_factor(t, field_.ramp_duration))
         ramp = ramp.reshape(n_load, 1)
         out[..., 0] = ramp * (velocity[..., 0] * d[0] + velocity[..., 1] * d[1])
         out[..., 1] = ramp * velocity[..., 2]
@@ -222,6 +231,35 @@ def _cached_riser_fluid(
         return {"fluid": _riser_fluid(case, field_, x, z, d, n_load, load_dt)}
 
     return cached_case_arrays(case.source, "riser-fluid", payload, compute)["fluid"]
+
+
+def _drag_strip_count(case: Case) -> int:
+    """Number of hull-drag strips of the case's platform (for the table-size rule)."""
+    from tensim.model.platform import _drag_elements
+
+    assert case.platform is not None
+    return int(_drag_elements(case.platform).size)
+
+
+def kinematics_block(
+    model: CoupledModel, t_start: float, t_stop: float
+) -> tuple[int, np.ndarray, int, np.ndarray]:
+    """Kinematics tables covering ``[t_start, t_stop]`` [s] for a blocked model:
+    (first riser load-grid row, riser fluid (n, N+1, 4), first hull half-step row, hull
+    fluid velocity (m, n_strips, 3) in single precision), rows as the whole-run tables."""
+    from tensim.model.platform import hull_fluid_block
+
+    r0 = max(int(math.floor(t_start / model.load_dt)) - 1, 0)
+    r1 = int(math.ceil(t_stop / model.load_dt)) + 2
+    riser = _riser_fluid(
+        model.case, model.waves, model.riser_x, model.riser_z, model.heading_vector,
+        r1 - r0, model.load_dt, r0,
+    )  # fmt: skip
+    half = model.platform.dt / 2.0
+    h0 = max(int(math.floor(t_start / half)) - 1, 0)
+    h1 = int(math.ceil(t_stop / half)) + 2
+    hull = hull_fluid_block(model.platform, model.waves, h0, h1 - h0).astype(np.float32)
+    return r0, riser, h0, hull
 
 
 def probe_nodes(arc_length: np.ndarray, elevation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -348,7 +386,16 @@ def build_coupled_model(case: Case) -> CoupledModel:
     load_case = case.model_copy(
         update={"solver": case.solver.model_copy(update={"dt": 2.0 * LOAD_DT})}
     )
-    platform = build_platform_model(load_case, external_vertical_load=intact_tension + mooring_down)
+    n_load = int(math.ceil(case.solver.duration / LOAD_DT)) + 2
+    strips = _drag_strip_count(case)
+    blocked = n_load * (4 * 4 * (case.riser.n_elements + 1) + 2 * 3 * 4 * strips) > (
+        KINEMATICS_TABLE_LIMIT
+    )
+    platform = build_platform_model(
+        load_case,
+        external_vertical_load=intact_tension + mooring_down,
+        fluid_velocity=not blocked,
+    )
     # hull-drag fluid velocities in single precision: a 3-hour record at 140 strips is
     # 360 MB in double (memory target of docs/validation.md#performance)
     platform = replace(platform, fluid_velocity=platform.fluid_velocity.astype(np.float32))
@@ -372,8 +419,10 @@ def build_coupled_model(case: Case) -> CoupledModel:
     field_ = build_wave_field(
         case.waves, env.water_depth, env.gravity, solver.duration, solver.ramp, env.water_density
     )
-    n_load = int(math.ceil(solver.duration / LOAD_DT)) + 2
-    fluid = _cached_riser_fluid(case, field_, x, z, d, n_load, LOAD_DT)
+    if blocked:
+        fluid = np.zeros((0, x.size, 4), dtype=np.float32)
+    else:
+        fluid = _cached_riser_fluid(case, field_, x, z, d, n_load, LOAD_DT)
     eta = field_.elevation(0.0, LOAD_DT, n_load, np.zeros(1), np.zeros(1))[:, 0]
     eta = eta * np.asarray(ramp_factor(LOAD_DT * np.arange(n_load), field_.ramp_duration))
     return CoupledModel(
@@ -406,6 +455,7 @@ def build_coupled_model(case: Case) -> CoupledModel:
         platform_constant_force=constant,
         probes=probe_nodes(riser.arc_length, _probe_elevations(case)),
         probe_elevation=_probe_elevations(case),
+        kinematics_blocked=blocked,
     )
 
 

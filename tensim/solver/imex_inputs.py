@@ -60,6 +60,7 @@ class Platform(NamedTuple):
     rad_val: np.ndarray
     rad_gamma: np.ndarray
     rad_c: np.ndarray
+    ufl_row0: float  # half-step grid row of ``ufl[0]`` (0: a whole-run table)
 
 
 class Mooring(NamedTuple):
@@ -94,6 +95,7 @@ class Riser(NamedTuple):
     load_dt: float
     probe_node: np.ndarray  # (k,) lower node of each probe
     probe_weight: np.ndarray  # (k,) linear weight of the node above
+    fluid_row0: float  # load-grid row of ``fluid[0]`` (0: a whole-run table)
 
 
 class Tensioner(NamedTuple):
@@ -275,6 +277,7 @@ def platform_inputs(model: CoupledModel, dt: float | None = None) -> Platform:
         np.asarray(model.connection, dtype=float),
         np.asarray(model.heading_vector, dtype=float),
         *modal,
+        0.0,
     )
 
 
@@ -316,6 +319,7 @@ def riser_inputs(model: CoupledModel, probes: tuple[np.ndarray, np.ndarray]) -> 
         float(model.load_dt),
         probes[0].astype(np.int64),
         probes[1].astype(float),
+        0.0,
     )
 
 

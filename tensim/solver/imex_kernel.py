@@ -152,7 +152,7 @@ def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
     for i in range(nn):
         wk.hx[i] = -wk.gx[i]
         wk.hz[i] = -wk.gz[i]
-    _interp_3d(rs.fluid, t_mid / rs.load_dt, wk.kin)
+    _interp_3d(rs.fluid, t_mid / rs.load_dt - rs.fluid_row0, wk.kin)
     hydro_loads_into(
         wk.mx,
         wk.mz,
@@ -197,7 +197,7 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
             return status
     hh = t / pl.half_dt
     _interp_2d(pl.exc, hh, wk.fexc)
-    _interp_3d(pl.ufl, hh, wk.uhull)
+    _interp_3d(pl.ufl, hh - pl.ufl_row0, wk.uhull)
     f = wk.f_total
     _loads_into(
         x,
