@@ -44,18 +44,22 @@ def _solver_for(case: Case) -> Any:
     )
 
 
-def run_case(case: Case, progress: Any = None) -> Result:
+def run_case(case: Case, progress: Any = None, sink: Any = None) -> Result:
     """Run a validated case. Raises :class:`RunError` (with ``partial``) when it fails.
 
     ``progress(simulated, duration, wall)`` [s] is called during a coupled run (between
-    chunks)."""
+    chunks); ``sink(time, channels)`` receives a coupled run's samples chunk by chunk
+    (the Result then holds its summary and metadata only)."""
     from tensim.model.waves import wave_metadata
     from tensim.solver.checks import check_case
 
     check_case(case, case.source)
     solver = _solver_for(case)
     started = wallclock.perf_counter()
-    result: Result = solver(case, progress=progress) if case.kind == "coupled" else solver(case)
+    if case.kind == "coupled":
+        result: Result = solver(case, progress=progress, sink=sink)
+    else:
+        result = solver(case)
     result.metadata.setdefault("wall_time", wallclock.perf_counter() - started)
     result.metadata["case_yaml"] = resolved_yaml(case)
     result.metadata["tensim_version"] = __version__
@@ -81,6 +85,21 @@ def failed_summary(case: Case, error: BaseException) -> dict[str, Any]:
     return row
 
 
+#: Coupled runs with more output samples than this stream their channels to the file
+#: chunk by chunk instead of holding them (a 3-hour run at 0.1 s has 108,001).
+STREAM_SAMPLES = 20_000
+
+
+def _stream_writer(case: Case, path: Path) -> Any:
+    """A :class:`tensim.io.hdf5_stream.StreamWriter` for a long coupled run, else None."""
+    samples = case.solver.duration / case.output.dt + 1
+    if case.kind != "coupled" or samples <= STREAM_SAMPLES:
+        return None
+    from tensim.io.hdf5_stream import StreamWriter
+
+    return StreamWriter(path, case.name)
+
+
 def run_and_write(
     case: Case, out_dir: Path | None = None, progress: Any = None
 ) -> tuple[Result | None, list[Path]]:
@@ -95,16 +114,29 @@ def run_and_write(
     out = out_dir if out_dir is not None else default_out_dir(case)
     h5_path = out / f"{case.name}.h5"
     csv_path = out / "summary.csv"
+    stream = _stream_writer(case, h5_path)
     try:
-        result = run_case(case, progress)
+        result = run_case(case, progress, sink=stream)
     except RunError as error:
         partial = error.partial
         if partial is not None:
             partial.metadata["case_yaml"] = resolved_yaml(case)
             partial.metadata["complete"] = False
-            write_result(partial, h5_path)
+            if stream is not None:
+                stream.close(partial)
+            else:
+                write_result(partial, h5_path)
+        elif stream is not None:
+            stream.discard()
         write_summary([failed_summary(case, error)], csv_path)
         raise
-    write_result(result, h5_path)
+    except BaseException:
+        if stream is not None:
+            stream.discard()
+        raise
+    if stream is not None:
+        stream.close(result)
+    else:
+        write_result(result, h5_path)
     write_summary([result.summary], csv_path)
     return result, [h5_path, csv_path]

@@ -38,6 +38,12 @@ ENVELOPE_ROWS = 4096
 #: Status of a run stopped by Ctrl-C.
 INTERRUPTED = 99
 Progress = Callable[[float, float, float], None]
+#: ``emit(buffers, first, count)``: output samples handed over per chunk (streamed runs).
+Emit = Callable[[dict[str, np.ndarray], int, int], None]
+#: ``sink(time, channels)``: receives the output samples of a streamed run per chunk.
+Sink = Callable[[np.ndarray, dict[str, np.ndarray]], None]
+#: The sample buffers of the loop (the others are statistics, events and series).
+REFERENCE_SAMPLES = ("platform", "scalars", "mooring", "tension", "moment", "cylinder")
 
 #: Regular waves: the two halves of the statistics window must agree within this
 #: (docs/theory.md#statistics).
@@ -117,24 +123,34 @@ def _buffers(model: CoupledModel) -> dict[str, np.ndarray]:
 
 
 def simulate(
-    model: CoupledModel, compiled: bool = True, progress: Progress | None = None
+    model: CoupledModel,
+    compiled: bool = True,
+    progress: Progress | None = None,
+    emit: Emit | None = None,
 ) -> tuple[dict[str, np.ndarray], int, int, float, float]:
     """Run the loop of the case's integrator; returns (buffers, status, steps done, detail,
     wall time [s]). ``progress(simulated, duration, wall)`` [s] is called between chunks
-    (imex)."""
+    (imex). ``emit(buffers, first, count)``: the samples are handed over after each chunk
+    (rows 0 .. count-1 hold samples first .. first+count-1) and the sample buffers hold one
+    chunk only (imex; the reference scheme emits everything at the end)."""
     if model.case.solver.integrator == "imex":
-        return simulate_imex(model, compiled, progress)
+        return simulate_imex(model, compiled, progress, emit)
     buffers = _buffers(model)
     arguments = _arguments(model, buffers)
     function = kernel.run_kernel if compiled else kernel.run_kernel.py_func
     started = wallclock.perf_counter()
     status, steps, detail = function(*arguments)
     wall = wallclock.perf_counter() - started
+    if emit is not None:
+        emit(buffers, 0, int(steps) // model.stride + 1)
     return buffers, int(status), int(steps), float(detail), wall
 
 
 def simulate_imex(
-    model: CoupledModel, compiled: bool = True, progress: Progress | None = None
+    model: CoupledModel,
+    compiled: bool = True,
+    progress: Progress | None = None,
+    emit: Emit | None = None,
 ) -> tuple[dict[str, np.ndarray], int, int, float, float]:
     """The imex loop in chunks of ``CHUNK_TIME`` simulated seconds over a resumable state.
 
@@ -147,7 +163,9 @@ def simulate_imex(
     win = inputs.window(model)
     probes = model.probes
     ten = inputs.tensioner_inputs(model)
-    args = (
+    chunk = max(1, int(round(CHUNK_TIME / model.dt)))
+    rows = chunk // model.stride + 2 if emit is not None else None
+    args: tuple[Any, ...] = (
         win,
         inputs.platform_inputs(model),
         inputs.mooring_inputs(model),
@@ -155,10 +173,9 @@ def simulate_imex(
         ten,
         inputs.initial_state(model, ten),
         inputs.workspace(model, ten.cyl_x.size),
-        inputs.outputs(model, win, probes[0].size),
+        inputs.outputs(model, win, probes[0].size, rows),
     )
     function = imex_kernel.run_imex if compiled else imex_kernel.run_imex.py_func
-    chunk = max(1, int(round(CHUNK_TIME / model.dt)))
     step, status, detail = 0, kernel.OK, 0.0
     started = wallclock.perf_counter()
     try:
@@ -167,6 +184,8 @@ def simulate_imex(
             if model.kinematics_blocked:
                 args = _with_block(model, args, step, stop)
             status, step, detail = function(*args, step, stop)
+            if emit is not None:
+                args = _emit_samples(model, args, step, emit)
             if progress is not None:
                 progress(step * model.dt, model.duration, wallclock.perf_counter() - started)
     except KeyboardInterrupt:
@@ -177,6 +196,20 @@ def simulate_imex(
     buffers["moment_max"] = np.array([out.stats[imex_kernel.STAT_MOMENT_MAX]])
     buffers["stats"] = out.stats[: len(kernel.STATS)]
     return buffers, int(status), int(step), float(detail), wall
+
+
+def _emit_samples(model: CoupledModel, args: tuple[Any, ...], step: int, emit: Emit) -> tuple:
+    """Hand the samples written so far (states up to ``step - 1``, or ``step`` at the end
+    of the run) to ``emit`` and move the sample buffers on to the next ones."""
+    win, out = args[0], args[-1]
+    last = step if step >= model.n_steps else step - 1
+    end = last // model.stride + 1
+    count = end - win.sample0
+    if count > 0:
+        emit(dict(out._asdict()), win.sample0, count)
+        for name in REFERENCE_SAMPLES:
+            getattr(out, name).fill(np.nan)
+    return (win._replace(sample0=end), *args[1:])
 
 
 def _with_block(model: CoupledModel, args: tuple[Any, ...], start: int, stop: int) -> tuple:
@@ -219,9 +252,10 @@ def _failure(model: CoupledModel, status: int, steps: int, detail: float) -> str
 
 
 def _channels(
-    model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
+    model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int, first: int = 0
 ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    time = model.dt * model.stride * np.arange(n_out)
+    """Time [s] and channels of ``n_out`` samples from buffer row 0 (sample ``first``)."""
+    time = model.dt * model.stride * (first + np.arange(n_out))
     channels: dict[str, np.ndarray] = {}
     scalars = buffers["scalars"][:n_out]
     for i, name in enumerate(kernel.SCALARS):
@@ -363,16 +397,42 @@ def _series(model: CoupledModel, buffers: dict[str, np.ndarray], steps: int) -> 
     }
 
 
-def run_coupled(case: Case, progress: Progress | None = None) -> Result:
-    """Run a coupled ``platform`` + ``tensioner`` + ``riser`` (+ ``mooring``) case."""
+class _Streamed:
+    """The ``emit`` of a streamed run: each chunk's channels go to ``sink(time, channels)``
+    and the riser envelopes are accumulated over the statistics window."""
+
+    def __init__(self, model: CoupledModel, sink: Sink) -> None:
+        self.model, self.sink = model, sink
+        self.envelopes = {"riser_stress_max": math.nan, "riser_bending_moment_max": math.nan}
+
+    def __call__(self, buffers: dict[str, np.ndarray], first: int, count: int) -> None:
+        time, channels = _channels(self.model, buffers, count, first)
+        channels["riser_bending_moment"] = buffers["moment"][:count]
+        self.sink(time, channels)
+        keep = time >= self.model.transient - 1e-9
+        if np.any(keep):
+            for name, value in _riser_envelopes(self.model, channels, keep).items():
+                self.envelopes[name] = float(np.fmax(self.envelopes[name], value))
+
+
+def run_coupled(case: Case, progress: Progress | None = None, sink: Sink | None = None) -> Result:
+    """Run a coupled ``platform`` + ``tensioner`` + ``riser`` (+ ``mooring``) case.
+
+    ``sink(time, channels)``: the output samples are streamed to it chunk by chunk (the
+    Result then holds no time series, only its summary and metadata)."""
     model = build_coupled_model(case)
-    buffers, status, steps, detail, wall = simulate(model, progress=progress)
-    n_out = steps // model.stride + 1
+    streamed = _Streamed(model, sink) if sink is not None else None
+    buffers, status, steps, detail, wall = simulate(model, progress=progress, emit=streamed)
+    n_out = steps // model.stride + 1 if streamed is None else 0
     time, channels = _channels(model, buffers, n_out)
     channels["riser_bending_moment"] = buffers["moment"][:n_out]
     summary = _summary(model, buffers, wall, steps)
-    keep = time >= model.transient - 1e-9
-    summary.update(_riser_envelopes(model, channels, keep))
+    if streamed is None:
+        keep = time >= model.transient - 1e-9
+        summary.update(_riser_envelopes(model, channels, keep))
+    else:
+        summary.update(streamed.envelopes)
+        channels = {}
     if "moment_max" in buffers:  # every-step envelope of the imex loop
         summary["riser_bending_moment_max"] = float(buffers["moment_max"][0])
     summary["solver_dt"] = model.dt
@@ -393,13 +453,17 @@ def run_coupled(case: Case, progress: Progress | None = None) -> Result:
         static["probe_z"] = (1 - weight) * z[node] + weight * z[np.minimum(node + 1, z.size - 1)]
     if status != kernel.OK:
         t_fail = steps * model.dt
+
+        def last(name: str) -> float:  # last sample (NaN when streamed to a file)
+            data = channels.get(name)
+            return float(data[-1]) if data is not None and data.size else math.nan
+
         if status == kernel.MOORING_TABLE:
-            state = f"heave {channels['heave'][-1]:.4f} m, surge {channels['surge'][-1]:.4f} m"
+            state = f"heave {last('heave'):.4f} m, surge {last('surge'):.4f} m"
         else:
             state = (
                 f"stroke {detail:.4f} m at the failing step; last sample: heave "
-                f"{channels['heave'][-1]:.4f} m, tension "
-                f"{channels['tension'][-1] / 1e6:.4f} MN"
+                f"{last('heave'):.4f} m, tension {last('tension') / 1e6:.4f} MN"
             )
         raise RunError(
             _failure(model, status, steps, detail), time=t_fail, state=state, partial=result

@@ -30,6 +30,7 @@ class Window(NamedTuple):
     i_stats: int  # first step of the statistics window
     i_energy: int  # first step of the whole-cycle energy window
     i_half: int  # first step of the second half of the statistics window
+    sample0: int = 0  # output sample held in row 0 of the sample buffers (streamed runs)
 
 
 class Platform(NamedTuple):
@@ -426,8 +427,9 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
     )
 
 
-def outputs(model: CoupledModel, win: Window, n_probes: int) -> Outputs:
-    n_out = model.n_steps // model.stride + 1
+def outputs(model: CoupledModel, win: Window, n_probes: int, n_out: int | None = None) -> Outputs:
+    """Output buffers; ``n_out`` sample rows (default: every sample of the run)."""
+    n_out = model.n_steps // model.stride + 1 if n_out is None else n_out
     nn = model.riser_x.size
     lines = model.mooring.n_lines if model.mooring is not None else 0
     stats = np.zeros(len(reference.STATS) + 1)

@@ -471,7 +471,7 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     _slow_riser_loads(rs, st, wk, (step + 0.5) * h, h, 0.5 * math.pi - mid_tilt)
     if step % win.stride == 0:
         _sample(
-            step // win.stride,
+            step // win.stride - win.sample0,
             st,
             wk,
             rs,

@@ -1,0 +1,102 @@
+"""Streaming HDF5 writer: a long run's channels appended chunk by chunk
+(docs/user-guide.md#outputs).
+
+The file has the layout of :mod:`tensim.io.hdf5` (one run group, ``time``, one dataset per
+channel with ``units`` / ``long_name``, ``static/``, the summary and metadata as JSON
+attributes, ``complete``), so :func:`tensim.io.hdf5.read_result` reads it unchanged. The
+datasets grow along time (chunked, gzip level 1); the run's arrays are never held whole.
+The file is written beside its target and renamed into place by :meth:`StreamWriter.close`
+(atomic, as :func:`tensim.io.hdf5.write_result`); a run that fails or is interrupted is
+closed with ``complete = False`` and keeps the samples written so far.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from tensim._version import __version__
+from tensim.channels import describe
+from tensim.result import Result
+
+#: Samples per HDF5 chunk along time.
+CHUNK_SAMPLES = 4096
+
+
+def _jsonable(value: Any) -> Any:
+    from tensim.io.hdf5 import _jsonable as convert
+
+    return convert(value)
+
+
+class StreamWriter:
+    """Append-only writer of one run group at ``path`` (see the module)."""
+
+    def __init__(self, path: Path, name: str) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
+        self.file = h5py.File(self.tmp, "w")
+        self.group = self.file.create_group(name)
+        self.samples = 0
+
+    def __call__(self, time: np.ndarray, channels: dict[str, np.ndarray]) -> None:
+        """Append samples: ``time`` (n,) [s] and channels whose first axis is time."""
+        self._append("time", np.asarray(time, dtype=float), compressed=False)
+        for name, data in channels.items():
+            self._append(name, np.asarray(data), compressed=True)
+        self.samples += int(np.asarray(time).shape[0])
+
+    def _append(self, name: str, data: np.ndarray, compressed: bool) -> None:
+        if name not in self.group:
+            options: dict[str, Any] = {"compression": "gzip", "compression_opts": 1}
+            ds = self.group.create_dataset(
+                name,
+                shape=(0, *data.shape[1:]),
+                maxshape=(None, *data.shape[1:]),
+                dtype=data.dtype,
+                chunks=(CHUNK_SAMPLES, *data.shape[1:]),
+                **(options if compressed else {}),
+            )
+            ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+        ds = self.group[name]
+        start = ds.shape[0]
+        ds.resize(start + data.shape[0], axis=0)
+        ds[start:] = data
+
+    def close(self, result: Result) -> Path:
+        """Write the summary, metadata and static arrays of ``result``, close and move the
+        file into place; returns the path."""
+        meta = result.metadata
+        f = self.file
+        f.attrs["tensim_version"] = __version__
+        f.attrs["case_yaml"] = str(meta.get("case_yaml", ""))
+        f.attrs["seed"] = int(meta.get("seed", -1))
+        f.attrs["wall_time"] = float(meta.get("wall_time", math.nan))
+        f.attrs["complete"] = bool(meta.get("complete", False))
+        self.group.attrs["summary_json"] = json.dumps(_jsonable(result.summary))
+        rest = {k: v for k, v in meta.items() if k != "case_yaml"}
+        self.group.attrs["metadata_json"] = json.dumps(_jsonable(rest))
+        if "time" not in self.group:
+            self._append("time", np.zeros(0), compressed=False)
+        if result.static:
+            static = self.group.create_group("static")
+            for name, data in result.static.items():
+                ds = static.create_dataset(name, data=data)
+                ds.attrs["units"], ds.attrs["long_name"] = describe(name)
+        f.close()
+        os.replace(self.tmp, self.path)
+        return self.path
+
+    def discard(self) -> None:
+        """Close and delete the temporary file (nothing is written at ``path``)."""
+        try:
+            self.file.close()
+        finally:
+            self.tmp.unlink(missing_ok=True)
