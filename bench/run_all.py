@@ -7,8 +7,9 @@ repository root with the venv's python; numba caches are warmed before timing.
 
 from __future__ import annotations
 
+import csv
 import os
-import resource
+import platform
 import subprocess
 import sys
 import tempfile
@@ -32,6 +33,70 @@ def bench_prescribed_stroke() -> str:
     )
 
 
+SCHEMES = {"imex (new)": [], "symplectic_euler (old)": ["solver.integrator=symplectic_euler"]}
+THREE_HOURS = ["solver.duration=10800", "output.transient=1000"]
+_PEAK = (
+    "import atexit, resource, runpy, sys; "
+    "atexit.register(lambda: print('PEAK_KIB', "
+    "resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)); "
+    "sys.argv = ['tensim', *sys.argv[1:]]; runpy.run_module('tensim.cli', run_name='__main__')"
+)
+
+
+def machine() -> str:
+    """CPU model, core count, OS and Python of this machine."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return (
+        f"{cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}, "
+        f"Python {platform.python_version()}"
+    )
+
+
+def _cli_run(case: str, overrides: list[str]) -> tuple[dict[str, str], float, float]:
+    """One ``tensim run`` in a fresh process: (summary row, process wall [s], peak RSS [MiB])."""
+    with tempfile.TemporaryDirectory() as out:
+        command = [sys.executable, "-c", _PEAK, "run", str(CASES / f"{case}.yaml")]
+        for item in overrides:
+            command += ["--set", item]
+        command += ["--out", out, "--quiet"]
+        started = time.perf_counter()
+        done = subprocess.run(
+            command, check=True, capture_output=True, text=True, stdin=subprocess.DEVNULL
+        )
+        wall = time.perf_counter() - started
+        peak = [line for line in done.stderr.splitlines() if line.startswith("PEAK_KIB")]
+        with open(Path(out) / "summary.csv", newline="") as stream:
+            row = next(csv.DictReader(stream))
+    return row, wall, int(peak[-1].split()[1]) / 1024 if peak else float("nan")
+
+
+def bench_schemes(case: str, overrides: list[str], label: str, repeats: int = 2) -> list[str]:
+    """Old and new scheme side by side on one case: real-time factor of the loop, us per
+    simulated second, process wall time and peak memory (best of ``repeats`` after a warm
+    run that fills the JIT and model caches)."""
+    lines = [f"{label}:"]
+    for scheme, extra in SCHEMES.items():
+        settings = [*overrides, *extra]
+        _cli_run(case, settings)  # warm: JIT cache, model caches
+        runs = [_cli_run(case, settings) for _ in range(repeats)]
+        row, wall, peak = min(runs, key=lambda r: float(r[0]["wall_time"]))
+        loop = float(row["wall_time"])
+        simulated = float(row["simulated_time"])
+        lines.append(
+            f"  {scheme:24s} loop {float(row['realtime_factor']):7.0f}x real time, "
+            f"{1e6 * loop / simulated:8.0f} us per simulated s, process {wall:7.2f} s, "
+            f"peak {peak:5.0f} MiB (dt {float(row['solver_dt']) * 1e3:.2f} ms)"
+        )
+    return lines
+
+
 def bench_regular1_solver() -> str:
     import tensim
 
@@ -40,8 +105,8 @@ def bench_regular1_solver() -> str:
     tensim.run(tensim.load_case(CASES / "regular1.yaml", warm))
     factors = [tensim.run(case).summary["realtime_factor"] for _ in range(2)]
     return (
-        f"regular1 solver time loop: {max(factors):.0f}x real time (1000 s at dt = "
-        f"{case.solver.dt} s, one core, JIT warm; target >= 1000x)"
+        f"regular1 solver time loop: {max(factors):.0f}x real time (1000 s, solver.dt "
+        f"{case.solver.dt}, one core, JIT warm; target >= 1000x)"
     )
 
 
@@ -100,25 +165,21 @@ def bench_sweep_scaling() -> str:
     )
 
 
-def bench_memory_three_hours() -> str:
-    code = (
-        "import resource, tensim; "
-        f"c = tensim.load_case(r'{CASES / 'irregular.yaml'}', "
-        "['solver.duration=10800', 'output.transient=1000']); r = tensim.run(c); "
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, "
-        "r.summary['realtime_factor'])"
-    )
-    out = subprocess.run(
-        [sys.executable, "-c", code],
-        check=True,
-        capture_output=True,
-        text=True,
-        stdin=subprocess.DEVNULL,
-    )
-    peak_kib, factor = out.stdout.split()[-2:]
+def bench_first_run_compile() -> str:
+    """Whole ``tensim run`` of regular1 with an empty numba cache (compiles every kernel)."""
+    with tempfile.TemporaryDirectory() as cache, tempfile.TemporaryDirectory() as out:
+        env = {**os.environ, "NUMBA_CACHE_DIR": cache}
+        command = [sys.executable, "-m", "tensim.cli", "run", str(CASES / "regular1.yaml")]
+        command += ["--out", out, "--quiet"]
+        started = time.perf_counter()
+        subprocess.run(command, check=True, stdin=subprocess.DEVNULL, env=env)
+        first = time.perf_counter() - started
+        started = time.perf_counter()
+        subprocess.run(command, check=True, stdin=subprocess.DEVNULL, env=env)
+        warm = time.perf_counter() - started
     return (
-        f"3-hour irregular run at 0.1 s output: peak memory {int(peak_kib) / 1024:.0f} MiB "
-        f"(target < 1024 MiB), {float(factor):.0f}x real time"
+        f"regular1 first run with an empty JIT cache: {first:.1f} s, then {warm:.2f} s: "
+        f"compile about {first - warm:.1f} s (target < 30 s)"
     )
 
 
@@ -131,17 +192,26 @@ def bench_riser_moordyn() -> list[str]:
 
 def main() -> int:
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
-    print(
-        f"tensim benchmarks on {os.cpu_count()} cores; "
-        f"user time so far {resource.getrusage(resource.RUSAGE_SELF).ru_utime:.1f} s",
-        flush=True,
+    print(f"tensim benchmarks on {machine()}", flush=True)
+    comparisons = (
+        ("regular1", [], "regular1 (1000 s)"),
+        ("irregular", [], "irregular seed 1 (1000 s)"),
+        ("irregular", THREE_HOURS, "irregular seed 1, 3 hours (10800 s, output 0.1 s)"),
     )
+    if "--quick" in sys.argv:
+        comparisons = comparisons[:1]
+    for case, overrides, label in comparisons:
+        try:
+            for line in bench_schemes(case, overrides, label, 1 if overrides else 2):
+                print(line, flush=True)
+        except Exception as exc:  # a benchmark that fails is reported, never fatal
+            print(f"{label}: failed ({type(exc).__name__}: {exc})", flush=True)
     for bench in (
         bench_prescribed_stroke,
         bench_regular1_solver,
         bench_regular1_process,
+        bench_first_run_compile,
         bench_sweep_scaling,
-        bench_memory_three_hours,
     ):
         try:
             print(bench(), flush=True)

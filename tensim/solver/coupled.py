@@ -32,7 +32,7 @@ LOG = logging.getLogger(__name__)
 #: Simulated time per chunk of the imex loop [s] (progress and interruption points).
 CHUNK_TIME = 20.0
 #: Simulated time per kinematics table of a long run [s] (``kinematics_blocked``).
-BLOCK_TIME = 800.0
+BLOCK_TIME = 400.0
 #: Output samples per block of the riser envelopes (bounded memory on long runs).
 ENVELOPE_ROWS = 4096
 #: Status of a run stopped by Ctrl-C.
