@@ -19,11 +19,13 @@ import numpy as np
 from numba import njit
 
 REPO = Path(__file__).resolve().parents[1]
-REPEAT = 2000
-TRIALS = 25
+REPEAT = 1000
+TRIALS = 9
+STATES = 10
+_loop = njit(_nrt=False)
 
 
-@njit(cache=False)
+@njit(_nrt=False)
 def _restore(st, saved):
     for k in range(6):
         st.x[k] = saved.x[k]
@@ -49,9 +51,11 @@ def _parts():
     from tensim.physics.mooring import mooring_force_into
     from tensim.physics.riser import axial_forces_into, bending_forces_into, hydro_loads_into
     from tensim.solver import imex_kernel as k
-    from tensim.solver.coupled_kernel import _interp_into, _statistics
+    from tensim.solver.coupled_kernel import _statistics
     from tensim.solver.imex_axial import implicit_axial_solve
-    from tensim.solver.platform_kernel import _loads
+    from tensim.solver.platform_kernel import _loads_into
+
+    njit = _loop  # as the loop itself: no reference counting (tensim/solver/imex_kernel.py)
 
     @njit
     def restore(n, st, saved):
@@ -78,7 +82,7 @@ def _parts():
     @njit
     def kinematics(n, rs, wk, t):
         for i in range(n):
-            _interp_into(rs.fluid, (t + 1e-6 * i) / rs.load_dt, wk.kin)
+            k._interp_3d(rs.fluid, (t + 1e-6 * i) / rs.load_dt, wk.kin)
 
     @njit
     def morison(n, rs, st, wk):
@@ -105,11 +109,11 @@ def _parts():
     def hull(n, pl, st, wk, t):
         for _ in range(n):
             hh = t / pl.half_dt
-            _interp_into(pl.exc, hh, wk.fexc)
-            _interp_into(pl.ufl, hh, wk.uhull)
-            _loads(
+            k._interp_2d(pl.exc, hh, wk.fexc)
+            k._interp_3d(pl.ufl, hh, wk.uhull)
+            _loads_into(
                 st.x, st.v, wk.fexc, wk.uhull, pl.stiffness, pl.fconst, pl.blin, pl.bquad,
-                pl.pos, pl.area, pl.cd, pl.mask, pl.rho,
+                pl.pos, pl.area, pl.cd, pl.mask, pl.rho, wk.f_total,
             )  # fmt: skip
 
     @njit
@@ -180,6 +184,38 @@ def _time(function, *args) -> float:
     return best
 
 
+def _part_times(p, step, win, pl, mo, rs, ten, st, wk, out, h) -> list[tuple[str, float]]:
+    """Seconds per call of each part on the current state (restored between calls)."""
+    saved = st._replace(**{name: getattr(st, name).copy() for name in st._fields})
+    t = step * h
+    restore = _time(p["restore"], st, saved)
+    f = np.zeros(6)
+    rows = [
+        ("axial forces (state at t_n)", _time(p["axial"], rs, st, wk)),
+        ("axial implicit solve (block Thomas, 2 rhs)", _time(p["axial_solve"], rs, st, wk, h)),
+        ("bending springs + dashpots", _time(p["bending"], rs, st, wk)),
+        ("wave kinematics interpolation", _time(p["kinematics"], rs, wk, t)),
+        ("Morison loads", _time(p["morison"], rs, st, wk)),
+        ("mooring (8 lines, bicubic tables)", _time(p["mooring"], mo, st, wk)),
+        ("hull loads (excitation, drag strips)", _time(p["hull"], pl, st, wk, t)),
+        ("radiation ZOH step", _time(p["radiation"], pl, st, saved, wk, f) - restore),
+    ]
+    platform = _time(p["platform"], pl, mo, ten, st, saved, wk, t, h, 6.17e6) - restore
+    rows.append(("platform step (all of the above 3 + Euler)", platform))
+    ring = _time(p["ring"], rs, ten, st, saved, wk, h) - restore
+    rows.append(("ring update (axial solve + Moreau step)", ring))
+    tens = _time(p["tensioner"], step, win, pl, ten, st, saved, wk, out) - restore
+    rows.append(("tensioner state (strokes, gas, events)", tens))
+    stats = _time(p["statistics"], 0, win, rs, ten, st, wk, out)
+    rows.append(("statistics, energy, series", stats))
+    sample = _time(p["sample"], st, wk, rs, ten, out) / win.stride
+    rows.append((f"output sample (1 in {win.stride} steps)", sample))
+    slow = _time(p["slow"], rs, st, wk, t, h)
+    rows.append(("slow riser loads (bending+kinematics+Morison)", slow))
+    _restore(st, saved)
+    return rows
+
+
 def profile_step(case_path: Path, overrides: list[str]) -> list[tuple[str, float]]:
     """(part, microseconds per step) of the imex step on ``case_path``."""
     import tensim
@@ -211,36 +247,17 @@ def profile_step(case_path: Path, overrides: list[str]) -> list[tuple[str, float
             best = min(best, time.perf_counter() - started)
         whole += best / n_run
         saved_run = st._replace(**{name: getattr(st, name).copy() for name in st._fields})
-    imex_kernel._observe(n_warm + n_run, win, pl, mo, rs, ten, st, wk, out)
-    saved = st._replace(**{name: getattr(st, name).copy() for name in st._fields})
     p = _parts()
-    t, h = (n_warm + n_run) * model.dt, model.dt
-    restore = _time(p["restore"], st, saved)
-    f = np.zeros(6)
-    rows = [
-        ("axial forces (state at t_n)", _time(p["axial"], rs, st, wk)),
-        ("axial implicit solve (block Thomas, 2 rhs)", _time(p["axial_solve"], rs, st, wk, h)),
-        ("bending springs + dashpots", _time(p["bending"], rs, st, wk)),
-        ("wave kinematics interpolation", _time(p["kinematics"], rs, wk, t)),
-        ("Morison loads", _time(p["morison"], rs, st, wk)),
-        ("mooring (8 lines, bicubic tables)", _time(p["mooring"], mo, st, wk)),
-        ("hull loads (excitation, drag strips)", _time(p["hull"], pl, st, wk, t)),
-        ("radiation ZOH step", _time(p["radiation"], pl, st, saved, wk, f) - restore),
-    ]
-    platform = _time(p["platform"], pl, mo, ten, st, saved, wk, t, h, 6.17e6) - restore
-    rows.append(("platform step (all of the above 3 + Euler)", platform))
-    ring = _time(p["ring"], rs, ten, st, saved, wk, h) - restore
-    rows.append(("ring update (axial solve + Moreau step)", ring))
-    tens = _time(p["tensioner"], n_warm, win, pl, ten, st, saved, wk, out) - restore
-    rows.append(("tensioner state (strokes, gas, events)", tens))
-    stats = _time(p["statistics"], 0, win, rs, ten, st, wk, out)
-    rows.append(("statistics, energy, series", stats))
-    sample = _time(p["sample"], st, wk, rs, ten, out) / win.stride
-    rows.append((f"output sample (1 in {win.stride} steps)", sample))
-    slow = _time(p["slow"], rs, st, wk, t, h)
-    rows.append(("slow riser loads (bending+kinematics+Morison)", slow))
-    rows.append(("whole step (run_imex)", whole))
-    _restore(st, saved)
+    h = model.dt
+    totals: dict[str, float] = {}
+    step = n_warm + n_run
+    for _ in range(STATES):  # parts averaged over states 1 s apart (stick and slip)
+        imex_kernel.run_imex(win, pl, mo, rs, ten, st, wk, out, step, step + 50)
+        step += 50
+        imex_kernel._observe(step, win, pl, mo, rs, ten, st, wk, out)
+        for name, value in _part_times(p, step, win, pl, mo, rs, ten, st, wk, out, h):
+            totals[name] = totals.get(name, 0.0) + value / STATES
+    rows = [*totals.items(), ("whole step (run_imex)", whole)]
     return [(name, 1e6 * value) for name, value in rows]
 
 

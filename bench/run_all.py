@@ -84,7 +84,8 @@ def bench_schemes(case: str, overrides: list[str], label: str, repeats: int = 2)
     lines = [f"{label}:"]
     for scheme, extra in SCHEMES.items():
         settings = [*overrides, *extra]
-        _cli_run(case, settings)  # warm: JIT cache, model caches
+        if repeats > 1:
+            _cli_run(case, settings)  # warm: JIT cache, model caches
         runs = [_cli_run(case, settings) for _ in range(repeats)]
         row, wall, peak = min(runs, key=lambda r: float(r[0]["wall_time"]))
         loop = float(row["wall_time"])
