@@ -136,9 +136,11 @@ def bench_regular1_process() -> str:
 
 
 def bench_sweep_scaling() -> str:
+    """6 regular1 points with 1 and 2 workers, after a sweep that fills the model caches of
+    those points (both timed sweeps then start alike: JIT and model caches warm)."""
     values = "8:13:1"
     timings = {}
-    for workers in (1, 2):
+    for workers in (2, 1, 2):  # the first is the warm-up, overwritten
         with tempfile.TemporaryDirectory() as out:
             command = [
                 sys.executable,

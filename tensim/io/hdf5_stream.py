@@ -30,9 +30,17 @@ CHUNK_SAMPLES = 4096
 
 
 def _jsonable(value: Any) -> Any:
-    from tensim.io.hdf5 import _jsonable as convert
-
-    return convert(value)
+    """JSON-ready copy of a summary or metadata value (non-finite floats as strings), as
+    the whole-file writer stores them (read back by :func:`tensim.io.hdf5.read_result`)."""
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return str(value)
+    return value
 
 
 class StreamWriter:

@@ -253,7 +253,7 @@ def platform_inputs(model: CoupledModel, dt: float | None = None) -> Platform:
     p = model.platform
     phi, gamma = _discretized(model, model.dt if dt is None else dt)
     blocks = p.radiation.blocks
-    modal = modal_step(phi, gamma, p.radiation.c, blocks)
+    rad_ptr, rad_col, rad_val, rad_gamma, rad_c = modal_step(phi, gamma, p.radiation.c, blocks)
     drag = p.drag
     return Platform(
         np.linalg.inv(p.inertia),
@@ -277,7 +277,11 @@ def platform_inputs(model: CoupledModel, dt: float | None = None) -> Platform:
         p.dt / 2.0,
         np.asarray(model.connection, dtype=float),
         np.asarray(model.heading_vector, dtype=float),
-        *modal,
+        rad_ptr,
+        rad_col,
+        rad_val,
+        rad_gamma,
+        rad_c,
         0.0,
     )
 

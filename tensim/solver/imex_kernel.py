@@ -28,6 +28,7 @@ plain-Python path of the tests.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import njit
@@ -49,6 +50,11 @@ from tensim.solver.coupled_kernel import (
 )
 from tensim.solver.imex_axial import implicit_axial_solve
 from tensim.solver.platform_kernel import _loads_into
+
+#: The loop entry is compiled without numba's reference counting: its arrays belong to the
+#: caller, nothing in the loop allocates, and the atomic increments and decrements of the
+#: named tuples' arrays at each helper call were about 40 % of the step (measured with perf).
+NO_REFCOUNT: dict[str, Any] = {"_nrt": False}
 
 # Scalars of the resumable state (``state.scalar``).
 TENSION, STROKE, RATE, HYD_FORCE, ANY_STUCK, N_EVENTS, N_STOP, IN_CONTACT = range(8)
@@ -589,7 +595,7 @@ def _failure(st, ten):
     return OK, 0.0
 
 
-@njit(cache=True, error_model="numpy", _nrt=False)
+@njit(cache=True, error_model="numpy", **NO_REFCOUNT)
 def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     """Advance the coupled state from step ``start`` to ``stop`` (module docstring).
 

@@ -48,7 +48,7 @@ def modal_step(
     gamma: np.ndarray,
     c: np.ndarray,
     blocks: tuple[tuple[int, int, int], ...],
-) -> tuple[np.ndarray, ...]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Sparse rows of the step in modal coordinates.
 
     ``phi`` (n, n) and ``gamma`` (n, 6): the dense ZOH step of the stacked model; ``c``
