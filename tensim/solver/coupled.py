@@ -178,21 +178,27 @@ def simulate_imex(
     function = imex_kernel.run_imex if compiled else imex_kernel.run_imex.py_func
     step, status, detail = 0, kernel.OK, 0.0
     started = wallclock.perf_counter()
+    outside = 0.0  # kinematics tables and streamed samples: not the time loop's
     try:
         while step < model.n_steps and status == kernel.OK:
             stop = min(step + chunk, model.n_steps)
+            mark = wallclock.perf_counter()
             if model.kinematics_blocked:
                 args = _with_block(model, args, step, stop)
+            outside += wallclock.perf_counter() - mark
             status, step, detail = function(*args, step, stop)
+            mark = wallclock.perf_counter()
             if emit is not None:
                 args = _emit_samples(model, args, step, emit)
+            outside += wallclock.perf_counter() - mark
             if progress is not None:
                 progress(step * model.dt, model.duration, wallclock.perf_counter() - started)
     except KeyboardInterrupt:
         status = INTERRUPTED
-    wall = wallclock.perf_counter() - started
+    wall = wallclock.perf_counter() - started - outside
     out = args[-1]
     buffers = dict(out._asdict())
+    buffers["outside_wall"] = np.array([outside])
     buffers["moment_max"] = np.array([out.stats[imex_kernel.STAT_MOMENT_MAX]])
     buffers["stats"] = out.stats[: len(kernel.STATS)]
     return buffers, int(status), int(step), float(detail), wall
@@ -436,6 +442,8 @@ def run_coupled(case: Case, progress: Progress | None = None, sink: Sink | None 
     if "moment_max" in buffers:  # every-step envelope of the imex loop
         summary["riser_bending_moment_max"] = float(buffers["moment_max"][0])
     summary["solver_dt"] = model.dt
+    if "outside_wall" in buffers:  # blocked kinematics and streamed samples, beside the loop
+        summary["tables_and_stream_wall_time"] = float(buffers["outside_wall"][0])
     n_events = int(summary["stick_events"])
     metadata: dict[str, Any] = {
         "complete": status == kernel.OK,
