@@ -442,12 +442,12 @@ def run_coupled(case: Case, progress: Progress | None = None, sink: Sink | None 
     if "moment_max" in buffers:  # every-step envelope of the imex loop
         summary["riser_bending_moment_max"] = float(buffers["moment_max"][0])
     summary["solver_dt"] = model.dt
-    if "outside_wall" in buffers:  # blocked kinematics and streamed samples, beside the loop
-        summary["tables_and_stream_wall_time"] = float(buffers["outside_wall"][0])
     n_events = int(summary["stick_events"])
     metadata: dict[str, Any] = {
         "complete": status == kernel.OK,
         "wall_time": wall,
+        # blocked kinematics tables and streamed samples, beside the loop's wall time [s]
+        "tables_and_stream_wall_time": float(buffers.get("outside_wall", [0.0])[0]),
         "stick_events": buffers["events"][: min(n_events, buffers["events"].shape[0])].tolist(),
         "end_stop_events": buffers["stops"][: summary["stroke_limit_events"]].tolist(),
     }
