@@ -33,6 +33,9 @@ CACHE_ENV = "TENSIM_CACHE"
 NUMBA_CACHE_ENV = "NUMBA_CACHE_DIR"
 #: Folder created beside the case file when ``$TENSIM_CACHE`` is not set.
 CACHE_FOLDER = ".tensim-cache"
+#: Largest total size of a cache folder [MB] (least recently used files deleted beyond it).
+CACHE_MAX_MB = 2000.0
+CACHE_MAX_ENV = "TENSIM_CACHE_MAX_MB"
 #: Entry of each cache file holding its full key (checked on reading).
 KEY_ENTRY = "_cache_key"
 
@@ -102,6 +105,28 @@ def cached_arrays(
     try:
         with atomic_path(path) as tmp, open(tmp, "wb") as stream:
             np.savez(stream, **arrays, **{KEY_ENTRY: np.array(key)})  # type: ignore[arg-type]
+        prune(Path(cache_dir), keep=path)
     except OSError as exc:
         LOG.warning("cache %s not written (%s)", path, exc)
     return arrays
+
+
+def prune(cache_dir: Path, keep: Path | None = None) -> None:
+    """Delete the least recently used ``.npz`` files of ``cache_dir`` until they take at
+    most ``$TENSIM_CACHE_MAX_MB`` (default ``CACHE_MAX_MB``) megabytes (a sweep writes a
+    few tens of MB of kinematics per point)."""
+    limit = float(os.environ.get(CACHE_MAX_ENV, CACHE_MAX_MB)) * 1e6
+    files = []
+    for item in cache_dir.glob("*.npz"):
+        try:
+            stat = item.stat()
+        except OSError:
+            continue
+        files.append((max(stat.st_atime, stat.st_mtime), stat.st_size, item))
+    total = sum(size for _, size, _ in files)
+    for _, size, item in sorted(files):
+        if total <= limit:
+            break
+        if item != keep:
+            item.unlink(missing_ok=True)
+            total -= size

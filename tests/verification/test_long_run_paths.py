@@ -77,6 +77,13 @@ def test_modal_radiation_step_equals_the_dense_step():
     assert error < 1e-10 * largest
 
 
+def test_cache_folder_is_pruned_to_its_size_limit(tmp_path, monkeypatch):
+    monkeypatch.setenv("TENSIM_CACHE_MAX_MB", "0.002")  # 2 kB: room for one file
+    for k in range(3):
+        cached_arrays(tmp_path, f"x{k}", {"k": float(k)}, lambda: {"a": np.zeros(100)})
+    assert [p.name[:2] for p in tmp_path.glob("*.npz")] == ["x2"]  # the newest is kept
+
+
 def test_cache_file_with_another_key_is_recomputed(tmp_path):
     calls = []
 
