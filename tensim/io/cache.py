@@ -33,6 +33,11 @@ CACHE_ENV = "TENSIM_CACHE"
 NUMBA_CACHE_ENV = "NUMBA_CACHE_DIR"
 #: Folder created beside the case file when ``$TENSIM_CACHE`` is not set.
 CACHE_FOLDER = ".tensim-cache"
+#: Largest total size of a cache folder [MB] (least recently used files deleted beyond it).
+CACHE_MAX_MB = 2000.0
+CACHE_MAX_ENV = "TENSIM_CACHE_MAX_MB"
+#: Entry of each cache file holding its full key (checked on reading).
+KEY_ENTRY = "_cache_key"
 
 
 def case_cache_dir(case_path: Path) -> Path:
@@ -60,6 +65,8 @@ def cache_key(payload: dict[str, object]) -> str:
 
 def _jsonable(value: object) -> object:
     if isinstance(value, np.ndarray):
+        if np.iscomplexobj(value):
+            return [[float(v.real).hex(), float(v.imag).hex()] for v in value.ravel()]
         return [float(v).hex() for v in value.ravel()]
     if isinstance(value, float):
         return value.hex()
@@ -76,22 +83,50 @@ def cached_arrays(
 ) -> dict[str, np.ndarray]:
     """Arrays from ``<cache_dir>/<prefix>-<hash>.npz``, computed and stored when absent.
 
+    The file holds the full key (entry ``KEY_ENTRY``); a file whose key differs is
+    recomputed.
+
     ``cache_dir`` None disables the cache. A file that cannot be read is recomputed, one
     that cannot be written is skipped (both with a warning).
     """
     if cache_dir is None:
         return compute()
-    path = Path(cache_dir) / f"{prefix}-{cache_key(payload)[:20]}.npz"
+    key = cache_key(payload)
+    path = Path(cache_dir) / f"{prefix}-{key[:20]}.npz"
     if path.is_file():
         try:
             with np.load(path, allow_pickle=False) as stored:
-                return {name: stored[name] for name in stored.files}
+                if KEY_ENTRY not in stored.files or str(stored[KEY_ENTRY]) == key:
+                    return {name: stored[name] for name in stored.files if name != KEY_ENTRY}
+            LOG.warning("cache %s holds another key: recomputing", path)
         except (OSError, ValueError) as exc:
             LOG.warning("cache %s unreadable (%s): recomputing", path, exc)
     arrays = compute()
     try:
         with atomic_path(path) as tmp, open(tmp, "wb") as stream:
-            np.savez(stream, **arrays)  # type: ignore[arg-type]
+            np.savez(stream, **arrays, **{KEY_ENTRY: np.array(key)})  # type: ignore[arg-type]
+        prune(Path(cache_dir), keep=path)
     except OSError as exc:
         LOG.warning("cache %s not written (%s)", path, exc)
     return arrays
+
+
+def prune(cache_dir: Path, keep: Path | None = None) -> None:
+    """Delete the least recently used ``.npz`` files of ``cache_dir`` until they take at
+    most ``$TENSIM_CACHE_MAX_MB`` (default ``CACHE_MAX_MB``) megabytes (a sweep writes a
+    few tens of MB of kinematics per point)."""
+    limit = float(os.environ.get(CACHE_MAX_ENV, CACHE_MAX_MB)) * 1e6
+    files = []
+    for item in cache_dir.glob("*.npz"):
+        try:
+            stat = item.stat()
+        except OSError:
+            continue
+        files.append((max(stat.st_atime, stat.st_mtime), stat.st_size, item))
+    total = sum(size for _, size, _ in files)
+    for _, size, item in sorted(files):
+        if total <= limit:
+            break
+        if item != keep:
+            item.unlink(missing_ok=True)
+            total -= size

@@ -162,13 +162,18 @@ def mass_properties(
 
 
 def build_platform_model(
-    case: Case, external_vertical_load: float | None = None, database: HydroDatabase | None = None
+    case: Case,
+    external_vertical_load: float | None = None,
+    database: HydroDatabase | None = None,
+    fluid_velocity: bool = True,
 ) -> PlatformModel:
     """All arrays of the platform's equation of motion for ``case`` (see :class:`PlatformModel`).
 
     ``external_vertical_load`` [N, downward]: static load of riser tensioner and mooring at
     the operating point (None: ``platform.vertical_load``). ``database``: an already loaded
-    database (otherwise ``platform.hydro_database`` is read).
+    database (otherwise ``platform.hydro_database`` is read). ``fluid_velocity`` False:
+    the hull-drag fluid velocities are left empty (0 samples) for a caller that tabulates
+    them per block of time (:func:`hull_fluid_block`).
     """
     platform = case.platform
     if platform is None:
@@ -189,9 +194,12 @@ def build_platform_model(
     excitation = excitation_series(db, field_.components, field_.ramp_duration, 0.0, dt / 2, n_half)
     drift = _mean_drift(case, db, field_)
     drag = _drag_elements(platform)
-    fluid = _fluid_velocity(field_, drag, dt / 2, n_half)
+    if fluid_velocity:
+        fluid = _cached_fluid_velocity(case.source, field_, drag, dt / 2, n_half)
+    else:
+        fluid = np.zeros((0, drag.size, 3))
     rad = platform.radiation
-    ss = fit_state_space(db, memory=rad.memory, tolerance=rad.fit_tolerance)
+    ss = _cached_state_space(case.source, db, rad.memory, rad.fit_tolerance)
     t_kernel = np.arange(0.0, rad.memory + 1e-9, dt / KERNEL_SAMPLES_PER_STEP)
     kernel = impulse_response(db, t_kernel) if rad.method == "convolution" else np.zeros((1, 6, 6))
     return PlatformModel(
@@ -258,9 +266,48 @@ def _drag_elements(platform: PlatformSection) -> DragElements:
     )
 
 
-def _fluid_velocity(field_: WaveField, drag: DragElements, dt: float, n: int) -> np.ndarray:
+def _cached_state_space(
+    source: str, db: HydroDatabase, memory: float, tolerance: float
+) -> RadiationStateSpace:
+    """:func:`fit_state_space` through the case's cache (tensim.model.cached)."""
+    from tensim.model.cached import cached_case_arrays
+
+    def compute() -> dict[str, np.ndarray]:
+        ss = fit_state_space(db, memory=memory, tolerance=tolerance)
+        return {"a": ss.a, "b": ss.b, "c": ss.c, "blocks": np.array(ss.blocks, dtype=np.int64)}
+
+    payload = {"kind": "radiation_fit", "database": db, "memory": memory, "tolerance": tolerance}
+    arrays = cached_case_arrays(source, "radiation-fit", payload, compute)
+    blocks = tuple((int(i), int(j), int(m)) for i, j, m in arrays["blocks"].reshape(-1, 3))
+    return RadiationStateSpace(arrays["a"], arrays["b"], arrays["c"], blocks)
+
+
+def _cached_fluid_velocity(
+    source: str, field_: WaveField, drag: DragElements, dt: float, n: int
+) -> np.ndarray:
+    """:func:`_fluid_velocity` through the case's cache (tensim.model.cached)."""
+    from tensim.model.cached import cached_case_arrays
+
+    payload = {"kind": "hull_fluid_velocity", "field": field_, "drag": drag, "dt": dt, "n": n}
+    return cached_case_arrays(
+        source, "hull-fluid", payload, lambda: {"u": _fluid_velocity(field_, drag, dt, n)}
+    )["u"]
+
+
+def _fluid_velocity(
+    field_: WaveField, drag: DragElements, dt: float, n: int, row0: int = 0
+) -> np.ndarray:
+    """Ramped fluid velocity (n, n_drag, 3) [m/s] at the drag strips on ``(row0 + k) dt``."""
     if drag.size == 0 or field_.components.size == 0:
         return np.zeros((n, drag.size, 3))
-    velocity, _ = sampled_kinematics(field_, 0.0, dt, n, drag.positions, acceleration=False)
-    velocity *= np.asarray(ramp_factor(dt * np.arange(n), field_.ramp_duration)).reshape(n, 1, 1)
+    t = dt * (row0 + np.arange(n))
+    velocity, _ = sampled_kinematics(field_, t[0], dt, n, drag.positions, acceleration=False)
+    velocity *= np.asarray(ramp_factor(t, field_.ramp_duration)).reshape(n, 1, 1)
     return velocity
+
+
+def hull_fluid_block(model: PlatformModel, field_: WaveField, row0: int, n: int) -> np.ndarray:
+    """Rows ``row0 .. row0 + n - 1`` of the hull-drag fluid velocity in the sea ``field_`` on
+    the half-step grid (the rows :attr:`PlatformModel.fluid_velocity` holds for a whole
+    run) [m/s]."""
+    return _fluid_velocity(field_, model.drag, model.dt / 2, n, row0)

@@ -216,13 +216,13 @@ def axial_bar_mode(
 # --- compiled kernels for the time loop ------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _wrap(angle: float) -> float:
     """Angle wrapped to (-pi, pi] [rad]."""
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def turning_angles_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -250,7 +250,7 @@ def turning_angles_into(
         previous, previous_rate = phi, phi_rate
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def turning_angles(
     x: np.ndarray,
     z: np.ndarray,
@@ -271,7 +271,7 @@ def turning_angles(
     return theta, rate
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def axial_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -306,7 +306,7 @@ def axial_forces_into(
         fz[j + 1] -= t_j * tz
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bending_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -342,7 +342,7 @@ def bending_forces_into(
         fz[j + 1] += gz
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def internal_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -375,7 +375,7 @@ def internal_forces_into(
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def internal_forces(
     x: np.ndarray,
     z: np.ndarray,
@@ -420,7 +420,7 @@ def internal_forces(
     return fx, fz
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def element_tension(
     x: np.ndarray,
     z: np.ndarray,
@@ -441,7 +441,7 @@ def element_tension(
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bending_moment(
     x: np.ndarray,
     z: np.ndarray,
@@ -459,7 +459,7 @@ def bending_moment(
     return bend_stiffness * theta
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def end_shape_factors(x: float) -> tuple[float, float]:
     """Shape factors (f_adj, f_end) [-] of the end tangent for ``x = T h^2 / EI`` [-].
 
@@ -479,7 +479,7 @@ def end_shape_factors(x: float) -> tuple[float, float]:
     return (1.0 - r_over_sinh) / x, (r_coth - 1.0) / x
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def end_tangent_offset(
     length: float, tension: float, ei: float, end_moment: float, adjacent_moment: float
 ) -> float:
@@ -497,7 +497,7 @@ def end_tangent_offset(
     return length * (adjacent_moment * f_adj + end_moment * f_end) / ei
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def flex_joint_angles(
     x: np.ndarray,
     z: np.ndarray,
@@ -541,7 +541,7 @@ def flex_joint_angles(
     return top, top - tilt, lower
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def node_tangents(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unit tangent at each node [-], (N+1,) x 2: the mean of the adjacent element directions."""
     n = x.size - 1
@@ -557,7 +557,7 @@ def node_tangents(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     return tx / norm, tz / norm
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def node_mass_matrices(
     x: np.ndarray, z: np.ndarray, node_mass: np.ndarray, added_mass: np.ndarray
 ) -> np.ndarray:
@@ -576,7 +576,7 @@ def node_mass_matrices(
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hydro_loads(
     x: np.ndarray,
     z: np.ndarray,
@@ -628,7 +628,7 @@ def hydro_loads(
     return force[:, 0].copy(), force[:, 2].copy()
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def hydro_loads_into(
     x: np.ndarray,
     z: np.ndarray,

@@ -25,15 +25,25 @@ from tensim.physics.riser_stress import ALLOWABLE_FRACTION, fibre_von_mises_squa
 from tensim.post.stats import summary_defaults
 from tensim.result import Result
 from tensim.solver import coupled_kernel as kernel
-from tensim.solver.coupled_model import CoupledModel, build_coupled_model
+from tensim.solver.coupled_model import CoupledModel, build_coupled_model, kinematics_block
 
 LOG = logging.getLogger(__name__)
 
 #: Simulated time per chunk of the imex loop [s] (progress and interruption points).
 CHUNK_TIME = 20.0
+#: Simulated time per kinematics table of a long run [s] (``kinematics_blocked``).
+BLOCK_TIME = 400.0
+#: Output samples per block of the riser envelopes (bounded memory on long runs).
+ENVELOPE_ROWS = 4096
 #: Status of a run stopped by Ctrl-C.
 INTERRUPTED = 99
 Progress = Callable[[float, float, float], None]
+#: ``emit(buffers, first, count)``: output samples handed over per chunk (streamed runs).
+Emit = Callable[[dict[str, np.ndarray], int, int], None]
+#: ``sink(time, channels)``: receives the output samples of a streamed run per chunk.
+Sink = Callable[[np.ndarray, dict[str, np.ndarray]], None]
+#: The sample buffers of the loop (the others are statistics, events and series).
+REFERENCE_SAMPLES = ("platform", "scalars", "mooring", "tension", "moment", "cylinder")
 
 #: Regular waves: the two halves of the statistics window must agree within this
 #: (docs/theory.md#statistics).
@@ -48,6 +58,9 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
     pl = inputs.platform_inputs(model)
     mo = inputs.mooring_inputs(model)
     rs = inputs.riser_inputs(model, model.probes)
+    if model.kinematics_blocked:  # the reference kernel reads whole-run tables
+        _, fluid, _, ufl = kinematics_block(model, 0.0, model.duration)
+        pl, rs = pl._replace(ufl=ufl), rs._replace(fluid=fluid)
     ten = inputs.tensioner_inputs(model)
     return (
         win.n_steps,
@@ -110,24 +123,34 @@ def _buffers(model: CoupledModel) -> dict[str, np.ndarray]:
 
 
 def simulate(
-    model: CoupledModel, compiled: bool = True, progress: Progress | None = None
+    model: CoupledModel,
+    compiled: bool = True,
+    progress: Progress | None = None,
+    emit: Emit | None = None,
 ) -> tuple[dict[str, np.ndarray], int, int, float, float]:
     """Run the loop of the case's integrator; returns (buffers, status, steps done, detail,
     wall time [s]). ``progress(simulated, duration, wall)`` [s] is called between chunks
-    (imex)."""
+    (imex). ``emit(buffers, first, count)``: the samples are handed over after each chunk
+    (rows 0 .. count-1 hold samples first .. first+count-1) and the sample buffers hold one
+    chunk only (imex; the reference scheme emits everything at the end)."""
     if model.case.solver.integrator == "imex":
-        return simulate_imex(model, compiled, progress)
+        return simulate_imex(model, compiled, progress, emit)
     buffers = _buffers(model)
     arguments = _arguments(model, buffers)
     function = kernel.run_kernel if compiled else kernel.run_kernel.py_func
     started = wallclock.perf_counter()
     status, steps, detail = function(*arguments)
     wall = wallclock.perf_counter() - started
+    if emit is not None:
+        emit(buffers, 0, int(steps) // model.stride + 1)
     return buffers, int(status), int(steps), float(detail), wall
 
 
 def simulate_imex(
-    model: CoupledModel, compiled: bool = True, progress: Progress | None = None
+    model: CoupledModel,
+    compiled: bool = True,
+    progress: Progress | None = None,
+    emit: Emit | None = None,
 ) -> tuple[dict[str, np.ndarray], int, int, float, float]:
     """The imex loop in chunks of ``CHUNK_TIME`` simulated seconds over a resumable state.
 
@@ -140,7 +163,9 @@ def simulate_imex(
     win = inputs.window(model)
     probes = model.probes
     ten = inputs.tensioner_inputs(model)
-    args = (
+    chunk = max(1, int(round(CHUNK_TIME / model.dt)))
+    rows = chunk // model.stride + 2 if emit is not None else None
+    args: tuple[Any, ...] = (
         win,
         inputs.platform_inputs(model),
         inputs.mooring_inputs(model),
@@ -148,23 +173,32 @@ def simulate_imex(
         ten,
         inputs.initial_state(model, ten),
         inputs.workspace(model, ten.cyl_x.size),
-        inputs.outputs(model, win, probes[0].size),
+        inputs.outputs(model, win, probes[0].size, rows),
     )
     function = imex_kernel.run_imex if compiled else imex_kernel.run_imex.py_func
-    chunk = max(1, int(round(CHUNK_TIME / model.dt)))
     step, status, detail = 0, kernel.OK, 0.0
     started = wallclock.perf_counter()
+    outside = 0.0  # kinematics tables and streamed samples: not the time loop's
     try:
         while step < model.n_steps and status == kernel.OK:
             stop = min(step + chunk, model.n_steps)
+            mark = wallclock.perf_counter()
+            if model.kinematics_blocked:
+                args = _with_block(model, args, step, stop)
+            outside += wallclock.perf_counter() - mark
             status, step, detail = function(*args, step, stop)
+            mark = wallclock.perf_counter()
+            if emit is not None:
+                args = _emit_samples(model, args, step, emit)
+            outside += wallclock.perf_counter() - mark
             if progress is not None:
                 progress(step * model.dt, model.duration, wallclock.perf_counter() - started)
     except KeyboardInterrupt:
         status = INTERRUPTED
-    wall = wallclock.perf_counter() - started
+    wall = wallclock.perf_counter() - started - outside
     out = args[-1]
     buffers = dict(out._asdict())
+    buffers["outside_wall"] = np.array([outside])
     buffers["moment_max"] = np.array([out.stats[imex_kernel.STAT_MOMENT_MAX]])
     slots = [
         imex_kernel.STAT_STRESS_SQUARED_MAX,
@@ -174,6 +208,42 @@ def simulate_imex(
     buffers["stress_max"] = out.stats[slots].copy()
     buffers["stats"] = out.stats[: len(kernel.STATS)]
     return buffers, int(status), int(step), float(detail), wall
+
+
+def _emit_samples(model: CoupledModel, args: tuple[Any, ...], step: int, emit: Emit) -> tuple:
+    """Hand the samples written so far (states up to ``step - 1``, or ``step`` at the end
+    of the run) to ``emit`` and move the sample buffers on to the next ones."""
+    win, out = args[0], args[-1]
+    last = step if step >= model.n_steps else step - 1
+    end = last // model.stride + 1
+    count = end - win.sample0
+    if count > 0:
+        emit(dict(out._asdict()), win.sample0, count)
+        for name in REFERENCE_SAMPLES:
+            getattr(out, name).fill(np.nan)
+    return (win._replace(sample0=end), *args[1:])
+
+
+def _with_block(model: CoupledModel, args: tuple[Any, ...], start: int, stop: int) -> tuple:
+    """The loop's inputs with kinematics tables covering steps ``start .. stop`` (the last
+    observed state at ``stop`` included) for a model with ``kinematics_blocked``: the
+    current tables when they cover them, else new ones over ``BLOCK_TIME`` from ``start``
+    (long blocks: the chirp-z synthesis costs about the same for 200 or 8000 samples)."""
+    win, pl, mo, rs, *rest = args
+    t_start, t_stop = start * model.dt, (stop + 1) * model.dt
+    covered = rs.fluid.shape[0] > 0 and (
+        (rs.fluid_row0 + 1) * model.load_dt <= t_start
+        and (rs.fluid_row0 + rs.fluid.shape[0] - 3) * model.load_dt >= t_stop
+        and (pl.ufl_row0 + 1) * pl.half_dt <= t_start
+        and (pl.ufl_row0 + pl.ufl.shape[0] - 3) * pl.half_dt >= t_stop
+    )
+    if covered:
+        return args
+    end = min(max(t_stop, t_start + BLOCK_TIME), model.duration + model.dt)
+    r0, fluid, h0, ufl = kinematics_block(model, t_start, end)
+    pl = pl._replace(ufl=ufl, ufl_row0=float(h0))
+    rs = rs._replace(fluid=fluid, fluid_row0=float(r0))
+    return (win, pl, mo, rs, *rest)
 
 
 _FAILURES = {
@@ -194,9 +264,10 @@ def _failure(model: CoupledModel, status: int, steps: int, detail: float) -> str
 
 
 def _channels(
-    model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int
+    model: CoupledModel, buffers: dict[str, np.ndarray], n_out: int, first: int = 0
 ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    time = model.dt * model.stride * np.arange(n_out)
+    """Time [s] and channels of ``n_out`` samples from buffer row 0 (sample ``first``)."""
+    time = model.dt * model.stride * (first + np.arange(n_out))
     channels: dict[str, np.ndarray] = {}
     scalars = buffers["scalars"][:n_out]
     for i, name in enumerate(kernel.SCALARS):
@@ -221,22 +292,27 @@ def _riser_envelopes(
     model: CoupledModel, channels: dict[str, np.ndarray], keep: np.ndarray
 ) -> dict[str, float]:
     """Bending moment [N m] and von Mises stress [Pa] maxima over the kept output samples
-    (the reference integrator's envelopes; the same stress law as the every-step one)."""
+    (the reference integrator's envelopes; the same stress law as the every-step one), in
+    blocks of rows (bounded memory)."""
     from tensim.solver.imex_inputs import section_stress_inputs
 
     offset, hoop, radial, fibre = section_stress_inputs(model)
-    moment = np.abs(channels["riser_bending_moment"][keep])
-    if not moment.size:
-        return {"riser_stress_max": math.nan, "riser_bending_moment_max": math.nan}
-    element_moment = np.maximum(moment[:, 1:], moment[:, :-1])
-    axial = (channels["riser_effective_tension"][keep] + offset) * fibre[0]
-    squared = np.maximum(
-        fibre_von_mises_squared(axial, element_moment * fibre[1], hoop[:, 0], radial[:, 0]),
-        fibre_von_mises_squared(axial, element_moment * fibre[2], hoop[:, 1], radial[:, 1]),
-    )
+    rows = np.flatnonzero(keep)
+    squared_max, moment_max = -math.inf, -math.inf
+    for start in range(0, rows.size, ENVELOPE_ROWS):
+        block = rows[start : start + ENVELOPE_ROWS]
+        moment = np.abs(channels["riser_bending_moment"][block])
+        element_moment = np.maximum(moment[:, 1:], moment[:, :-1])
+        axial = (channels["riser_effective_tension"][block] + offset) * fibre[0]
+        squared = np.maximum(
+            fibre_von_mises_squared(axial, element_moment * fibre[1], hoop[:, 0], radial[:, 0]),
+            fibre_von_mises_squared(axial, element_moment * fibre[2], hoop[:, 1], radial[:, 1]),
+        )
+        squared_max = max(squared_max, float(np.max(squared)))
+        moment_max = max(moment_max, float(np.max(moment)))
     return {
-        "riser_stress_max": float(np.sqrt(np.max(squared))),
-        "riser_bending_moment_max": float(np.max(moment)),
+        "riser_stress_max": math.sqrt(squared_max) if rows.size else math.nan,
+        "riser_bending_moment_max": moment_max if rows.size else math.nan,
     }
 
 
@@ -355,16 +431,42 @@ def _series(model: CoupledModel, buffers: dict[str, np.ndarray], steps: int) -> 
     }
 
 
-def run_coupled(case: Case, progress: Progress | None = None) -> Result:
-    """Run a coupled ``platform`` + ``tensioner`` + ``riser`` (+ ``mooring``) case."""
+class _Streamed:
+    """The ``emit`` of a streamed run: each chunk's channels go to ``sink(time, channels)``
+    and the riser envelopes are accumulated over the statistics window."""
+
+    def __init__(self, model: CoupledModel, sink: Sink) -> None:
+        self.model, self.sink = model, sink
+        self.envelopes = {"riser_stress_max": math.nan, "riser_bending_moment_max": math.nan}
+
+    def __call__(self, buffers: dict[str, np.ndarray], first: int, count: int) -> None:
+        time, channels = _channels(self.model, buffers, count, first)
+        channels["riser_bending_moment"] = buffers["moment"][:count]
+        self.sink(time, channels)
+        keep = time >= self.model.transient - 1e-9
+        if np.any(keep):
+            for name, value in _riser_envelopes(self.model, channels, keep).items():
+                self.envelopes[name] = float(np.fmax(self.envelopes[name], value))
+
+
+def run_coupled(case: Case, progress: Progress | None = None, sink: Sink | None = None) -> Result:
+    """Run a coupled ``platform`` + ``tensioner`` + ``riser`` (+ ``mooring``) case.
+
+    ``sink(time, channels)``: the output samples are streamed to it chunk by chunk (the
+    Result then holds no time series, only its summary and metadata)."""
     model = build_coupled_model(case)
-    buffers, status, steps, detail, wall = simulate(model, progress=progress)
-    n_out = steps // model.stride + 1
+    streamed = _Streamed(model, sink) if sink is not None else None
+    buffers, status, steps, detail, wall = simulate(model, progress=progress, emit=streamed)
+    n_out = steps // model.stride + 1 if streamed is None else 0
     time, channels = _channels(model, buffers, n_out)
     channels["riser_bending_moment"] = buffers["moment"][:n_out]
     summary = _summary(model, buffers, wall, steps)
-    keep = time >= model.transient - 1e-9
-    summary.update(_riser_envelopes(model, channels, keep))
+    if streamed is None:
+        keep = time >= model.transient - 1e-9
+        summary.update(_riser_envelopes(model, channels, keep))
+    else:
+        summary.update(streamed.envelopes)
+        channels = {}
     if "moment_max" in buffers:  # every-step envelopes of the imex loop
         summary["riser_bending_moment_max"] = float(buffers["moment_max"][0])
         summary.update(_stress_summary(model, buffers["stress_max"]))
@@ -373,6 +475,8 @@ def run_coupled(case: Case, progress: Progress | None = None) -> Result:
     metadata: dict[str, Any] = {
         "complete": status == kernel.OK,
         "wall_time": wall,
+        # blocked kinematics tables and streamed samples, beside the loop's wall time [s]
+        "tables_and_stream_wall_time": float(buffers.get("outside_wall", [0.0])[0]),
         "stick_events": buffers["events"][: min(n_events, buffers["events"].shape[0])].tolist(),
         "end_stop_events": buffers["stops"][: summary["stroke_limit_events"]].tolist(),
     }
@@ -386,13 +490,17 @@ def run_coupled(case: Case, progress: Progress | None = None) -> Result:
         static["probe_z"] = (1 - weight) * z[node] + weight * z[np.minimum(node + 1, z.size - 1)]
     if status != kernel.OK:
         t_fail = steps * model.dt
+
+        def last(name: str) -> float:  # last sample (NaN when streamed to a file)
+            data = channels.get(name)
+            return float(data[-1]) if data is not None and data.size else math.nan
+
         if status == kernel.MOORING_TABLE:
-            state = f"heave {channels['heave'][-1]:.4f} m, surge {channels['surge'][-1]:.4f} m"
+            state = f"heave {last('heave'):.4f} m, surge {last('surge'):.4f} m"
         else:
             state = (
                 f"stroke {detail:.4f} m at the failing step; last sample: heave "
-                f"{channels['heave'][-1]:.4f} m, tension "
-                f"{channels['tension'][-1] / 1e6:.4f} MN"
+                f"{last('heave'):.4f} m, tension {last('tension') / 1e6:.4f} MN"
             )
         raise RunError(
             _failure(model, status, steps, detail), time=t_fail, state=state, partial=result

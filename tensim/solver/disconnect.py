@@ -328,8 +328,7 @@ def branch(model: CoupledModel, connected: ConnectedState, t_release: float) -> 
     column = model.case.mud is None or model.case.mud.model == "column"
     rs_rel, contents = released_riser(model, rs, column)
     rel = release_inputs(model, rs_rel, t_release, i_release, ten.cyl_x.size)
-    phi, gamma = model.platform.radiation.discretized(model.dt / rel.sub)
-    pl_fine = pl._replace(phi=np.ascontiguousarray(phi), gamma=np.ascontiguousarray(gamma))
+    pl_fine = inputs.platform_inputs(model, model.dt / rel.sub)  # same radiation coordinates
     rsc = _release_scalars(rel, st, contents)
     n_out = model.n_steps // model.stride + 1
     rout = np.full((n_out, len(rk.RELEASE_CHANNELS)), np.nan)

@@ -23,6 +23,7 @@ from tensim.solver import coupled_kernel as reference
 from tensim.solver import imex_kernel as kernel
 from tensim.solver.connection import friction_arguments, gas_arguments
 from tensim.solver.coupled_model import CoupledModel, cylinder_arguments
+from tensim.solver.radiation_modal import modal_step
 
 MAX_STICK_EVENTS = 20000
 MAX_STOP_EVENTS = 1000
@@ -35,6 +36,7 @@ class Window(NamedTuple):
     i_stats: int  # first step of the statistics window
     i_energy: int  # first step of the whole-cycle energy window
     i_half: int  # first step of the second half of the statistics window
+    sample0: int = 0  # output sample held in row 0 of the sample buffers (streamed runs)
 
 
 class Platform(NamedTuple):
@@ -59,6 +61,13 @@ class Platform(NamedTuple):
     half_dt: float
     connection: np.ndarray  # (3,) body frame [m]
     d: np.ndarray  # (2,) heading vector of the riser plane
+    # the same ZOH step in real modal coordinates, sparse rows (radiation_modal.modal_step)
+    rad_ptr: np.ndarray
+    rad_col: np.ndarray
+    rad_val: np.ndarray
+    rad_gamma: np.ndarray
+    rad_c: np.ndarray
+    ufl_row0: float  # half-step grid row of ``ufl[0]`` (0: a whole-run table)
 
 
 class Mooring(NamedTuple):
@@ -97,6 +106,7 @@ class Riser(NamedTuple):
     hoop: np.ndarray  # (n_elements, 2) Lame hoop stress, outer and inner fibre [Pa]
     radial: np.ndarray  # (n_elements, 2) Lame radial stress, outer and inner fibre [Pa]
     fibre: np.ndarray  # (3,) 1/A_s [1/m2], (D_o/2)/I and (D_i/2)/I [1/m3]
+    fluid_row0: float  # load-grid row of ``fluid[0]`` (0: a whole-run table)
 
 
 class Tensioner(NamedTuple):
@@ -185,7 +195,8 @@ class Work(NamedTuple):
     prev_rate: np.ndarray
     prev_stuck: np.ndarray
     zero: np.ndarray
-    ring: np.ndarray
+    ring: np.ndarray  # (3 n_cyl,) scratch of the ring's Moreau step
+    f_total: np.ndarray  # (6,) platform load
 
 
 #: The outputs the reference kernel fills too (all but the per-step series).
@@ -231,10 +242,32 @@ def window(model: CoupledModel) -> Window:
     return Window(model.dt, model.n_steps, model.stride, i_stats, i_energy, i_half)
 
 
-def platform_inputs(model: CoupledModel) -> Platform:
+def _discretized(model: CoupledModel, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """The radiation ZOH step (Phi, Gamma) over ``dt`` [s] through the case's cache."""
+    from tensim.model.cached import cached_case_arrays
+
+    radiation = model.platform.radiation
+
+    def compute() -> dict[str, np.ndarray]:
+        phi, gamma = radiation.discretized(dt)
+        return {"phi": phi, "gamma": gamma}
+
+    payload = {"kind": "radiation_zoh", "a": radiation.a, "b": radiation.b, "dt": dt}
+    arrays = cached_case_arrays(model.case.source, "radiation-zoh", payload, compute)
+    return arrays["phi"], arrays["gamma"]
+
+
+def platform_inputs(model: CoupledModel, dt: float | None = None) -> Platform:
+    """Platform arrays; the radiation step is discretised over ``dt`` [s] (default: the
+    model's step; a step change at an event re-derives it here)."""
     p = model.platform
-    phi, gamma = p.radiation.discretized(model.dt)
+    phi, gamma = _discretized(model, model.dt if dt is None else dt)
+    # the modal coordinates are those of the model's own step, whatever ``dt``
+    own_phi = phi if dt is None or dt == model.dt else _discretized(model, model.dt)[0]
     blocks = p.radiation.blocks
+    rad_ptr, rad_col, rad_val, rad_gamma, rad_c = modal_step(
+        phi, gamma, p.radiation.c, blocks, basis_phi=own_phi
+    )
     drag = p.drag
     return Platform(
         np.linalg.inv(p.inertia),
@@ -258,6 +291,12 @@ def platform_inputs(model: CoupledModel) -> Platform:
         p.dt / 2.0,
         np.asarray(model.connection, dtype=float),
         np.asarray(model.heading_vector, dtype=float),
+        rad_ptr,
+        rad_col,
+        rad_val,
+        rad_gamma,
+        rad_c,
+        0.0,
     )
 
 
@@ -300,6 +339,7 @@ def riser_inputs(model: CoupledModel, probes: tuple[np.ndarray, np.ndarray]) -> 
         probes[0].astype(np.int64),
         probes[1].astype(float),
         *section_stress_inputs(model),
+        0.0,
     )
 
 
@@ -410,7 +450,7 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         *(node() for _ in range(16)),
         *(element() for _ in range(4)),
         *(node() for _ in range(6)),
-        np.zeros((nn, 12)),
+        np.zeros((nn, 15)),
         np.zeros((nn, 4)),
         np.zeros(6),
         np.zeros((strips, 3)),
@@ -425,12 +465,14 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         np.zeros(n_cyl),
         np.zeros(n_cyl, dtype=np.bool_),
         np.zeros(n_cyl),
-        np.zeros(n_cyl),
+        np.zeros(3 * n_cyl),
+        np.zeros(6),
     )
 
 
-def outputs(model: CoupledModel, win: Window, n_probes: int) -> Outputs:
-    n_out = model.n_steps // model.stride + 1
+def outputs(model: CoupledModel, win: Window, n_probes: int, n_out: int | None = None) -> Outputs:
+    """Output buffers; ``n_out`` sample rows (default: every sample of the run)."""
+    n_out = model.n_steps // model.stride + 1 if n_out is None else n_out
     nn = model.riser_x.size
     lines = model.mooring.n_lines if model.mooring is not None else 0
     stats = np.zeros(kernel.N_STATS)

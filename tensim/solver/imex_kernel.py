@@ -28,6 +28,7 @@ plain-Python path of the tests.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import njit
@@ -50,13 +51,17 @@ from tensim.solver.coupled_kernel import (
     _end_stop,
     _friction_parts,
     _gas_force,
-    _interp_into,
     _minmax,
-    _radiation_step,
     _statistics,
 )
 from tensim.solver.imex_axial import implicit_axial_solve
-from tensim.solver.platform_kernel import _loads
+from tensim.solver.imex_tables import _interp_2d, _interp_3d, _modal_radiation_step
+from tensim.solver.platform_kernel import _loads_into
+
+#: The loop entry is compiled without numba's reference counting: its arrays belong to the
+#: caller, nothing in the loop allocates, and the atomic increments and decrements of the
+#: named tuples' arrays at each helper call were about 40 % of the step (measured with perf).
+NO_REFCOUNT: dict[str, Any] = {"_nrt": False}
 
 # Scalars of the resumable state (``state.scalar``).
 TENSION, STROKE, RATE, HYD_FORCE, ANY_STUCK, N_EVENTS, N_STOP, IN_CONTACT = range(8)
@@ -70,12 +75,12 @@ STAT_STRESS_SQUARED_MAX, STAT_STRESS_ELEMENT, STAT_STRESS_TIME = 36, 37, 38
 N_STATS = 39
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _tilt(x, d):
     return x[4] * d[0] - x[3] * d[1]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _cylinder_strokes(x, top_z, ten, connection, s_cyl):
     """Stroke of each cylinder [m]; returns the stroke and relative displacement [m] at the
     moonpool centre."""
@@ -90,7 +95,7 @@ def _cylinder_strokes(x, top_z, ten, connection, s_cyl):
     return ten.s_ref + (z_conn - top_z) - ten.rd_ref, z_conn - top_z
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _hydraulic(ten, s, v):
     """Gas plus end-stop force of one cylinder [N] at stroke s [m], stroke rate v [m/s]."""
     return _gas_force(s, ten.gas, ten.linear, ten.f_lin, ten.k_lin, ten.s_lin) + _end_stop(
@@ -98,7 +103,19 @@ def _hydraulic(ten, s, v):
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
+def _same_cylinder(st, ten, k):
+    """Whether cylinder k has the previous one's stroke and rate (both active): the same
+    hydraulic force (cylinders on one ring with no tilt lever arm)."""
+    return (
+        k > 0
+        and ten.active[k - 1]
+        and st.s_cyl[k] == st.s_cyl[k - 1]
+        and st.rate_cyl[k] == st.rate_cyl[k - 1]
+    )
+
+
+@njit(cache=True, error_model="numpy")
 def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
     """Bending, Morison and weight at the predicted mid-step state into ``wk.gx``, ``wk.gz``."""
     nn = st.rx.size
@@ -124,7 +141,7 @@ def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
     for i in range(nn):
         wk.hx[i] = -wk.gx[i]
         wk.hz[i] = -wk.gz[i]
-    _interp_into(rs.fluid, t_mid / rs.load_dt, wk.kin)
+    _interp_3d(rs.fluid, t_mid / rs.load_dt - rs.fluid_row0, wk.kin)
     hydro_loads_into(
         wk.mx,
         wk.mz,
@@ -145,7 +162,7 @@ def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
         wk.hz[i] += wk.gz[i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
     """Semi-implicit Euler step of the platform; returns the mooring status (-1: ok)."""
     x, v = st.x, st.v
@@ -168,9 +185,10 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
         if status >= 0:
             return status
     hh = t / pl.half_dt
-    _interp_into(pl.exc, hh, wk.fexc)
-    _interp_into(pl.ufl, hh, wk.uhull)
-    f = _loads(
+    _interp_2d(pl.exc, hh, wk.fexc)
+    _interp_3d(pl.ufl, hh - pl.ufl_row0, wk.uhull)
+    f = wk.f_total
+    _loads_into(
         x,
         v,
         wk.fexc,
@@ -184,6 +202,7 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
         pl.cd,
         pl.mask,
         pl.rho,
+        f,
     )
     for k in range(6):
         restoring = 0.0
@@ -205,9 +224,7 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
     f[5] += cx * fyp - cy * fxp
     for k in range(6):
         wk.f_rad[k] = -f[k]
-    _radiation_step(
-        pl.phi, pl.gamma, pl.cr, pl.block_start, pl.block_in, pl.block_out, st.zr, wk.zwork, v, f
-    )
+    _modal_radiation_step(pl, st.zr, wk.zwork, v, f)
     for k in range(6):
         wk.f_rad[k] += f[k]
         wk.v_old[k] = v[k]
@@ -221,10 +238,11 @@ def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
     return status
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):
     """Output sample j of the state at the start of the step."""
-    out.platform[j] = st.x
+    for k in range(6):
+        out.platform[j, k] = st.x[k]
     es, fa, fb, fcp = 0.0, 0.0, 0.0, 0.0
     for k in range(st.s_cyl.size):
         out.cylinder[j, k] = st.s_cyl[k] if ten.active[k] else np.nan
@@ -250,8 +268,10 @@ def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, botto
     row[4], row[5], row[6], row[7] = sc[HYD_FORCE] - es, fa, fb, fcp
     row[8], row[9], row[10], row[11] = es, rd, st.rz[-1], bottom_t
     row[12], row[13] = flex_upper, flex_lower
-    out.mooring[j] = wk.moor_t
-    out.tension[j] = wk.tension
+    for m in range(wk.moor_t.size):
+        out.mooring[j, m] = wk.moor_t[m]
+    for e in range(wk.tension.size):
+        out.tension[j, e] = wk.tension[e]
     # moments of the state at t (not the mid-step state the loads use)
     bending_forces_into(
         st.rx,
@@ -271,7 +291,7 @@ def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, botto
         out.moment[j, e] = rs.bend_stiffness[e] * wk.theta_out[e]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _series(i, st, wk, rs, out):
     """Per-step records of the statistics window (tension, stroke, riser probes)."""
     out.series_tension[i] = st.scalar[TENSION]
@@ -287,7 +307,7 @@ def _series(i, st, wk, rs, out):
         out.probe_moment[i, p] = (1.0 - w) * moment_a + w * moment_b
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _node_tension(tension, node):
     """Effective tension at a node [N]: the mean of its elements' (one at the ends)."""
     if node == 0:
@@ -297,7 +317,7 @@ def _node_tension(tension, node):
     return 0.5 * (tension[node - 1] + tension[node])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
     """Implicit axial solve and the stick/slip step of the ring; updates the riser state.
 
@@ -314,8 +334,11 @@ def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
         wk.zero[k] = 0.0
         st.hyd_cyl[k] = 0.0
         if ten.active[k]:
-            s_mid = st.s_cyl[k] + 0.5 * h * st.rate_cyl[k]
-            st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
+            if _same_cylinder(st, ten, k):
+                st.hyd_cyl[k] = st.hyd_cyl[k - 1]
+            else:
+                s_mid = st.s_cyl[k] + 0.5 * h * st.rate_cyl[k]
+                st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
             hyd += st.hyd_cyl[k]
     wk.rhs_z[top] += h * hyd
     w = implicit_axial_solve(
@@ -380,7 +403,7 @@ def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
     return friction
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     """Axial state and slow loads of the state at step ``step``; its sample and statistics."""
     h = win.dt
@@ -418,7 +441,7 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     _slow_riser_loads(rs, st, wk, (step + 0.5) * h, h, 0.5 * math.pi - mid_tilt)
     if step % win.stride == 0:
         _sample(
-            step // win.stride,
+            step // win.stride - win.sample0,
             st,
             wk,
             rs,
@@ -452,7 +475,7 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
         _series(step - win.i_stats, st, wk, rs, out)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _stress_envelope(stats, rs, wk, t):
     """Every-step envelopes of the bending moment and the von Mises stress of each element
     (at its more loaded end node; docs/theory.md#riser-stress)."""
@@ -476,7 +499,7 @@ def _stress_envelope(stats, rs, wk, t):
             stats[STAT_STRESS_TIME] = t
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     """Strokes, tension, stick onsets and stick/slip events at the end of a step."""
     h = win.dt
@@ -489,13 +512,16 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     stats = out.stats
     stroke, _ = _cylinder_strokes(x, st.rz[top], ten, pl.connection, st.s_cyl)
     hyd_force = 0.0
+    hyd_k = 0.0
     any_stuck = False
     onset_shift = 0.0
     newly_stuck = False
     for k in range(st.s_cyl.size):
-        hyd_k = 0.0
-        if ten.active[k]:
+        if not ten.active[k]:
+            hyd_k = 0.0
+        elif not _same_cylinder(st, ten, k):  # else the previous cylinder's force
             hyd_k = _hydraulic(ten, st.s_cyl[k], st.rate_cyl[k])
+        if ten.active[k]:
             if st.stuck_cyl[k]:
                 any_stuck = True
                 if not wk.prev_stuck[k] and wk.prev_rate[k] != 0.0:
@@ -528,7 +554,7 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
             sc[LAST_STUCK_TENSION] = tension
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _extreme_stroke(st, ten):
     """The stroke [m] of the active cylinder farthest from mid-stroke."""
     extreme = 0.0
@@ -538,7 +564,7 @@ def _extreme_stroke(st, ten):
     return extreme
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _failure(st, ten):
     """(status, detail) of the state after a step: finite, gas volumes, end-stop travel."""
     top = st.rx.size - 1
@@ -554,7 +580,7 @@ def _failure(st, ten):
     return OK, 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", **NO_REFCOUNT)
 def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     """Advance the coupled state from step ``start`` to ``stop`` (module docstring).
 
@@ -598,7 +624,7 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     return OK, stop, 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _energy(stats, st, wk, rs, h):
     """Work of each load over one step with the mid-step velocities (second-order rule)."""
     for k in range(st.tens_cyl.size):
@@ -628,7 +654,7 @@ def _energy(stats, st, wk, rs, h):
     stats[34] += power * h
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _end_stop_events(stats, st, ten, out, t):
     """End-stop contacts: one event per contact with its largest stroke and force."""
     extreme = _extreme_stroke(st, ten)

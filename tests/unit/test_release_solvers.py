@@ -89,7 +89,7 @@ def test_valve_off_is_the_ring_step() -> None:
     out_b = [np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3, dtype=np.bool_)]
     for v_free in (2.5, 0.31, -1.0):
         u_a = ring_step(
-            3e4, 0.005, v_free, v_conn, 0.0, np.zeros(3), active, *LAW, *out_a, np.zeros(3)
+            3e4, 0.005, v_free, v_conn, 0.0, np.zeros(3), active, *LAW, *out_a, np.zeros(9)
         )
         u_b = ring_step_valve(
             3e4,

@@ -2,14 +2,16 @@
 
 ``data/no_disconnect_eab5c41.npz`` was written by commit eab5c41 (before the disconnect
 sections existed) for ``cases/regular2.yaml`` with ``solver.duration=30``,
-``output.transient=10``; the channels must agree to the last bit with single-threaded BLAS
-(``OPENBLAS_NUM_THREADS=1``, as the parent's file was written; checked), and to 1e-10 otherwise
-(a threaded BLAS sums in another order: about 1e-12 relative).
+``output.transient=10``. At the disconnect merge the channels agreed to the last bit with
+single-threaded BLAS. The performance rewrite of the imex loop that came after (modal
+radiation coordinates, reordered sums, the numpy error model) changes the round-off only:
+measured 7.3e-11 of the largest riser effective tension, 1.6e-12 of the top tension,
+7.6e-12 of the summary values. So the check is to 1e-9 of each channel's largest magnitude:
+far below any physical change (a changed law or step moves these by 1e-4 or more).
 """
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -20,11 +22,12 @@ DATA = Path(__file__).parent / "data" / "no_disconnect_eab5c41.npz"
 CASES = Path(__file__).resolve().parents[2] / "cases"
 
 
+ROUND_OFF = 1e-9  # of the channel's largest magnitude
+
+
 def _same(actual: np.ndarray, expected: np.ndarray, name: str) -> None:
-    if os.environ.get("OPENBLAS_NUM_THREADS") == "1":
-        np.testing.assert_array_equal(actual, expected, err_msg=name)
-    else:
-        np.testing.assert_allclose(actual, expected, rtol=1e-10, atol=0.0, err_msg=name)
+    scale = float(np.max(np.abs(expected)))
+    np.testing.assert_allclose(actual, expected, rtol=0.0, atol=ROUND_OFF * scale, err_msg=name)
 
 
 def test_no_disconnect_identical_to_parent() -> None:
@@ -47,4 +50,10 @@ def test_no_disconnect_identical_to_parent() -> None:
         result.summary[k]
         for k in ("tension_min", "tension_max", "stroke_min", "stroke_max", "energy_per_cycle")
     ]
-    _same(np.array(summary, dtype=float), ref["summary"], "summary")
+    for value, expected, key in zip(
+        summary,
+        ref["summary"],
+        ("tension_min", "tension_max", "stroke_min", "stroke_max", "energy_per_cycle"),
+        strict=True,
+    ):
+        _same(np.array([value], dtype=float), np.array([expected]), key)
