@@ -36,10 +36,11 @@ from tensim.physics.riser import (
     hydro_loads_into,
     internal_forces_into,
 )
-from tensim.physics.tensioner import hydraulic_force_raw
+from tensim.physics.tensioner import end_stop_raw, hydraulic_force_raw
 from tensim.solver.connection import (
     pressure_friction,
     ring_step,
+    static_friction_bound_raw,
     stribeck_friction,
     viscous_friction,
 )
@@ -230,13 +231,8 @@ def _gas_force(s, gas, linear, f_lin, k_lin, s_lin):  # noqa: ANN001, ANN202
     return _hydraulic_force(s, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6])
 
 
-@njit(cache=True, error_model="numpy")
-def _end_stop(s, v, limit, stiffness, damping):  # noqa: ANN001, ANN202
-    if s > limit:
-        return max(stiffness * (s - limit) + damping * v, 0.0)
-    if s < -limit:
-        return min(stiffness * (s + limit) + damping * v, 0.0)
-    return 0.0
+#: The end-stop law of one cylinder [N] (:func:`tensim.physics.tensioner.end_stop_raw`).
+_end_stop = njit(cache=True, error_model="numpy")(end_stop_raw)
 
 
 @njit(cache=True, error_model="numpy")
@@ -430,7 +426,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     spline_work = np.zeros((9, 4))
     cx, cy, cz = connection[0], connection[1], connection[2]
     n_cyl = cyl_x.size
-    bound = (fs if stribeck else 0.0) + (fs if pressure else 0.0)  # one cylinder at rest
+    bound = static_friction_bound_raw(1.0, fs, stribeck, pressure)  # one cylinder at rest
     s_cyl = s_start_cyl.copy()
     rate_cyl = np.zeros(n_cyl)
     stuck_cyl = np.zeros(n_cyl, dtype=np.bool_)

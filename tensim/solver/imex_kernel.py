@@ -41,7 +41,7 @@ from tensim.physics.riser import (
     hydro_loads_into,
 )
 from tensim.physics.riser_stress import fibre_von_mises_squared
-from tensim.solver.connection import ring_step
+from tensim.solver.connection import ring_step, static_friction_bound_raw
 from tensim.solver.coupled_kernel import (
     END_STOP_TRAVEL,
     GAS_VOLUME,
@@ -507,7 +507,7 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     top = st.rx.size - 1
     x, v = st.x, st.v
     cx, cy = pl.connection[0], pl.connection[1]
-    bound = (ten.fs if ten.stribeck else 0.0) + (ten.fs if ten.pressure else 0.0)
+    bound = static_friction_bound_raw(1.0, ten.fs, ten.stribeck, ten.pressure)
     sc = st.scalar
     stats = out.stats
     stroke, _ = _cylinder_strokes(x, st.rz[top], ten, pl.connection, st.s_cyl)

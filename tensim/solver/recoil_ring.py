@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.recoil_valve import valve_force_raw
-from tensim.solver.connection import _MAX_ITERATIONS, slip_friction_raw
+from tensim.solver.connection import _MAX_ITERATIONS, slip_friction_raw, static_friction_bound_raw
 
 _valve_force = njit(cache=True)(valve_force_raw)
 
@@ -98,7 +98,7 @@ def ring_step_valve(
     fs, stribeck, pressure = law[0], law[5], law[7]
     n = v_conn.size
     v_free = ring_velocity + dt * hydraulic_total / mass
-    bound = (fs if stribeck else 0.0) + (fs if pressure else 0.0)
+    bound = static_friction_bound_raw(1.0, fs, stribeck, pressure)
     group = np.zeros(n, dtype=np.bool_)
     count = 0
     for k in range(n):

@@ -19,9 +19,9 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from one_dof_reference import run_one_dof_reference
 
 from tensim.case.tensioner_schema import TensionerSection
-from tensim.solver.connection import run_one_dof_reference
 from tensim.solver.operating_point import tensioner_from_section
 
 AREA = math.pi / 4 * (0.5334**2 - 0.508**2)  # [m2] Table 4 steel section
