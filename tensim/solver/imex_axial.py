@@ -65,6 +65,7 @@ def implicit_axial_solve(
     unit_x,
     unit_z,
     work,
+    free_bottom=False,
 ):
     """Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
 
@@ -77,7 +78,9 @@ def implicit_axial_solve(
     ``dv`` for the step without friction into ``dvx``, ``dvz`` and ``S^-1 e`` into
     ``unit_x``, ``unit_z`` (node 0 and the top node's horizontal entries 0); returns the
     Delassus scalar ``w`` [1/kg]. ``work`` is (N+1, 15) scratch (columns 12-14: the
-    elements' ``S`` blocks).
+    elements' ``S`` blocks). ``free_bottom``: node 0's vertical degree of freedom is free
+    (a released LMRP, docs/theory.md#release-time-step; its horizontal one stays fixed), and
+    then ``dvz[0]``, ``unit_z[0]`` are its entries.
     """
     n = vx.size - 1
     # known-motion terms: dr0 = H v (free) / top_dx (top, horizontal); dv0 = top_dvx (top)
@@ -88,7 +91,7 @@ def implicit_axial_solve(
         ax, axz, az, dx_, dxz = s[3], s[4], s[5], s[6], s[7]
         work[j, 12], work[j, 13], work[j, 14] = s[0], s[1], s[2]  # S block, for the solve
         r0x_a = 0.0 if j == 0 else h * vx[j]
-        r0z_a = 0.0 if j == 0 else h * vz[j]
+        r0z_a = h * vz[j] if (j > 0 or free_bottom) else 0.0
         r0x_b = top_dx if j + 1 == n else h * vx[j + 1]
         r0z_b = h * vz[j + 1]
         v0x_b = top_dvx if j + 1 == n else 0.0
@@ -101,10 +104,15 @@ def implicit_axial_solve(
         rhs_z[j + 1] -= fz
     # block Thomas over nodes 1..n; work columns: 0-3 inverse of the reduced diagonal,
     # 4-7 upper block S_{i,i+1}, 8-9 reduced right side, 12-14 element j's S block
-    for i in range(1, n + 1):
-        sb_xx, sb_xz, sb_zz = work[i - 1, 12], work[i - 1, 13], work[i - 1, 14]
-        tx = tangent_x[i - 1]
-        tz = tangent_z[i - 1]
+    first = 0 if free_bottom else 1
+    for i in range(first, n + 1):
+        if i > 0:
+            sb_xx, sb_xz, sb_zz = work[i - 1, 12], work[i - 1, 13], work[i - 1, 14]
+            tx = tangent_x[i - 1]
+            tz = tangent_z[i - 1]
+        else:  # the free bottom node: no element below
+            sb_xx, sb_xz, sb_zz = 0.0, 0.0, 0.0
+            tx, tz = 0.0, 0.0
         if i < n:
             tx += tangent_x[i]
             tz += tangent_z[i]
@@ -120,11 +128,11 @@ def implicit_axial_solve(
         b0, b1 = rhs_x[i], rhs_z[i]
         # lower block L_i = S_{i,i-1} = -S_below; at the top node its horizontal row is 0
         l00, l01, l10, l11 = -sb_xx, -sb_xz, -sb_xz, -sb_zz
-        if i == n:  # horizontal motion prescribed: trivial first row, first column dropped
+        if i == n or i == 0:  # horizontal motion prescribed: trivial first row and column
             d00, d01, d10 = 1.0, 0.0, 0.0
             l00, l01 = 0.0, 0.0
             b0 = 0.0
-        if i > 1:
+        if i > first:
             p = i - 1
             i00, i01, i10, i11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
             u00, u01, u10, u11 = work[p, 4], work[p, 5], work[p, 6], work[p, 7]
@@ -147,10 +155,12 @@ def implicit_axial_solve(
         work[i, 6], work[i, 7] = -sa_xz, -sa_zz
         if i == n - 1:
             work[i, 4], work[i, 6] = 0.0, 0.0
+        if i == 0:  # the bottom node's horizontal row is trivial
+            work[i, 4], work[i, 5] = 0.0, 0.0
         work[i, 8], work[i, 9] = b0, b1
     # back substitution for the right side and for the unit ring load
     next_x, next_z, next_ux, next_uz = 0.0, 0.0, 0.0, 0.0
-    for i in range(n, 0, -1):
+    for i in range(n, first - 1, -1):
         r0, r1 = work[i, 8], work[i, 9]
         e0, e1 = 0.0, 1.0 if i == n else 0.0
         if i < n:
@@ -163,6 +173,8 @@ def implicit_axial_solve(
         next_ux = work[i, 0] * e0 + work[i, 1] * e1
         next_uz = work[i, 2] * e0 + work[i, 3] * e1
         dvx[i], dvz[i], unit_x[i], unit_z[i] = next_x, next_z, next_ux, next_uz
-    dvx[0], dvz[0], unit_x[0], unit_z[0] = 0.0, 0.0, 0.0, 0.0
+    dvx[0], unit_x[0] = 0.0, 0.0
+    if not free_bottom:
+        dvz[0], unit_z[0] = 0.0, 0.0
     dvx[n], unit_x[n] = 0.0, 0.0
     return unit_z[n]

@@ -3,7 +3,8 @@
 The connected run is :func:`tensim.solver.imex_kernel.run_imex`, unchanged, up to the
 release step; from there this loop advances the same state with:
 
-- the bottom node free vertically (:func:`tensim.solver.release_axial.implicit_axial_solve_free`)
+- the bottom node free vertically (:func:`tensim.solver.imex_axial.implicit_axial_solve`
+  with ``free_bottom``)
   carrying the LMRP's mass and added mass, submerged weight, form drag, the wellhead's
   reaction ramped to zero and, if it comes back, the BOP contact;
 - the axial mass and weight of the steel only and the internal fluid as its own rigid
@@ -41,6 +42,7 @@ from tensim.physics.riser import axial_forces_into, flex_joint_angles
 from tensim.physics.tensioner import hp_pressure_raw
 from tensim.solver import release_energy as energy
 from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK, _end_stop
+from tensim.solver.imex_axial import implicit_axial_solve
 from tensim.solver.imex_kernel import (
     FRICTION,
     HYD_FORCE,
@@ -56,7 +58,6 @@ from tensim.solver.imex_kernel import (
     _tilt,
 )
 from tensim.solver.recoil_ring import ring_step_valve
-from tensim.solver.release_axial import implicit_axial_solve_free
 
 _contact = njit(cache=True)(contact_force_raw)
 _drag = njit(cache=True)(drag_force_raw)
@@ -183,9 +184,8 @@ def _ring_release(rel, rs, ten, st, wk, h, top_dx, top_dvx, c_valve, valve_cyl):
             st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
             hyd += st.hyd_cyl[k]
     wk.rhs_z[top] += h * hyd
-    w = implicit_axial_solve_free(
+    w = implicit_axial_solve(
         h,
-        True,
         st.vx,
         st.vz,
         wk.tangent_x,
@@ -205,6 +205,7 @@ def _ring_release(rel, rs, ten, st, wk, h, top_dx, top_dvx, c_valve, valve_cyl):
         wk.unit_x,
         wk.unit_z,
         wk.thomas,
+        True,  # the bottom node free vertically
     )
     law = (ten.fs, ten.fc, ten.vl, ten.kv, ten.av, ten.stribeck, ten.viscous, ten.pressure)
     u = ring_step_valve(

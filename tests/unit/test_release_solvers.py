@@ -1,5 +1,5 @@
-"""The released riser's implicit solves: the free-bottom axial solve (identity with the fixed
-one, momentum balance) and the ring's Moreau step with the valve (closed form)."""
+"""The released riser's implicit solves: the free-bottom axial solve (momentum balance) and
+the ring's Moreau step with the valve (closed form)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,6 @@ from tensim.physics.riser import axial_forces_into
 from tensim.solver.connection import ring_step
 from tensim.solver.imex_axial import implicit_axial_solve
 from tensim.solver.recoil_ring import ring_step_valve
-from tensim.solver.release_axial import implicit_axial_solve_free
 
 
 def _chain(n: int = 12) -> dict[str, np.ndarray]:
@@ -38,23 +37,15 @@ def _solve(a: dict[str, np.ndarray], free: bool | None, h: float = 0.01) -> tupl
     n1 = a["x"].size
     rhs_x, rhs_z = h * a["fx"].copy(), h * (a["fz"] - 1e4)
     dvx, dvz, ux, uz = (np.zeros(n1) for _ in range(4))
-    work = np.zeros((n1, 12))
+    work = np.zeros((n1, 15))
     args = (h, a["vx"], a["vz"], a["tx"], a["tz"], a["length"], a["tension"])
     rest = (a["ea"] / a["rest"], a["c"], a["mass"], a["added"], rhs_x, rhs_z, 0.01, 0.02)
     out = (dvx, dvz, ux, uz, work)
     if free is None:
         w = implicit_axial_solve(*args, *rest, *out)
     else:
-        w = implicit_axial_solve_free(args[0], free, *args[1:], *rest, *out)
+        w = implicit_axial_solve(*args, *rest, *out, free)
     return w, dvx, dvz, uz, rhs_z, ux
-
-
-def test_fixed_bottom_is_the_connected_solve() -> None:
-    a = _chain()
-    ref = _solve(a, None)
-    new = _solve(a, False)
-    for r, s in zip(ref, new, strict=True):
-        np.testing.assert_array_equal(r, s)
 
 
 def test_free_bottom_vertical_momentum_balance() -> None:
