@@ -49,7 +49,8 @@ def _restore(st, saved):
 def _parts():
     """Compiled loops, one per part, each returning nothing (timed from Python)."""
     from tensim.physics.mooring import mooring_force_into
-    from tensim.physics.riser import axial_forces_into, bending_forces_into, hydro_loads_into
+    from tensim.physics.riser import axial_forces_into, bending_forces_into
+    from tensim.physics.riser_hydro import hydro_loads_into
     from tensim.solver import imex_kernel as k
     from tensim.solver.coupled_kernel import _statistics
     from tensim.solver.imex_axial import implicit_axial_solve

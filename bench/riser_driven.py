@@ -45,12 +45,8 @@ import numpy as np
 from numba import njit
 
 from tensim.model.time_step import SAFETY as TIME_STEP_SAFETY
-from tensim.physics.riser import (
-    RiserModel,
-    hydro_loads_into,
-    internal_forces_into,
-    node_mass_matrices,
-)
+from tensim.physics.riser import RiserModel, internal_forces_into
+from tensim.physics.riser_hydro import hydro_loads_into, node_mass_matrices
 from tensim.physics.riser_statics import riser_statics, stable_time_step
 
 VERTICAL = 0.5 * math.pi  # axis angle of the wellhead and platform axes [rad]

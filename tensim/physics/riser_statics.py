@@ -24,12 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tensim.physics.riser import (
-    RiserModel,
-    element_tension,
-    internal_forces,
-    node_mass_matrices,
-)
+from tensim.physics.riser import RiserModel, element_tension, internal_forces
+from tensim.physics.riser_hydro import node_mass_matrices
 
 VERTICAL = math.pi / 2.0  # axis angle of a vertical wellhead / platform axis [rad]
 _STENCIL = 5  # nodes between simultaneously perturbed nodes (forces reach two neighbours)

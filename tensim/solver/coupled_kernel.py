@@ -30,12 +30,9 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
-from tensim.physics.riser import (
-    element_tension,
-    flex_joint_angles,
-    hydro_loads_into,
-    internal_forces_into,
-)
+from tensim.physics.riser import element_tension, internal_forces_into
+from tensim.physics.riser_angles import flex_joint_angles
+from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.physics.tensioner import end_stop_raw, hydraulic_force_raw
 from tensim.solver.connection import (
     pressure_friction,

@@ -38,7 +38,8 @@ from tensim.physics.recoil_valve import (
     valve_coefficient_raw,
     valve_pressure_drop_raw,
 )
-from tensim.physics.riser import axial_forces_into, flex_joint_angles
+from tensim.physics.riser import axial_forces_into
+from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.tensioner import hp_pressure_raw
 from tensim.solver import release_energy as energy
 from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK, _end_stop

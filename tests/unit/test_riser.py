@@ -15,11 +15,10 @@ from tensim.physics.riser import (
     GRADING_RATIO,
     bending_moment,
     element_lengths,
-    hydro_loads,
-    node_mass_matrices,
     riser_internal_forces,
     turning_angles,
 )
+from tensim.physics.riser_hydro import hydro_loads, node_mass_matrices
 
 RHO, G, DEPTH = 1025.0, 9.80665, 1500.0
 AREA_OUT = math.pi / 4 * 0.5334**2
@@ -264,7 +263,7 @@ def test_drag_in_a_uniform_current() -> None:
 
 def test_allocation_free_hydro_loads_match_the_vectorised_ones():
     """hydro_loads_into (scalar morison_point per node) against hydro_loads (morison_force)."""
-    from tensim.physics.riser import hydro_loads, hydro_loads_into
+    from tensim.physics.riser_hydro import hydro_loads, hydro_loads_into
 
     rng = np.random.default_rng(3)
     n = 12

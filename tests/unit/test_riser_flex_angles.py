@@ -18,7 +18,8 @@ import math
 import numpy as np
 import pytest
 
-from tensim.physics.riser import end_tangent_offset, flex_joint_angles, internal_forces
+from tensim.physics.riser import internal_forces
+from tensim.physics.riser_angles import end_tangent_offset, flex_joint_angles
 
 EI = 207e9 * math.pi / 64 * (0.5334**4 - 0.508**4)  # Table 4 riser [N m2]
 
