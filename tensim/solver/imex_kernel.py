@@ -315,10 +315,10 @@ def _node_tension(tension, node):
 
 
 @njit(cache=True, error_model="numpy")
-def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
-    """Implicit axial solve and the stick/slip step of the ring; updates the riser state.
-
-    Returns the friction of all cylinders [N] over the step."""
+def _axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
+    """Right sides ``H (F_slow + F_ax)``, the cylinders' gas at the mid-step stroke on the
+    ring, and the implicit axial solve (:func:`implicit_axial_solve`; ``free_bottom``: a
+    released riser). Returns the ring's Delassus scalar ``w`` [1/kg]."""
     nn = st.rx.size
     top = nn - 1
     for i in range(nn):
@@ -338,7 +338,7 @@ def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
                 st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
             hyd += st.hyd_cyl[k]
     wk.rhs_z[top] += h * hyd
-    w = implicit_axial_solve(
+    return implicit_axial_solve(
         h,
         st.vx,
         st.vz,
@@ -359,7 +359,17 @@ def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
         wk.unit_x,
         wk.unit_z,
         wk.thomas,
+        free_bottom,
     )
+
+
+@njit(cache=True, error_model="numpy")
+def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
+    """Implicit axial solve and the stick/slip step of the ring; updates the riser state.
+
+    Returns the friction of all cylinders [N] over the step."""
+    top = st.rx.size - 1
+    w = _axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, False)
     u_free = st.vz[top] + wk.dvz[top]
     u = ring_step(
         1.0 / w,

@@ -43,7 +43,6 @@ from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.tensioner import hp_pressure_raw
 from tensim.solver import release_energy as energy
 from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK, _end_stop
-from tensim.solver.imex_axial import implicit_axial_solve
 from tensim.solver.imex_kernel import (
     FRICTION,
     HYD_FORCE,
@@ -51,6 +50,7 @@ from tensim.solver.imex_kernel import (
     STROKE,
     TENSION,
     TOP_TENSION,
+    _axial_solve,
     _cylinder_strokes,
     _hydraulic,
     _platform_step,
@@ -171,43 +171,8 @@ def _valve(rel, ten, st, rsc, t):
 def _ring_release(rel, rs, ten, st, wk, h, top_dx, top_dvx, c_valve, valve_cyl):
     """Implicit axial solve (free bottom) and the ring's Moreau step with the valve;
     updates the riser state. Returns the friction plus valve force of all cylinders [N]."""
-    nn = st.rx.size
-    top = nn - 1
-    for i in range(nn):
-        wk.rhs_x[i] = h * (wk.gx[i] + wk.fx[i])
-        wk.rhs_z[i] = h * (wk.gz[i] + wk.fz[i])
-    hyd = 0.0
-    for k in range(st.s_cyl.size):
-        wk.prev_rate[k] = st.rate_cyl[k]
-        st.hyd_cyl[k] = 0.0
-        if ten.active[k]:
-            s_mid = st.s_cyl[k] + 0.5 * h * st.rate_cyl[k]
-            st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
-            hyd += st.hyd_cyl[k]
-    wk.rhs_z[top] += h * hyd
-    w = implicit_axial_solve(
-        h,
-        st.vx,
-        st.vz,
-        wk.tangent_x,
-        wk.tangent_z,
-        wk.length,
-        wk.tension,
-        rs.axial_spring,
-        rs.axial_damping,
-        rs.node_mass,
-        rs.added_mass,
-        wk.rhs_x,
-        wk.rhs_z,
-        top_dx,
-        top_dvx,
-        wk.dvx,
-        wk.dvz,
-        wk.unit_x,
-        wk.unit_z,
-        wk.thomas,
-        True,  # the bottom node free vertically
-    )
+    top = st.rx.size - 1
+    w = _axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, True)  # the bottom node free
     law = (ten.fs, ten.fc, ten.vl, ten.kv, ten.av, ten.stribeck, ten.viscous, ten.pressure)
     u = ring_step_valve(
         1.0 / w,
