@@ -24,8 +24,10 @@ import csv
 import itertools
 import logging
 import math
+import multiprocessing
 import os
 import re
+import threading
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
@@ -235,6 +237,15 @@ def _quiet_distributed() -> None:
     logging.getLogger("distributed").setLevel(level.upper())
 
 
+def start_method() -> str:
+    """How the local pool starts its workers: ``fork`` where the platform has it and this
+    process runs a single thread (the workers inherit the client's imported modules instead
+    of importing them again, most of a worker's start-up; forking a process with other
+    threads could copy a held lock), else ``spawn``."""
+    single = threading.active_count() == 1
+    return "fork" if single and "fork" in multiprocessing.get_all_start_methods() else "spawn"
+
+
 def _pin_threads() -> None:
     """Worker set-up: one numba/BLAS thread, warnings-only logging."""
     os.environ.update(SINGLE_THREAD_ENV)
@@ -257,9 +268,7 @@ Submit = Callable[[list[dict[str, Any]]], Iterator[tuple[int, tuple[dict[str, An
 def _process_pool(workers: int) -> Submit:
     def submit(payloads: list[dict[str, Any]]) -> Iterator[tuple[int, tuple[dict, Any]]]:
         _pin_threads()
-        import multiprocessing
-
-        context = multiprocessing.get_context("spawn")
+        context = multiprocessing.get_context(start_method())
         with ProcessPoolExecutor(
             max_workers=workers, mp_context=context, initializer=_pin_threads
         ) as pool:
