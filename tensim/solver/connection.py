@@ -44,66 +44,10 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from tensim.physics.tensioner import (
-    Tensioner,
-    pressure_friction_raw,
-    stribeck_raw,
-    viscous_raw,
-)
+from tensim.physics.tensioner import Tensioner
+from tensim.physics.tensioner_friction import slip_friction_raw, static_friction_bound_raw
 
 _MAX_ITERATIONS = 100
-#: The friction part laws of :mod:`tensim.physics.tensioner`, compiled for the kernels.
-stribeck_friction = njit(cache=True, error_model="numpy")(stribeck_raw)
-viscous_friction = njit(cache=True, error_model="numpy")(viscous_raw)
-pressure_friction = njit(cache=True, error_model="numpy")(pressure_friction_raw)
-
-
-@njit(cache=True, error_model="numpy")
-def slip_friction_raw(
-    v: float,
-    n: float,
-    fs: float,
-    fc: float,
-    vl: float,
-    kv: float,
-    av: float,
-    stribeck: bool,
-    viscous: bool,
-    pressure: bool,
-) -> tuple[float, float]:
-    """Friction of ``n`` cylinders [N] on the slip branch at stroke rate v != 0 [m/s].
-
-    ``n [(Fc + (Fs - Fc) exp(-|v|/vl)) + kv |v|^av + Fs] sgn v`` (paper Eq. 5), each part
-    switched by its flag and evaluated by the laws of :mod:`tensim.physics.tensioner`.
-    Returns (force [N], d force / d|v| [N s/m]) (the slope for Newton's method).
-    """
-    speed = abs(v)
-    force = 0.0
-    slope = 0.0
-    if stribeck:
-        part = stribeck_friction(v, fs, fc, vl)
-        force += part
-        slope -= (abs(part) - fc) / vl  # (Fs - Fc) exp(-|v|/vl) / vl
-    if viscous:
-        force += viscous_friction(v, kv, av)
-        if av == 1.0:
-            slope += kv
-        elif speed > 0.0:
-            slope += kv * av * speed ** (av - 1.0)
-    if pressure:
-        force += pressure_friction(v, fs)
-    return n * force, n * slope
-
-
-@njit(cache=True, error_model="numpy")
-def static_friction_bound_raw(n: float, fs: float, stribeck: bool, pressure: bool) -> float:
-    """Largest friction of ``n`` cylinders at rest [N]: ``n (Fs [Stribeck] + Fs [pressure])``."""
-    total = 0.0
-    if stribeck:
-        total += fs
-    if pressure:
-        total += fs
-    return n * total
 
 
 @njit(cache=True, error_model="numpy")

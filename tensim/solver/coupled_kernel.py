@@ -34,13 +34,13 @@ from tensim.physics.riser import element_tension, internal_forces_into
 from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.physics.tensioner import end_stop_raw, hydraulic_force_raw
-from tensim.solver.connection import (
+from tensim.physics.tensioner_friction import (
     pressure_friction,
-    ring_step,
     static_friction_bound_raw,
     stribeck_friction,
     viscous_friction,
 )
+from tensim.solver.connection import ring_step
 from tensim.solver.platform_kernel import _loads
 
 # Sampled scalar channels (columns of ``scalars``), in this order.

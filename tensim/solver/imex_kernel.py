@@ -38,7 +38,8 @@ from tensim.physics.riser import axial_forces_into, bending_forces_into
 from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.physics.riser_stress import fibre_von_mises_squared
-from tensim.solver.connection import ring_step, static_friction_bound_raw
+from tensim.physics.tensioner_friction import static_friction_bound_raw
+from tensim.solver.connection import ring_step
 from tensim.solver.coupled_kernel import (
     END_STOP_TRAVEL,
     GAS_VOLUME,

@@ -20,7 +20,8 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.recoil_valve import valve_force_raw
-from tensim.solver.connection import _MAX_ITERATIONS, slip_friction_raw, static_friction_bound_raw
+from tensim.physics.tensioner_friction import slip_friction_raw, static_friction_bound_raw
+from tensim.solver.connection import _MAX_ITERATIONS
 
 _valve_force = njit(cache=True)(valve_force_raw)
 

@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 
 from tensim.case.tensioner_schema import TensionerSection
+from tensim.physics.tensioner_friction import slip_friction_raw
 from tensim.solver.connection import (
     connection_is_monotone,
     friction_arguments,
     friction_step,
     riser_top_step,
-    slip_friction_raw,
     stick_onset_tension,
 )
 from tensim.solver.operating_point import tensioner_from_section

@@ -12,7 +12,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tensim.solver.connection import ring_step, riser_top_step, slip_friction_raw
+from tensim.physics.tensioner_friction import slip_friction_raw
+from tensim.solver.connection import ring_step, riser_top_step
 
 FS, FC, VL, KV, AV = 40950.66, 20475.33, 0.05, 65818.0, 1.0
 BOUND = 2 * FS

@@ -14,11 +14,11 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.tensioner import Tensioner, hydraulic_force_raw, hydraulic_stiffness_raw
+from tensim.physics.tensioner_friction import static_friction_bound_raw
 from tensim.solver.connection import (
     friction_arguments,
     gas_arguments,
     riser_top_step,
-    static_friction_bound_raw,
     stick_onset_tension,
 )
 from tensim.solver.coupled_kernel import _end_stop
