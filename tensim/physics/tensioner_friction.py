@@ -2,7 +2,7 @@
 (docs/theory.md#friction): the parts of :mod:`tensim.physics.tensioner` (Stribeck,
 viscous, pressure-dependent), their sum on the slip branch with its slope, and the static
 bound at rest. One definition, called by every kernel and by the implicit connection
-steps of :mod:`tensim.solver.connection`.
+steps of :mod:`tensim.solver.stick_slip`.
 """
 
 from __future__ import annotations

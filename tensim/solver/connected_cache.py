@@ -12,20 +12,19 @@ SHA-256 of
 - the resolved case (``Case.model_dump(mode="json")``) without ``name``, ``description``,
   ``disconnect``, ``mud`` and ``tensioner.anti_recoil``,
 - the stop time of the stored state [s] (exact float),
-- the tensim version, the layout version below and a hash of the source of the modules that
-  run the connected part, so that a code change never reads a stale state.
+- the tensim version, the layout version below and the hash of the whole package's source
+  (:func:`tensim.model.cached.source_hash`), so that a code change never reads a stale state.
 """
 
 from __future__ import annotations
 
-import hashlib
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from tensim._version import __version__
+from tensim.model.cached import source_hash
 from tensim.solver import imex_inputs as inputs
 from tensim.solver.coupled_model import CoupledModel
 
@@ -48,19 +47,7 @@ class ConnectedState:
 
 #: Bumped whenever the stored layout changes (part of the key).
 LAYOUT_VERSION = 1
-#: Modules whose code determines the connected state (their source is hashed into the key).
-_CODE = ("imex_kernel", "coupled_kernel", "imex_inputs", "coupled_model", "connection")
 _PARTS = ("state", "work", "outputs", "tensioner")
-
-
-def _code_hash() -> str:
-    digest = hashlib.sha256()
-    here = Path(__file__).resolve().parent
-    for name in _CODE:
-        path = here / f"{name}.py"
-        if path.is_file():
-            digest.update(path.read_bytes())
-    return digest.hexdigest()
 
 
 def connected_payload(model: CoupledModel, stop_time: float) -> dict[str, object]:
@@ -76,7 +63,7 @@ def connected_payload(model: CoupledModel, stop_time: float) -> dict[str, object
         "stop_time": float(stop_time),
         "version": __version__,
         "layout": LAYOUT_VERSION,
-        "code": _code_hash(),
+        "code": source_hash(),
     }
     return payload
 

@@ -10,7 +10,7 @@ their reasoning are in ``docs/reliability.md#consistency-rules``:
 - the hydrodynamic database exists and was computed for this depth (a finite-depth one at
   the case's depth; an infinite-depth one only where the case's waves are deep-water waves);
 - the friction step of the implicit connection has a unique solution for the top node's
-  mass and ``solver.dt`` (:func:`tensim.solver.connection.connection_is_monotone`);
+  mass and ``solver.dt`` (:func:`tensim.solver.stick_slip.connection_is_monotone`);
 - the platform is stable in roll and pitch (metacentric heights GM_T, GM_L > 0).
 
 The tensioner's pressure rating and operating point are checked where the operating point
@@ -250,7 +250,7 @@ def _mass_properties(case: Case, db: HydroDatabase) -> tuple[MassProperties | No
 
 def friction_step_problems(case: Case, tensioner: Tensioner, riser: RiserModel) -> list[str]:
     """The slip equation of the friction step must have one root (monotone)."""
-    from tensim.solver.connection import connection_is_monotone
+    from tensim.solver.stick_slip import connection_is_monotone
 
     assert case.riser is not None
     from tensim.model.time_step import coupled_time_step

@@ -12,7 +12,7 @@ freedom, with the tensioner friction implicit (docs/theory.md#stick-slip-and-the
    zero-order-hold step ``z = Phi z + Gamma v``;
 3. riser: interior nodes ``v += dt M_i^-1 f_i``, ``r += dt v``; wellhead fixed; top node
    moved horizontally with the platform's connection point and vertically by the Moreau
-   step of :func:`tensim.solver.connection.riser_top_step` (gas and end stop explicit at
+   step of :func:`tensim.solver.stick_slip.riser_top_step` (gas and end stop explicit at
    ``s_k``, friction implicit at the end-of-step stroke rate);
 4. statistics on every step inside the window (docs/theory.md#statistics), with the continuous-time
    tension extreme ``n F_hyd +- B`` added at each stick onset; channels every ``stride``.
@@ -40,8 +40,8 @@ from tensim.physics.tensioner_friction import (
     stribeck_friction,
     viscous_friction,
 )
-from tensim.solver.connection import ring_step
 from tensim.solver.platform_kernel import _loads
+from tensim.solver.stick_slip import ring_step
 
 # Sampled scalar channels (columns of ``scalars``), in this order.
 SCALARS = (

@@ -21,9 +21,9 @@ from tensim.physics.riser_stress import (
 )
 from tensim.solver import coupled_kernel as reference
 from tensim.solver import imex_kernel as kernel
-from tensim.solver.connection import friction_arguments, gas_arguments
 from tensim.solver.coupled_model import CoupledModel, cylinder_arguments
 from tensim.solver.radiation_modal import modal_step
+from tensim.solver.stick_slip import friction_arguments, gas_arguments
 
 MAX_STICK_EVENTS = 20000
 MAX_STOP_EVENTS = 1000

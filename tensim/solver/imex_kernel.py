@@ -13,7 +13,7 @@ See ``docs/theory.md#coupled-integrator``. One step ``H`` (about 20 ms, set by
 4. riser: the axial part trapezoidal and implicit (:mod:`tensim.solver.imex_axial`), the top
    node moved horizontally with the platform's connection point and vertically by the
    Moreau stick/slip step on the Delassus scalar of the same factorisation
-   (:func:`tensim.solver.connection.ring_step`); the cylinders' gas and end stops at the
+   (:func:`tensim.solver.stick_slip.ring_step`); the cylinders' gas and end stops at the
    predicted mid-step stroke;
 5. statistics of every step (with the continuous-time tension extreme
    ``n F_hyd(s) +- B`` at each stick onset), per-step series in the statistics window,
@@ -39,7 +39,6 @@ from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.physics.riser_stress import fibre_von_mises_squared
 from tensim.physics.tensioner_friction import static_friction_bound_raw
-from tensim.solver.connection import ring_step
 from tensim.solver.coupled_kernel import (
     END_STOP_TRAVEL,
     GAS_VOLUME,
@@ -55,6 +54,7 @@ from tensim.solver.coupled_kernel import (
 from tensim.solver.imex_axial import implicit_axial_solve
 from tensim.solver.imex_tables import _interp_2d, _interp_3d, _modal_radiation_step
 from tensim.solver.platform_kernel import _loads_into
+from tensim.solver.stick_slip import ring_step
 
 #: The loop entry is compiled without numba's reference counting: its arrays belong to the
 #: caller, nothing in the loop allocates, and the atomic increments and decrements of the

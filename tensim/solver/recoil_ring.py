@@ -1,7 +1,7 @@
 """Moreau step of the tension ring with the anti-recoil valve in each cylinder
 (docs/theory.md#anti-recoil-valve).
 
-The step of :func:`tensim.solver.connection.ring_step` with each active cylinder's force
+The step of :func:`tensim.solver.stick_slip.ring_step` with each active cylinder's force
 ``F_k(v_k) + V_k(v_k)``: the friction (set-valued at rest, ``|F_k| <= B1``) plus the valve's
 quadratic damper ``V_k = c v|v|`` (``tensim.physics.recoil_valve.valve_force_raw``, limited to
 ``-cap_k`` on the recoil side by the cavitation floor). ``V_k`` is continuous, zero at rest and
@@ -21,7 +21,7 @@ from numba import njit
 
 from tensim.physics.recoil_valve import valve_force_raw
 from tensim.physics.tensioner_friction import slip_friction_raw, static_friction_bound_raw
-from tensim.solver.connection import _MAX_ITERATIONS
+from tensim.solver.stick_slip import _MAX_ITERATIONS
 
 _valve_force = njit(cache=True)(valve_force_raw)
 

@@ -10,14 +10,14 @@ import pytest
 
 from tensim.case.tensioner_schema import TensionerSection
 from tensim.physics.tensioner_friction import slip_friction_raw
-from tensim.solver.connection import (
+from tensim.solver.operating_point import tensioner_from_section
+from tensim.solver.stick_slip import (
     connection_is_monotone,
     friction_arguments,
     friction_step,
     riser_top_step,
     stick_onset_tension,
 )
-from tensim.solver.operating_point import tensioner_from_section
 
 MASS = 3.0e4  # [kg] riser-top node
 DT = 1.0e-3  # [s]

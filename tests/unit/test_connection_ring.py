@@ -1,4 +1,4 @@
-"""The Moreau step of a tension ring on several cylinders (tensim.solver.connection.ring_step).
+"""The Moreau step of a tension ring on several cylinders (tensim.solver.stick_slip.ring_step).
 
 Reference: with every cylinder at the same point it must be the single-contact step
 (riser_top_step, verified against the one-degree-of-freedom reference);
@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from tensim.physics.tensioner_friction import slip_friction_raw
-from tensim.solver.connection import ring_step, riser_top_step
+from tensim.solver.stick_slip import ring_step, riser_top_step
 
 FS, FC, VL, KV, AV = 40950.66, 20475.33, 0.05, 65818.0, 1.0
 BOUND = 2 * FS

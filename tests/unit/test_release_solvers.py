@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from tensim.physics.riser import axial_forces_into
-from tensim.solver.connection import ring_step
 from tensim.solver.imex_axial import implicit_axial_solve
 from tensim.solver.recoil_ring import ring_step_valve
+from tensim.solver.stick_slip import ring_step
 
 
 def _chain(n: int = 12) -> dict[str, np.ndarray]:

@@ -2,7 +2,7 @@
 (docs/theory.md#one-degree-of-freedom-connection-reference), used by
 ``test_connection_one_dof.py``: the connection point heaves as prescribed, the riser top is
 one mass on one axial spring, and the tensioner acts through the implicit connection step
-:func:`tensim.solver.connection.riser_top_step` of the reference integrator.
+:func:`tensim.solver.stick_slip.riser_top_step` of the reference integrator.
 """
 
 from __future__ import annotations
@@ -15,13 +15,13 @@ from numba import njit
 
 from tensim.physics.tensioner import Tensioner, hydraulic_force_raw, hydraulic_stiffness_raw
 from tensim.physics.tensioner_friction import static_friction_bound_raw
-from tensim.solver.connection import (
+from tensim.solver.coupled_kernel import _end_stop
+from tensim.solver.stick_slip import (
     friction_arguments,
     gas_arguments,
     riser_top_step,
     stick_onset_tension,
 )
-from tensim.solver.coupled_kernel import _end_stop
 
 _hydraulic_force = njit(cache=True, error_model="numpy")(hydraulic_force_raw)
 _hydraulic_stiffness = njit(cache=True, error_model="numpy")(hydraulic_stiffness_raw)

@@ -1,4 +1,4 @@
-"""Implicit tensioner connection: a Moreau-type stick-slip step on the stroke
+"""The stick/slip steps of the tensioner connection: Moreau-type steps on the stroke
 (docs/theory.md#stick-slip-and-the-moreau-step).
 
 At each stroke reversal the riser (axial EA/L about 2.9 MN/m) is far stiffer than the gas
@@ -150,7 +150,7 @@ def riser_top_step(
 
 
 @njit(cache=True, error_model="numpy")
-def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, ANN202
+def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):
     """``G(u) = m (u - v_free) / dt - sum_k F_k(v_conn_k - u)`` and ``dG/du``.
 
     The sum runs over the cylinders with ``weight[k] > 0``, each with the slip law of one
@@ -169,7 +169,7 @@ def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, A
 
 
 @njit(cache=True, error_model="numpy")
-def _weights(v_conn, active, skip, weight):  # noqa: ANN001, ANN202
+def _weights(v_conn, active, skip, weight):
     """Multiplicity of each active, not ``skip``-ped (``skip[k] != 0``) cylinder among those
     with the same ``v_conn`` (the first of a group counts them all, the others 0)."""
     for k in range(v_conn.size):
@@ -185,7 +185,7 @@ def _weights(v_conn, active, skip, weight):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True, error_model="numpy")
-def _outward(u, direction, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, ANN202
+def _outward(u, direction, mass, dt, v_free, v_conn, weight, law):
     """A point beyond ``u`` in ``direction`` (-1 or +1) where G has that direction's sign."""
     step = max(abs(v_free - u), 1e-3)
     point = u + direction * step
@@ -196,7 +196,7 @@ def _outward(u, direction, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN0
 
 
 @njit(cache=True, error_model="numpy")
-def _root(lo, hi, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, ANN202
+def _root(lo, hi, mass, dt, v_free, v_conn, weight, law):
     """Root of the smooth G on (lo, hi) (G(lo) < 0 < G(hi)): Newton safeguarded by bisection."""
     u = 0.5 * (lo + hi)
     for _ in range(_MAX_ITERATIONS):
@@ -215,7 +215,7 @@ def _root(lo, hi, mass, dt, v_free, v_conn, weight, law):  # noqa: ANN001, ANN20
 
 
 @njit(cache=True, error_model="numpy")
-def ring_step(  # noqa: PLR0913
+def ring_step(
     mass: float,
     dt: float,
     ring_velocity: float,
