@@ -113,9 +113,9 @@ def _point_name(case_name: str, values: dict[str, Any]) -> str:
 def grid_points(
     case_name: str, params: Sequence[tuple[str, str]], zipped: bool = False
 ) -> list[Point]:
-    """Points of ``--param KEY --values SPEC`` pairs: their product, or zipped."""
+    """Points of ``--param KEY --values VALUES`` pairs: their product, or zipped."""
     if not params:
-        raise CaseError("sweep: give at least one --param KEY --values SPEC (or --points FILE)")
+        raise CaseError("sweep: give at least one --param KEY --values VALUES (or --points FILE)")
     keys = [key for key, _ in params]
     if len(set(keys)) != len(keys):
         raise CaseError(f"sweep: a key path is given twice ({', '.join(keys)})")

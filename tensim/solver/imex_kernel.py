@@ -412,15 +412,10 @@ def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
 
 
 @njit(cache=True, error_model="numpy")
-def _observe(step, win, pl, mo, rs, ten, st, wk, out):
-    """Axial state and slow loads of the state at step ``step``; its sample and statistics."""
-    h = win.dt
-    nn = st.rx.size
-    top = nn - 1
-    d = pl.d
-    cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
-    sc = st.scalar
-    for i in range(nn):
+def _axial_state(rs, st, wk):
+    """Element tangents, lengths and tensions of the state, and its axial forces in
+    ``wk.fx``, ``wk.fz`` (cleared first)."""
+    for i in range(st.rx.size):
         wk.fx[i] = 0.0
         wk.fz[i] = 0.0
     axial_forces_into(
@@ -438,6 +433,18 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
         wk.length,
         wk.tension,
     )
+
+
+@njit(cache=True, error_model="numpy")
+def _observe(step, win, pl, mo, rs, ten, st, wk, out):
+    """Axial state and slow loads of the state at step ``step``; its sample and statistics."""
+    h = win.dt
+    nn = st.rx.size
+    top = nn - 1
+    d = pl.d
+    cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
+    sc = st.scalar
+    _axial_state(rs, st, wk)
     sc[TOP_TENSION] = wk.tension[top - 1]
     bottom_t = wk.tension[0]
     tilt = _tilt(st.x, d)

@@ -38,7 +38,6 @@ from tensim.physics.recoil_valve import (
     valve_coefficient_raw,
     valve_pressure_drop_raw,
 )
-from tensim.physics.riser import axial_forces_into
 from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.tensioner import hp_pressure_raw
 from tensim.solver import release_energy as energy
@@ -51,6 +50,7 @@ from tensim.solver.imex_kernel import (
     TENSION,
     TOP_TENSION,
     _axial_solve,
+    _axial_state,
     _cylinder_strokes,
     _hydraulic,
     _platform_step,
@@ -212,25 +212,7 @@ def _ring_release(rel, rs, ten, st, wk, h, top_dx, top_dvx, c_valve, valve_cyl):
 def _loads(rel, pl, rs, st, wk, rsc, t, h):
     """Axial state, slow loads and the release's extra loads at t; returns the column's
     (force, mass)."""
-    nn = st.rx.size
-    for i in range(nn):
-        wk.fx[i] = 0.0
-        wk.fz[i] = 0.0
-    axial_forces_into(
-        st.rx,
-        st.rz,
-        st.vx,
-        st.vz,
-        rs.rest_length,
-        rs.axial_stiffness,
-        rs.axial_damping,
-        wk.fx,
-        wk.fz,
-        wk.tangent_x,
-        wk.tangent_z,
-        wk.length,
-        wk.tension,
-    )
+    _axial_state(rs, st, wk)
     d = pl.d
     tilt = _tilt(st.x, d) + 0.5 * h * (st.v[4] * d[0] - st.v[3] * d[1])
     _slow_riser_loads(rs, st, wk, t + 0.5 * h, h, 0.5 * math.pi - tilt)
