@@ -122,10 +122,32 @@ def element_lengths(length: float, n_elements: int, grading: str) -> np.ndarray:
     return np.diff(nodes)
 
 
-def _wet_fraction(z_low: np.ndarray, z_high: np.ndarray, water_level: float) -> np.ndarray:
-    """Fraction of each element (straight between its end heights) below ``water_level``."""
-    span = np.maximum(z_high - z_low, 1e-12)
-    return np.clip((water_level - z_low) / span, 0.0, 1.0)
+def wet_interval(z_a: float, z_b: float, water_level: float) -> tuple[float, float]:
+    """Wetted part ``[t0, t1]`` of a straight element from height ``z_a`` (``t = 0``) to
+    ``z_b`` (``t = 1``) [m] below ``water_level`` [m]; ``t0 = t1`` when it is dry."""
+    if z_a <= water_level and z_b <= water_level:
+        return 0.0, 1.0
+    if z_a > water_level and z_b > water_level:
+        return 0.0, 0.0
+    crossing = (water_level - z_a) / (z_b - z_a)
+    return (0.0, crossing) if z_a <= water_level else (crossing, 1.0)
+
+
+def wet_shares(z: np.ndarray, water_level: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Shares of each element's wetted part [-] taken by its lower and upper node, (N,) x 2.
+
+    The linear shape functions ``1 - t`` and ``t`` integrated over the wetted part
+    ``[t0, t1]`` (:func:`wet_interval`): ``(t1 - t0) - (t1^2 - t0^2) / 2`` and
+    ``(t1^2 - t0^2) / 2`` (docs/theory.md#hydrodynamic-loads); a wholly wet element gives
+    1/2 to each node, and the two sum to the wetted fraction.
+    """
+    lower = np.zeros(z.size - 1)
+    upper = np.zeros(z.size - 1)
+    for j in range(z.size - 1):
+        t0, t1 = wet_interval(float(z[j]), float(z[j + 1]), water_level)
+        upper[j] = 0.5 * (t1 * t1 - t0 * t0)
+        lower[j] = (t1 - t0) - upper[j]
+    return lower, upper
 
 
 def wetted(
@@ -136,24 +158,36 @@ def wetted(
 ) -> RiserModel:
     """The model with weights, added mass and Morison lengths for node heights ``z`` [m].
 
-    Element ``j`` in air weighs ``m_j g l0_j``; its wetted fraction ``f_j`` (of the straight
-    element below ``water_level``) is buoyed by ``rho_w g pi/4 D_j^2 f_j l0_j`` and carries
-    the added mass ``Ca rho_w pi/4 D_j^2 f_j l0_j``; each node takes half of each adjacent
-    element. The top node also weighs the ring, ``top_mass g``.
+    Element ``j`` in air weighs ``m_j g l0_j``, half on each node. Its wetted part (of the
+    straight element below ``water_level``) is buoyed by ``rho_w g pi/4 D_j^2`` per metre and
+    carries the added mass ``Ca rho_w pi/4 D_j^2`` per metre and the Morison loads; these go
+    to its two nodes by the linear shape functions (:func:`wet_shares`), so an element that
+    pierces the surface loads the node below it more than the dry node above
+    (docs/theory.md#hydrodynamic-loads). The top node also weighs the ring, ``top_mass g``.
     """
     lengths = model.rest_length
     if element_diameter is None:
         element_diameter = _element_diameter(model)
-    wet = _wet_fraction(np.minimum(z[:-1], z[1:]), np.maximum(z[:-1], z[1:]), water_level)
-    displaced = model.water_density * math.pi / 4.0 * element_diameter**2 * wet * lengths
-    weight = _lump(model.mass_per_length * lengths * model.gravity - displaced * model.gravity)
+    lower, upper = wet_shares(z, water_level)
+    displaced = model.water_density * math.pi / 4.0 * element_diameter**2 * lengths
+    displaced_at_nodes = _lump_shares(displaced, lower, upper)
+    weight = _lump(model.mass_per_length * lengths * model.gravity)
+    weight -= displaced_at_nodes * model.gravity
     weight[-1] += model.top_mass * model.gravity
     return replace(
         model,
         node_weight=weight,
-        added_mass=_lump(model.added_mass_coefficient * displaced),
-        hydro_length=_lump(wet * lengths),
+        added_mass=model.added_mass_coefficient * displaced_at_nodes,
+        hydro_length=_lump_shares(lengths, lower, upper),
     )
+
+
+def _lump_shares(per_element: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """``lower`` share of each element's quantity to its lower node, ``upper`` to its upper."""
+    out = np.zeros(per_element.size + 1)
+    out[:-1] += lower * per_element
+    out[1:] += upper * per_element
+    return out
 
 
 def _element_diameter(model: RiserModel) -> np.ndarray:

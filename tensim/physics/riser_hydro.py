@@ -155,3 +155,66 @@ def hydro_loads_into(
         )
         fx[i] += gx
         fz[i] += gz
+
+
+#: Gauss-Legendre points per wetted element in the wave zone.
+WAVE_ZONE_POINTS = 3
+#: Depth of the wave zone [m]: elements reaching above it take the kinematics averaged over
+#: their wetted part; deeper, the longest sea's kinematics (k = 0.02 rad/m) have decayed to
+#: e^-2 of their surface value and vary by less than 1 % over an element ((k l)^2 / 12).
+WAVE_ZONE_DEPTH = 100.0
+
+
+def load_quadrature(
+    x: np.ndarray, z: np.ndarray, water_level: float = 0.0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Points where the fluid kinematics are evaluated, and their weights at the nodes.
+
+    The Morison load of the wetted part of element ``j`` goes to its nodes by the linear
+    shape functions (docs/theory.md#hydrodynamic-loads), so the kinematics a node sees is
+    the shape-weighted mean ``int N_i u ds / int N_i ds`` over its wetted tributary: in the
+    wave zone (:data:`WAVE_ZONE_DEPTH`) by Gauss-Legendre points on each element's wetted
+    part (:func:`tensim.physics.riser.wet_interval`), deeper by the node's own value.
+
+    x, z: (N+1,) static node positions [m]. Returns ``(px, pz, node, point, weight)``: the
+    points' positions [m] and the sparse weights (node, point, weight [-]) whose sum over a
+    node's entries is 1 (nodes with no wetted tributary have no entry).
+    """
+    from tensim.physics.riser import wet_interval
+
+    n = x.size - 1
+    gauss, gauss_weight = np.polynomial.legendre.leggauss(WAVE_ZONE_POINTS)
+    px: list[float] = []
+    pz: list[float] = []
+    entries: dict[tuple[int, int], float] = {}
+    node_point: dict[int, int] = {}
+
+    def add_point(xp: float, zp: float) -> int:
+        px.append(xp)
+        pz.append(zp)
+        return len(px) - 1
+
+    for j in range(n):
+        t0, t1 = wet_interval(float(z[j]), float(z[j + 1]), water_level)
+        if t1 <= t0:
+            continue
+        length = math.hypot(x[j + 1] - x[j], z[j + 1] - z[j])
+        if max(z[j], z[j + 1]) > water_level - WAVE_ZONE_DEPTH:
+            for g, w in zip(gauss, gauss_weight, strict=True):
+                t = t0 + (t1 - t0) * 0.5 * (g + 1.0)
+                ds = 0.5 * w * (t1 - t0) * length
+                zp = min(z[j] + t * (z[j + 1] - z[j]), water_level)
+                p = add_point(x[j] + t * (x[j + 1] - x[j]), zp)
+                entries[(j, p)] = ds * (1.0 - t)
+                entries[(j + 1, p)] = ds * t
+            continue
+        for i in (j, j + 1):  # deep: the node's own kinematics for its half
+            if i not in node_point:
+                node_point[i] = add_point(float(x[i]), float(z[i]))
+            key = (i, node_point[i])
+            entries[key] = entries.get(key, 0.0) + 0.5 * length
+    node = np.array([k[0] for k in entries], dtype=np.int64)
+    point = np.array([k[1] for k in entries], dtype=np.int64)
+    weight = np.array(list(entries.values()))
+    total = np.bincount(node, weights=weight, minlength=n + 1)
+    return np.array(px), np.array(pz), node, point, weight / total[node]

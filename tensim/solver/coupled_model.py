@@ -41,6 +41,7 @@ from tensim.model.waves import build_wave_field
 from tensim.physics.current import current_velocity
 from tensim.physics.mooring import MooringSystem
 from tensim.physics.riser import RiserModel, wetted
+from tensim.physics.riser_hydro import load_quadrature
 from tensim.physics.riser_statics import riser_statics
 from tensim.physics.tensioner import Tensioner
 from tensim.physics.waves import WaveField, ramp_factor, sampled_kinematics
@@ -174,10 +175,31 @@ def _riser_fluid(
     load_dt: float,
     row0: int = 0,
 ) -> np.ndarray:
-    """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] at static riser nodes on
-    the load grid ``(row0 + k) load_dt``."""
-    points = np.column_stack([x * d[0], x * d[1], z])
+    """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] seen by the static riser
+    nodes on the load grid ``(row0 + k) load_dt``: each node's shape-weighted mean over its
+    wetted tributary (:func:`load_quadrature`; zero for a node with none)."""
+    px, pz, node, point, weight = load_quadrature(x, z)
+    at_points = _point_fluid(case, field_, px, pz, d, n_load, load_dt, row0)
     out = np.zeros((n_load, x.size, 4), dtype=np.float32)  # 7 digits: ample for kinematics
+    for i, p, w in zip(node, point, weight, strict=True):
+        out[:, i, :] += np.float32(w) * at_points[:, p, :]
+    return out
+
+
+def _point_fluid(
+    case: Case,
+    field_: WaveField,
+    x: np.ndarray,
+    z: np.ndarray,
+    d: np.ndarray,
+    n_load: int,
+    load_dt: float,
+    row0: int,
+) -> np.ndarray:
+    """(n_load, P, 4) fluid u, w [m/s], du/dt, dw/dt [m/s2] at points ``(x d, z)`` [m] in the
+    wave plane (waves, ramped, and current) on the load grid; zero above the mean surface."""
+    points = np.column_stack([x * d[0], x * d[1], z])
+    out = np.zeros((n_load, x.size, 4), dtype=np.float32)
     if field_.components.size:
         t = load_dt * (row0 + np.arange(n_load))
         velocity, acceleration = sampled_kinematics(field_, t[0], load_dt, n_load, points)
@@ -198,7 +220,7 @@ def _riser_fluid(
             case.environment.water_depth,
         )
         out[..., 0] += flow[:, 0] * d[0] + flow[:, 1] * d[1]
-    out[:, z > 0.0, :] = 0.0  # nodes in air
+    out[:, z > 0.0, :] = 0.0  # points in air
     return out
 
 

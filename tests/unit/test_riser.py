@@ -230,7 +230,8 @@ def test_mass_matrix_is_lumped_plus_normal_added_mass() -> None:
 
 
 def test_drag_in_a_uniform_current() -> None:
-    """Vertical riser, current U: node drag 1/2 rho Cd D l U^2; nodes in air unloaded."""
+    """Vertical riser, current U: node drag 1/2 rho Cd D l U^2 with the node's wetted length;
+    nodes in air unloaded."""
     model = _model(n_elements=30, grading="uniform")
     z = model.node_z.copy()
     z[-1] += 2.0  # top node 2 m above the water: half of the top element dry
@@ -258,7 +259,8 @@ def test_drag_in_a_uniform_current() -> None:
     expected = 0.5 * RHO * 1.2 * 0.5334 * model.hydro_length * 0.8**2
     assert fx == pytest.approx(expected, rel=1e-12)
     assert np.max(np.abs(fz)) < 1e-9 * fx.max()
-    assert model.hydro_length[-1] == pytest.approx(0.5 * 50.0 * 50.0 / 52.0, rel=1e-12)
+    # the top node's shape function t over the wetted part t in [0, 50/52] of the 50 m element
+    assert model.hydro_length[-1] == pytest.approx(0.5 * (50.0 / 52.0) ** 2 * 50.0, rel=1e-12)
 
 
 def test_allocation_free_hydro_loads_match_the_vectorised_ones():

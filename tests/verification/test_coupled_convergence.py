@@ -64,12 +64,12 @@ def _check(name, reference, quantity, record_property):
 
 
 MESH_XFAIL = {
-    "flex_joint_angle_max": (
-        "the upper flex-joint angle (end tangent less the platform tilt, "
-        "docs/theory.md#flex-joint-angles) moves its maximum by +0.60 % from 60 to 120 elements "
-        "(0.050131 -> 0.050433 rad; 240: 0.050521, measured): the riser's response to the "
-        "wave-zone loads near the surface, not the angle definition (the chord over 27-36 m "
-        "below the top changes by +10 % from 60 to 120 elements there)"
+    "riser_bending_moment_max": (
+        "the largest bending moment sits at the node 2 m above the mean surface, 9 m below the "
+        "pinned upper flex joint, where the curvature varies on the bending boundary layer "
+        "sqrt(EI/T) = 4.9 m; the node's moment (EI/l) theta averages it over the two 9 m "
+        "elements: +5.3 % from 60 to 120 elements (28583 -> 30085 N m; 240: 30495, measured: "
+        "second-order convergence, docs/validation.md#stick-slip-and-convergence)"
     ),
 }
 

@@ -8,10 +8,8 @@ Sampling at 0.5 s would under-read a tension range by several per cent (up to
 6 % at 0.1 s), so the check can fail. The 0.1 s run is the default-suite paper run of
 ``tests/validation/test_coupled_paper.py`` (shared in-process cache).
 
-The bending-moment envelope and today's riser stress are taken on the stored samples until
-the coupled kernel computes them on every step: the moment is a strict xfail; the stress
-maximum of this run falls on a sample both grids share (t = 862.0 s, top element), so it
-agrees today without being step-exact.
+The bending-moment and von Mises stress maxima are taken on every solver step too (the
+kernel's envelopes), so they agree as the tension range does.
 """
 
 from __future__ import annotations
