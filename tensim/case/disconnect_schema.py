@@ -43,7 +43,11 @@ from tensim.case.types import (
 
 #: Criteria a disconnect case can state (docs/theory.md#disconnect-criteria), in the order
 #: ``disconnect_status`` reports the first failed one.
-CRITERIA = (
+Criterion = Literal[
+    "safe_clearance", "no_recontact", "no_compression", "stroke_margin", "no_cavitation", "collapse"
+]
+
+CRITERIA: tuple[Criterion, ...] = (
     "safe_clearance",
     "no_recontact",
     "no_compression",
@@ -51,9 +55,6 @@ CRITERIA = (
     "no_cavitation",
     "collapse",
 )
-Criterion = Literal[
-    "safe_clearance", "no_recontact", "no_compression", "stroke_margin", "no_cavitation", "collapse"
-]
 
 
 class SetDown(StrictModel):

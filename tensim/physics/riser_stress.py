@@ -35,8 +35,14 @@ kernels, one definition for both.
 from __future__ import annotations
 
 import math
+from typing import TypeVar
 
+import numpy as np
 from numba.extending import register_jitable
+from numpy.typing import NDArray
+
+#: A stress [Pa]: a number, or an array of them (elementwise).
+Stress = TypeVar("Stress", float, NDArray[np.float64])
 
 #: API RP 16Q (1993), Table 3.2, maximum recommended von Mises stress as a fraction of the
 #: yield stress, by riser operating mode (``riser.operating_mode``).
@@ -111,8 +117,9 @@ def von_mises(axial: float, hoop: float, radial: float) -> float:
 
 
 @register_jitable
-def fibre_von_mises_squared(axial: float, bending: float, hoop: float, radial: float) -> float:
-    """Square [Pa^2] of the largest von Mises stress around one fibre circle.
+def fibre_von_mises_squared(axial: Stress, bending: Stress, hoop: Stress, radial: Stress) -> Stress:
+    """Square [Pa^2] of the largest von Mises stress around one fibre circle (scalars in the
+    compiled loops, or arrays of the same shape elementwise).
 
     ``axial`` [Pa] the wall tension over the steel area, ``bending`` [Pa] the bending stress
     amplitude at the fibre's radius (``M r / I``, either sign), ``hoop`` and ``radial`` [Pa]

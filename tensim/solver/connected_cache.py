@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -85,7 +86,7 @@ def from_arrays(model: CoupledModel, arrays: dict[str, np.ndarray]) -> Connected
     """The connected state stored by :func:`to_arrays`, rebuilt on fresh inputs of ``model``
     (raises KeyError/ValueError when the layout does not match)."""
     ten = inputs.tensioner_inputs(model)
-    fresh = {
+    fresh: dict[str, Any] = {
         "tensioner": ten,
         "state": inputs.initial_state(model, ten),
         "work": inputs.workspace(model, ten.cyl_x.size),
