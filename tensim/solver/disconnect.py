@@ -241,8 +241,10 @@ def run_connected(
     connected: ConnectedState | None = None,
 ) -> ConnectedState:
     """The connected coupled run to ``stop_time`` [s]: from rest, or continuing ``connected``
-    (advanced in place). A set-down (docs/theory.md#tension-set-down) is applied over its
-    duration ending at ``stop_time`` when that window lies in the run."""
+    (advanced in place). A set-down (docs/theory.md#tension-set-down) lowers the pre-charge
+    over its duration ending at the release ``time`` or the ``settle_time``, where that window
+    lies in the run, and holds it after; the connected state cached before the window
+    (:func:`pre_release_time`) is therefore free of it."""
     case = model.case
     dc = case.disconnect
     assert dc is not None
@@ -259,19 +261,22 @@ def run_connected(
     function = imex_kernel.run_imex if compiled else imex_kernel.run_imex.py_func
     i_stop = int(round(stop_time / model.dt))
     down = dc.set_down
-    i_down = i_stop if down is None else int(round((stop_time - down.duration) / model.dt))
+    start = dc.time if dc.time is not None else dc.settle_time
+    assert start is not None
+    i_end = int(round(start / model.dt))  # the set-down ends at the release or settle time
+    i_down = i_end + 1 if down is None else int(round((start - down.duration) / model.dt))
     pa0 = _free_precharge(model)
     target = _set_down_pressure(model, down.tension) if down is not None else pa0
     started = wallclock.perf_counter()
     step = connected.step
     chunk = max(1, int(round(20.0 / model.dt)))
     while step < i_stop:
-        if step >= i_down:  # set-down: the pre-charge lowered linearly
+        if step >= i_down:  # set-down: the pre-charge lowered linearly, then held
             stop = min(step + 5, i_stop)
-            fraction = (stop - i_down) / max(i_stop - i_down, 1)
+            fraction = min((stop - i_down) / max(i_end - i_down, 1), 1.0)
             ten.gas[3] = pa0 + (target - pa0) * fraction
         else:
-            stop = min(step + chunk, i_down)
+            stop = min(step + chunk, i_down, i_stop)
         status, step, detail = function(win, pl, mo, rs, ten, st, wk, out, step, stop)
         if status != kernel.OK:
             raise RunError(

@@ -95,6 +95,6 @@ def test_an_unreadable_cache_file_is_recomputed(tmp_path: Path) -> None:
 def test_a_release_after_the_run_is_a_run_error() -> None:
     from tensim.errors import RunError
 
-    case = _case("solver.duration=30")  # the 90 deg phase after 20 s falls at 31.5 s
+    case = _case("solver.duration=25")  # the 90 deg phase after 20 s falls at 26.1 s
     with pytest.raises(RunError, match="lengthen solver.duration"):
         tensim.run(case)

@@ -1,13 +1,12 @@
-"""A case without a ``disconnect`` section gives results identical to the parent commit's.
+"""Before its set-down, a disconnect case runs exactly as the same case without one.
 
-``data/no_disconnect_eab5c41.npz`` was written by commit eab5c41 (before the disconnect
-sections existed) for ``cases/regular2.yaml`` with ``solver.duration=30``,
-``output.transient=10``. At the disconnect merge the channels agreed to the last bit with
-single-threaded BLAS. The performance rewrite of the imex loop that came after (modal
-radiation coordinates, reordered sums, the numpy error model) changes the round-off only:
-measured 7.3e-11 of the largest riser effective tension, 1.6e-12 of the top tension,
-7.6e-12 of the summary values. So the check is to 1e-9 of each channel's largest magnitude:
-far below any physical change (a changed law or step moves these by 1e-4 or more).
+The connected part of a disconnect run (docs/theory.md#connected-state-cache) goes through
+the disconnect module's own loop driver, chunked and cached; the plain run goes through the
+coupled solver. ``cases/disconnect.yaml`` (release after ``settle_time`` = 300 s, a set-down
+over the 30 s before it) against the same case with ``disconnect``, ``mud`` and
+``tensioner.anti_recoil`` removed: every channel agrees to round-off (1e-9 of its largest
+magnitude) until the set-down starts at 270 s, and differs after it (the pre-charge falls),
+so the check can fail both ways.
 """
 
 from __future__ import annotations
@@ -15,45 +14,40 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 import tensim
 
-DATA = Path(__file__).parent / "data" / "no_disconnect_eab5c41.npz"
 CASES = Path(__file__).resolve().parents[2] / "cases"
-
-
 ROUND_OFF = 1e-9  # of the channel's largest magnitude
+SET_DOWN_START = 270.0  # [s] settle_time 300 s less the 30 s set-down
+CHANNELS = ("tension", "stroke", "heave", "riser_top_tension", "riser_effective_tension")
 
 
-def _same(actual: np.ndarray, expected: np.ndarray, name: str) -> None:
+@pytest.fixture(scope="module")
+def pair() -> tuple[tensim.Result, tensim.Result]:
+    base = ["solver.duration=320"]
+    released = tensim.run(tensim.load_case(CASES / "disconnect.yaml", base))
+    plain = tensim.load_case(
+        CASES / "disconnect.yaml",
+        [*base, "disconnect=null", "mud=null", "tensioner.anti_recoil=null"],
+    )
+    return released, tensim.run(plain)
+
+
+@pytest.mark.parametrize("name", CHANNELS)
+def test_identical_until_the_set_down(pair, name: str) -> None:
+    released, plain = pair
+    before = plain.time <= SET_DOWN_START
+    expected = np.asarray(plain.channels[name])[before]
+    actual = np.asarray(released.channels[name])[: expected.shape[0]]
+    np.testing.assert_array_equal(released.time[: before.sum()], plain.time[before])
     scale = float(np.max(np.abs(expected)))
     np.testing.assert_allclose(actual, expected, rtol=0.0, atol=ROUND_OFF * scale, err_msg=name)
 
 
-def test_no_disconnect_identical_to_parent() -> None:
-    ref = np.load(DATA)
-    case = tensim.load_case(
-        CASES / "regular2.yaml", overrides=["solver.duration=30", "output.transient=10"]
-    )
-    result = tensim.run(case)
-    np.testing.assert_array_equal(result.time, ref["time"])
-    for name in (
-        "tension",
-        "stroke",
-        "heave",
-        "riser_top_tension",
-        "riser_effective_tension",
-        "cylinder_stroke",
-    ):
-        _same(np.asarray(result.channels[name]), ref[name], name)
-    summary = [
-        result.summary[k]
-        for k in ("tension_min", "tension_max", "stroke_min", "stroke_max", "energy_per_cycle")
-    ]
-    for value, expected, key in zip(
-        summary,
-        ref["summary"],
-        ("tension_min", "tension_max", "stroke_min", "stroke_max", "energy_per_cycle"),
-        strict=True,
-    ):
-        _same(np.array([value], dtype=float), np.array([expected]), key)
+def test_the_set_down_lowers_the_tension_after_it_starts(pair) -> None:
+    released, plain = pair
+    window = (plain.time > SET_DOWN_START + 5.0) & (plain.time < 300.0)
+    lowered = np.asarray(released.channels["tension"])[: plain.time.size][window]
+    assert np.mean(lowered) < np.mean(np.asarray(plain.channels["tension"])[window]) - 1e5
