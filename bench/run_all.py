@@ -162,10 +162,40 @@ def bench_sweep_scaling() -> str:
             subprocess.run(command, check=True, stdin=subprocess.DEVNULL)
             timings[workers] = time.perf_counter() - started
     rate = {w: 6 / t * 60 for w, t in timings.items()}
+    runs = [
+        [sys.executable, "-m", "tensim.cli", "run", str(CASES / "regular1.yaml"), "--quiet",
+         "--set", f"waves.period={period}"]
+        for period in range(8, 14)
+    ]  # fmt: skip
+    arithmetic = [[sys.executable, "-c", "s = 0\nfor i in range(40_000_000): s += i"]] * 6
     return (
         f"sweep of 6 regular1 points (1000 s each): {rate[1]:.1f} points/min with 1 worker, "
-        f"{rate[2]:.1f} with 2: speed-up {timings[1] / timings[2]:.2f}x (target >= 1.7x)"
+        f"{rate[2]:.1f} with 2: speed-up {timings[1] / timings[2]:.2f}x (target >= 1.7x); "
+        f"this machine's ceiling, measured now: the same 6 runs as separate `tensim run` "
+        f"processes {_process_speedup(runs):.2f}x, a pure-Python loop "
+        f"{_process_speedup(arithmetic):.2f}x"
     )
+
+
+def _process_speedup(commands: list[list[str]]) -> float:
+    """Throughput of ``commands`` two processes at a time over one at a time [-]."""
+
+    def elapsed(parallel: int) -> float:
+        with tempfile.TemporaryDirectory() as out:
+            started = time.perf_counter()
+            pending = list(commands)
+            running: list[subprocess.Popen[bytes]] = []
+            while pending or running:
+                while pending and len(running) < parallel:
+                    command = pending.pop()
+                    if "run" in command:
+                        command = [*command, "--out", str(Path(out) / str(len(pending)))]
+                    running.append(subprocess.Popen(command, stdin=subprocess.DEVNULL))
+                running[0].wait()
+                running = [p for p in running if p.poll() is None]
+            return time.perf_counter() - started
+
+    return elapsed(1) / elapsed(2)
 
 
 def bench_first_run_compile() -> str:
