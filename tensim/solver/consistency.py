@@ -52,7 +52,7 @@ def riser_span_problems(case: Case, tensioner: Tensioner, riser: RiserModel) -> 
     ``rd_min = rd0 - (s0 + stroke_limit)``. Accepted: ``0 < rd_min <= 2 stroke_limit`` (the
     top never rises above the connection, and a full stroke spans what is left).
     """
-    from tensim.physics.riser_statics import riser_statics
+    from tensim.solver.coupled_model import cached_riser_statics
 
     assert case.riser is not None and case.tensioner is not None
     env, section = case.environment, case.riser
@@ -66,7 +66,7 @@ def riser_span_problems(case: Case, tensioner: Tensioner, riser: RiserModel) -> 
             f"cannot hold the riser's submerged weight {weight / 1e6:.4f} MN"
         ]
     try:
-        _, z, _ = riser_statics(riser, tension, 0.0)
+        _, z = cached_riser_statics(source, riser, tension, 0.0)
         stretch = float(z[-1] - riser.node_z[-1])
     except ValueError:  # no converged shape (e.g. a riser far too short): bound the stretch
         stretch = tension * section.length / float(riser.axial_stiffness.min())

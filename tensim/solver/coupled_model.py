@@ -336,7 +336,7 @@ def _failed_state(
     )
 
 
-def _riser_statics(
+def cached_riser_statics(
     source: str, riser: RiserModel, tension: float, top_x: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """:func:`riser_statics` (x, z) [m] through the case's cache (tensim.model.cached)."""
@@ -373,7 +373,7 @@ def _static_state(
     tension = intact_tension
     offset = _platform_equilibrium(platform, constant, mooring, tension, connection, np.zeros(6))
     top_x = connection_horizontal(offset, connection, d)
-    x, z = _riser_statics(source, riser, float(tension), float(top_x))
+    x, z = cached_riser_statics(source, riser, float(tension), float(top_x))
     reference = (connection_height(offset, connection) - float(z[-1]), tensioner.operating_stroke)
     stroke = tensioner.operating_stroke
     if tensioner.n_failed:
