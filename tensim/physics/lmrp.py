@@ -11,6 +11,8 @@ with a stiff contact ``k (-delta) - c v`` (never pulling).
 
 from __future__ import annotations
 
+from numba.extending import register_jitable
+
 
 def lmrp_properties(mass, volume, added_mass, submerged_weight, rho_w, g):
     """(added mass [kg], submerged weight [N]) from the case values (None: derived).
@@ -24,11 +26,13 @@ def lmrp_properties(mass, volume, added_mass, submerged_weight, rho_w, g):
     return float(added), float(weight)
 
 
+@register_jitable
 def drag_force_raw(v, rho_w, cd, area):
     """Vertical form drag [N] at velocity v [m/s]: ``-1/2 rho_w C_d A |v| v``."""
     return -0.5 * rho_w * cd * area * abs(v) * v
 
 
+@register_jitable
 def contact_force_raw(clearance, v, stiffness, damping):
     """BOP contact force on the LMRP [N, up]: ``max(k (-delta) - c v, 0)`` for delta < 0."""
     if clearance >= 0.0:
@@ -36,6 +40,7 @@ def contact_force_raw(clearance, v, stiffness, damping):
     return max(-stiffness * clearance - damping * v, 0.0)
 
 
+@register_jitable
 def release_factor_raw(t, t_release, ramp):
     """Fraction of the wellhead reaction still acting at t [s]: 1 before release, linear to 0
     over ``ramp`` [s] (0: sudden)."""

@@ -42,6 +42,7 @@ def darcy_factor_raw(reynolds, constant):
     return 8.0 * ((8.0 / reynolds) ** 12 + (a + b) ** -1.5) ** (1.0 / 12.0)
 
 
+@register_jitable
 def wall_force_raw(w_rel, rho, diameter, length, viscosity, constant):
     """Wall friction on a column length [N] against the relative velocity w_rel [m/s]:
     ``-f_D/8 rho |w_r| w_r pi d l`` (on the column; the pipe takes the opposite)."""
@@ -50,6 +51,7 @@ def wall_force_raw(w_rel, rho, diameter, length, viscosity, constant):
     return -f / 8.0 * rho * abs(w_rel) * w_rel * math.pi * diameter * length
 
 
+@register_jitable
 def exit_force_raw(w_rel, rho, area, k_exit):
     """Exit-loss force on the column [N, up]: ``K rho w_r^2 A / 2`` for outflow (w_r < 0)."""
     if w_rel >= 0.0:
@@ -57,6 +59,7 @@ def exit_force_raw(w_rel, rho, area, k_exit):
     return 0.5 * k_exit * rho * w_rel * w_rel * area
 
 
+@register_jitable
 def inflow_force_raw(w_rel, w, rho_w, area):
     """Momentum of sea water entering at rest [N]: ``-rho_w A w_r w`` for inflow (w_r > 0)."""
     if w_rel <= 0.0:
@@ -64,12 +67,20 @@ def inflow_force_raw(w_rel, w, rho_w, area):
     return -rho_w * area * w_rel * w
 
 
+@register_jitable
+def column_mass_raw(area, rho_m, h_m, rho_w, h_s):
+    """Mass of the column [kg]: ``A (rho_m h_m + rho_w h_s)``."""
+    return area * (rho_m * h_m + rho_w * h_s)
+
+
+@register_jitable
 def column_drive_raw(area, g, rho_w, depth, rho_m, h_m, h_s):
     """Net pressure and gravity force on the column [N, up]:
     ``A [rho_w g D - g (rho_m h_m + rho_w h_s)]`` (free level at atmospheric pressure)."""
     return area * (rho_w * g * depth - g * (rho_m * h_m + rho_w * h_s))
 
 
+@register_jitable
 def column_lengths_raw(h_m, h_s, dh):
     """(mud, sea water) lengths [m] after the column length changes by dh [m]: outflow
     (dh < 0) takes the sea water first, then mud; inflow (dh > 0) adds sea water."""
@@ -102,12 +113,13 @@ def first_stop(length, depth, rho_m, rho_w):
     return 0.5 * (lo + hi)
 
 
+@register_jitable
 def column_energy_raw(area, g, rho_w, rho_m, z_exit, h_m, h_s, w):
     """Kinetic plus potential energy of the column [J]
     (docs/theory.md#energy-balance-of-the-release):
     ``1/2 m w^2 + g A [rho_w (z_e h_s + h_s^2/2) + rho_m ((z_e + h_s) h_m + h_m^2/2)]``, sea
     water of length h_s [m] above the exit at height z_e [m], mud of length h_m above it."""
-    mass = area * (rho_m * h_m + rho_w * h_s)
+    mass = column_mass_raw(area, rho_m, h_m, rho_w, h_s)
     potential = rho_w * (z_exit * h_s + 0.5 * h_s * h_s)
     potential += rho_m * ((z_exit + h_s) * h_m + 0.5 * h_m * h_m)
     return 0.5 * mass * w * w + g * area * potential

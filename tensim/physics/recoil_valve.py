@@ -20,7 +20,10 @@ from __future__ import annotations
 
 import math
 
+from numba.extending import register_jitable
 
+
+@register_jitable
 def valve_area_raw(t, t_trigger, lag, closing_time, open_area, min_area):
     """Valve area [m2] at time t [s]: ``open_area`` until ``t_trigger + lag``, then linear to
     ``min_area`` over ``closing_time`` [s]. ``t_trigger = inf``: not triggered (open)."""
@@ -42,6 +45,7 @@ def line_pressure_drop_raw(q, rho, k, area):
     return k * rho * q * abs(q) / (2.0 * area * area)
 
 
+@register_jitable
 def valve_coefficient_raw(ar, rho, cd, area, k_line, line_area):
     """Coefficient ``c`` [N s2/m2] of the cylinder force ``c v |v|`` (module docstring)."""
     inverse = 1.0 / (cd * cd * area * area)
@@ -50,6 +54,7 @@ def valve_coefficient_raw(ar, rho, cd, area, k_line, line_area):
     return 0.5 * rho * ar**3 * inverse
 
 
+@register_jitable
 def valve_force_raw(v, c, cap):
     """Valve force on one cylinder's tension [N] and its slope dF/dv [N s/m].
 
@@ -62,6 +67,14 @@ def valve_force_raw(v, c, cap):
     return force, 2.0 * c * abs(v)
 
 
+@register_jitable
+def valve_cap_raw(ar, p_gas, floor):
+    """Largest recoil-side valve force of one cylinder [N]: ``A_r max(p_gas - p_floor, 0)``
+    (the rod side at the cavitation floor)."""
+    return ar * max(p_gas - floor, 0.0)
+
+
+@register_jitable
 def rod_side_pressure_raw(p_gas, dp, floor):
     """Rod-side pressure [Pa]: gas pressure minus the valve and line drop, at least the floor."""
     return max(p_gas - dp, floor)

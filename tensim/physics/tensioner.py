@@ -25,10 +25,12 @@ from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
+from numba.extending import register_jitable
 
 Model = Literal["hysteretic", "nonlinear", "linear"]
 
 
+@register_jitable
 def hp_pressure_raw(s, ar, va0, pa0, k):
     """High-pressure gas pressure [Pa]: ``PA0 (1 - Ar s / VA0)^-k``."""
     return pa0 * (1.0 - ar * s / va0) ** (-k)
@@ -39,6 +41,7 @@ def lp_pressure_raw(s, ap, vb0, pb0, k):
     return pb0 * (1.0 + ap * s / vb0) ** (-k)
 
 
+@register_jitable
 def gas_energy_raw(s, ar, ap, va0, pa0, vb0, pb0, k):
     """Internal energy of one cylinder's adiabatic HP and LP gas [J] at stroke s [m]:
     ``p V / (k - 1)`` of each, ``V_A = VA0 - Ar s``, ``V_B = VB0 + Ap s``; its derivative in s
@@ -48,11 +51,13 @@ def gas_energy_raw(s, ar, ap, va0, pa0, vb0, pb0, k):
     return (pa0 * va0**k * va ** (1.0 - k) + pb0 * vb0**k * vb ** (1.0 - k)) / (k - 1.0)
 
 
+@register_jitable
 def hydraulic_force_raw(s, ar, ap, va0, pa0, vb0, pb0, k):
     """Gas force of one cylinder [N] (Eq. 7): ``PA Ar - PB Ap`` (self-contained for numba)."""
     return pa0 * (1.0 - ar * s / va0) ** (-k) * ar - pb0 * (1.0 + ap * s / vb0) ** (-k) * ap
 
 
+@register_jitable
 def hydraulic_stiffness_raw(s, ar, ap, va0, pa0, vb0, pb0, k):
     """``dF_hyd/ds`` of one cylinder [N/m]."""
     hp = k * pa0 * ar * ar / va0 * (1.0 - ar * s / va0) ** (-k - 1.0)
@@ -75,6 +80,14 @@ def pressure_friction_raw(v, fs):
     return fs * np.sign(v)
 
 
+@register_jitable
+def gas_margins_raw(s, ar, ap, va0, vb0):
+    """Relative gas volumes ``(1 - Ar s / VA0, 1 + Ap s / VB0)`` [-] at stroke s [m]; both
+    must stay > 0."""
+    return 1.0 - ar * s / va0, 1.0 + ap * s / vb0
+
+
+@register_jitable
 def end_stop_raw(s, v, limit, stiffness, damping):
     """End-stop force [N] beyond ``|s| > limit``: spring-damper that only pushes.
 
@@ -241,10 +254,12 @@ class Tensioner:
     # --- checks ------------------------------------------------------------------------
     def gas_margins(self, s: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
         """Relative gas volumes ``1 - Ar s/VA0`` and ``1 + Ap s/VB0``; both must stay > 0."""
-        s = np.asarray(s, dtype=float)
-        return (
-            1.0 - self.rod_annulus_area * s / self.hp_volume,
-            1.0 + self.piston_area * s / self.lp_volume,
+        return gas_margins_raw(
+            np.asarray(s, dtype=float),
+            self.rod_annulus_area,
+            self.piston_area,
+            self.hp_volume,
+            self.lp_volume,
         )
 
     @property
