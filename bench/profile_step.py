@@ -52,8 +52,11 @@ def _parts():
     from tensim.physics.riser import axial_forces_into, bending_forces_into
     from tensim.physics.riser_hydro import hydro_loads_into
     from tensim.solver import imex_kernel as k
-    from tensim.solver.coupled_kernel import _statistics
     from tensim.solver.imex_axial import implicit_axial_solve
+    from tensim.solver.imex_platform import platform_step
+    from tensim.solver.imex_riser import ring_update, slow_riser_loads
+    from tensim.solver.loop_statistics import accumulate_statistics
+    from tensim.solver.loop_tables import interp_2d, interp_3d, modal_radiation_step
     from tensim.solver.platform_kernel import _loads_into
 
     njit = _loop  # as the loop itself: no reference counting (tensim/solver/imex_kernel.py)
@@ -83,7 +86,7 @@ def _parts():
     @njit
     def kinematics(n, rs, wk, t):
         for i in range(n):
-            k._interp_3d(rs.fluid, (t + 1e-6 * i) / rs.load_dt, wk.kin)
+            interp_3d(rs.fluid, (t + 1e-6 * i) / rs.load_dt, wk.kin)
 
     @njit
     def morison(n, rs, st, wk):
@@ -96,7 +99,7 @@ def _parts():
     @njit
     def slow(n, rs, st, wk, t, h):
         for _ in range(n):
-            k._slow_riser_loads(rs, st, wk, t, h, 0.5 * math.pi)
+            slow_riser_loads(rs, st, wk, t, h, 0.5 * math.pi)
 
     @njit
     def mooring(n, mo, st, wk):
@@ -110,8 +113,8 @@ def _parts():
     def hull(n, pl, st, wk, t):
         for _ in range(n):
             hh = t / pl.half_dt
-            k._interp_2d(pl.exc, hh, wk.fexc)
-            k._interp_3d(pl.ufl, hh, wk.uhull)
+            interp_2d(pl.exc, hh, wk.fexc)
+            interp_3d(pl.ufl, hh, wk.uhull)
             _loads_into(
                 st.x, st.v, wk.fexc, wk.uhull, pl.stiffness, pl.fconst, pl.blin, pl.bquad,
                 pl.pos, pl.area, pl.cd, pl.mask, pl.rho, wk.f_total,
@@ -121,13 +124,13 @@ def _parts():
     def radiation(n, pl, st, saved, wk, f):
         for _ in range(n):
             _restore(st, saved)
-            k._modal_radiation_step(pl, st.zr, wk.zwork, st.v, f)
+            modal_radiation_step(pl, st.zr, wk.zwork, st.v, f)
 
     @njit
     def platform(n, pl, mo, ten, st, saved, wk, t, h, tension):
         for _ in range(n):
             _restore(st, saved)
-            k._platform_step(pl, mo, ten, st, wk, t, h, tension, 0.0, pl.connection[2])
+            platform_step(pl, mo, ten, st, wk, t, h, tension, 0.0, pl.connection[2])
 
     @njit
     def axial_solve(n, rs, st, wk, h):
@@ -142,7 +145,7 @@ def _parts():
     def ring(n, rs, ten, st, saved, wk, h):
         for _ in range(n):
             _restore(st, saved)
-            k._ring_update(st, wk, rs, ten, h, 0.0, 0.0)
+            ring_update(st, wk, rs, ten, h, 0.0, 0.0, False, None)
 
     @njit
     def tensioner(n, step, win, pl, ten, st, saved, wk, out):
@@ -153,7 +156,7 @@ def _parts():
     @njit
     def statistics(n, step, win, rs, ten, st, wk, out):
         for _ in range(n):
-            _statistics(
+            accumulate_statistics(
                 out.stats, True, 6e6, -3.0, 6.3, 6e6, 5e6, wk.moor_t, 0.01, 0.01, 0.01,
                 st.stuck_cyl, ten.active, ten.n_active,
             )  # fmt: skip
@@ -168,7 +171,7 @@ def _parts():
     @njit
     def sample(n, st, wk, rs, ten, out):
         for _ in range(n):
-            k._sample(0, st, wk, rs, ten, out, 0.5 * math.pi, 6.3, 0.0, 0.0, 5e6)
+            k.write_sample(0, st, wk, rs, ten, out, 0.5 * math.pi, 6.3, 0.0, 0.0, 5e6)
 
     return locals()
 

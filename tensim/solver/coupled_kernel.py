@@ -33,13 +33,12 @@ from tensim.physics.mooring import mooring_force_into
 from tensim.physics.riser import element_tension, internal_forces_into
 from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_hydro import hydro_loads_into
-from tensim.physics.tensioner import end_stop_raw, hydraulic_force_raw
-from tensim.physics.tensioner_friction import (
-    pressure_friction,
-    static_friction_bound_raw,
-    stribeck_friction,
-    viscous_friction,
-)
+from tensim.physics.tensioner import end_stop_raw
+from tensim.physics.tensioner_friction import static_friction_bound_raw
+from tensim.solver.cylinders import friction_parts, gas_force, gas_volume_lost
+from tensim.solver.euler_axial import implicit_axial_damping
+from tensim.solver.loop_statistics import accumulate_statistics, minmax
+from tensim.solver.loop_tables import interp_rows, radiation_step
 from tensim.solver.platform_kernel import _loads
 from tensim.solver.stick_slip import ring_step
 
@@ -104,205 +103,7 @@ OK, NOT_FINITE, GAS_VOLUME, END_STOP_TRAVEL, MOORING_TABLE = 0, 1, 2, 3, 4
 
 
 @njit(cache=True, error_model="numpy")
-def _interp_into(table: np.ndarray, position: float, out: np.ndarray) -> None:
-    """Row-linear interpolation of ``table`` (n, ...) at fractional index ``position``,
-    written into ``out`` (the shape of one row); the last row holds beyond the end."""
-    i = int(position)
-    f = position - i
-    if i >= table.shape[0] - 1:
-        i, f = table.shape[0] - 2, 1.0
-    a = table[i].ravel()
-    b = table[i + 1].ravel()
-    flat = out.ravel()
-    for k in range(flat.size):
-        flat[k] = (1.0 - f) * a[k] + f * b[k]
-
-
-@njit(cache=True, error_model="numpy")
-def _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, work, v, force):  # noqa: ANN001, ANN202
-    """Block state-space radiation: ``z_b = Phi_b z_b + Gamma_b v_j`` per (i, j) entry, then
-    ``force_i -= C_b z_b``; each block drives one force DOF from one velocity DOF."""
-    for b in range(block_in.size):
-        s0, s1, j = block_start[b], block_start[b + 1], block_in[b]
-        for r in range(s0, s1):
-            acc = gamma[r, j] * v[j]
-            for c in range(s0, s1):
-                acc += phi[r, c] * zr[c]
-            work[r] = acc
-        i = block_out[b]
-        acc = 0.0
-        for r in range(s0, s1):
-            zr[r] = work[r]
-            acc += cr[i, r] * zr[r]
-        force[i] -= acc
-
-
-@njit(cache=True, error_model="numpy")
-def _implicit_axial_damping(
-    vx,
-    vz,
-    rx,
-    rz,
-    gx,
-    gz,
-    dt,
-    node_mass,
-    added_mass,
-    axial_damping,  # noqa: ANN001, ANN202
-    w_inv,
-    g,
-):
-    """Interior riser velocities with the axial dashpots implicit (block-tridiagonal solve).
-
-    ``(M_i + dt (D_i + D_{i-1})) v_i - dt D_i v_{i+1} - dt D_{i-1} v_{i-1} = M_i v_i + dt g_i``
-    with ``D_j = c_j t_j t_j^T`` of element j, the wellhead fixed and the top node's
-    velocity lagged (its own update follows); ``g`` the explicit forces. The node mass
-    ``M_i = m I + m_a (I - n n^T)`` takes the added mass normal to the current node tangent
-    (the mean direction of the adjacent elements), updated every step. Block Thomas
-    algorithm on 2x2 blocks; ``w_inv`` (N+1, 2, 2) and ``g`` (N+1, 2) are work arrays.
-    """
-    top = rx.size - 1
-    for i in range(1, top):
-        # element below (i-1) and above (i) dashpot matrices
-        dxl, dzl = rx[i] - rx[i - 1], rz[i] - rz[i - 1]
-        ll = dxl * dxl + dzl * dzl
-        cl = dt * axial_damping[i - 1] / ll
-        lxx, lxz, lzz = cl * dxl * dxl, cl * dxl * dzl, cl * dzl * dzl
-        dxu, dzu = rx[i + 1] - rx[i], rz[i + 1] - rz[i]
-        lu = dxu * dxu + dzu * dzu
-        cu = dt * axial_damping[i] / lu
-        uxx, uxz, uzz = cu * dxu * dxu, cu * dxu * dzu, cu * dzu * dzu
-        tx = dxl / math.sqrt(ll) + dxu / math.sqrt(lu)
-        tz = dzl / math.sqrt(ll) + dzu / math.sqrt(lu)
-        tn = tx * tx + tz * tz
-        m, ma = node_mass[i], added_mass[i]
-        m00 = m + ma * (1.0 - tx * tx / tn)
-        m01 = -ma * tx * tz / tn
-        m11 = m + ma * (1.0 - tz * tz / tn)
-        r0 = m00 * vx[i] + m01 * vz[i] + dt * gx[i]
-        r1 = m01 * vx[i] + m11 * vz[i] + dt * gz[i]
-        a00 = m00 + lxx + uxx
-        a01 = m01 + lxz + uxz
-        a10 = m01 + lxz + uxz
-        a11 = m11 + lzz + uzz
-        if i == top - 1:  # the top node's (lagged) velocity moves to the right side
-            r0 += uxx * vx[top] + uxz * vz[top]
-            r1 += uxz * vx[top] + uzz * vz[top]
-        if i > 1:  # eliminate v_{i-1}: lower block L = -D_{i-1} dt, upper of i-1 = -D_{i-1} dt
-            k00 = -(lxx * w_inv[i - 1, 0, 0] + lxz * w_inv[i - 1, 1, 0])
-            k01 = -(lxx * w_inv[i - 1, 0, 1] + lxz * w_inv[i - 1, 1, 1])
-            k10 = -(lxz * w_inv[i - 1, 0, 0] + lzz * w_inv[i - 1, 1, 0])
-            k11 = -(lxz * w_inv[i - 1, 0, 1] + lzz * w_inv[i - 1, 1, 1])
-            a00 += k00 * lxx + k01 * lxz
-            a01 += k00 * lxz + k01 * lzz
-            a10 += k10 * lxx + k11 * lxz
-            a11 += k10 * lxz + k11 * lzz
-            r0 -= k00 * g[i - 1, 0] + k01 * g[i - 1, 1]
-            r1 -= k10 * g[i - 1, 0] + k11 * g[i - 1, 1]
-        det = a00 * a11 - a01 * a10
-        w_inv[i, 0, 0], w_inv[i, 0, 1] = a11 / det, -a01 / det
-        w_inv[i, 1, 0], w_inv[i, 1, 1] = -a10 / det, a00 / det
-        g[i, 0], g[i, 1] = r0, r1
-    next_x, next_z = 0.0, 0.0
-    for i in range(top - 1, 0, -1):
-        r0, r1 = g[i, 0], g[i, 1]
-        if i < top - 1:  # upper block of i is -dt D_i: subtract it times v_{i+1}
-            dxu, dzu = rx[i + 1] - rx[i], rz[i + 1] - rz[i]
-            cu = dt * axial_damping[i] / (dxu * dxu + dzu * dzu)
-            r0 += cu * dxu * (dxu * next_x + dzu * next_z)
-            r1 += cu * dzu * (dxu * next_x + dzu * next_z)
-        vx[i] = w_inv[i, 0, 0] * r0 + w_inv[i, 0, 1] * r1
-        vz[i] = w_inv[i, 1, 0] * r0 + w_inv[i, 1, 1] * r1
-        next_x, next_z = vx[i], vz[i]
-
-
-_hydraulic_force = njit(cache=True)(hydraulic_force_raw)
-
-
-@njit(cache=True, error_model="numpy")
-def _gas_force(s, gas, linear, f_lin, k_lin, s_lin):  # noqa: ANN001, ANN202
-    """Gas force of one cylinder [N]: Eq. (7) (``gas`` = Ar, Ap, VA0, PA0, VB0, PB0, k), or
-    the tangent ``f_lin + k_lin (s - s_lin)`` of the ``linear`` model."""
-    if linear:
-        return f_lin + k_lin * (s - s_lin)
-    return _hydraulic_force(s, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6])
-
-
-#: The end-stop law of one cylinder [N] (:func:`tensim.physics.tensioner.end_stop_raw`).
-_end_stop = njit(cache=True, error_model="numpy")(end_stop_raw)
-
-
-@njit(cache=True, error_model="numpy")
-def _friction_parts(friction, v, stuck, fs, fc, vl, kv, av, stribeck, viscous, pressure):  # noqa: ANN001, ANN202
-    """(Stribeck, viscous, pressure) split of one cylinder's friction [N].
-
-    Slipping: each part of Eq. (5) at the stroke rate (the laws of
-    :mod:`tensim.physics.tensioner`). Stuck: the constraint force split between the rest
-    parts that are on (Stribeck Fs and pressure Fs, equal shares).
-    """
-    if stuck:
-        parts = (1.0 if stribeck else 0.0) + (1.0 if pressure else 0.0)
-        if parts == 0.0:
-            return 0.0, 0.0, 0.0
-        share = friction / parts
-        return (share if stribeck else 0.0), 0.0, (share if pressure else 0.0)
-    a = stribeck_friction(v, fs, fc, vl) if stribeck else 0.0
-    b = viscous_friction(v, kv, av) if viscous else 0.0
-    c = pressure_friction(v, fs) if pressure else 0.0
-    return a, b, c
-
-
-@njit(cache=True, error_model="numpy")
-def _minmax(stats, i_min, value):  # noqa: ANN001, ANN202
-    if value < stats[i_min]:
-        stats[i_min] = value
-    if value > stats[i_min + 1]:
-        stats[i_min + 1] = value
-
-
-@njit(cache=True, error_model="numpy")
-def _statistics(
-    stats,
-    first_half,
-    tension,
-    stroke,
-    rd,
-    top_t,
-    bottom_t,
-    moor_t,
-    flex_upper,  # noqa: ANN001, ANN202
-    flex_lower,
-    top_angle,
-    stuck_cyl,
-    active,
-    n_active,
-):
-    """Accumulate one step of the statistics window into ``stats`` (layout :data:`STATS`)."""
-    _minmax(stats, 0, tension)
-    stats[2] += tension
-    stats[3] += tension * tension
-    stats[4] += 1.0
-    _minmax(stats, 5, stroke)
-    _minmax(stats, 7, rd)
-    _minmax(stats, 9, top_t)
-    _minmax(stats, 11, bottom_t)
-    for m in range(moor_t.size):
-        stats[13] = max(stats[13], moor_t[m])
-    stats[14] = max(stats[14], abs(flex_upper))
-    stats[15] = max(stats[15], abs(flex_lower))
-    _minmax(stats, 16 if first_half else 18, tension)
-    n_stuck = 0.0
-    for k in range(active.size):
-        if active[k] and stuck_cyl[k]:
-            n_stuck += 1.0
-    stats[22] += n_stuck / n_active
-    stats[23] += stroke
-    stats[24] += stroke * stroke
-    _minmax(stats, 25, top_angle)
-
-
-@njit(cache=True, error_model="numpy")
-def run_kernel(  # noqa: PLR0913, PLR0915
+def run_kernel(
     n_steps,
     dt,
     stride,
@@ -391,7 +192,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     stats,
     events,
     stop_events,
-):  # noqa: ANN001, ANN201
+):
     """The coupled loop (module docstring). Returns (status, step, detail)."""
     nn = rx.size
     top = nn - 1
@@ -436,7 +237,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
     ring_work = np.zeros(3 * n_cyl)
     for k in range(n_cyl):
         if active[k]:
-            hyd_cyl[k] = _gas_force(s_cyl[k], gas, linear, f_lin, k_lin, s_lin)
+            hyd_cyl[k] = gas_force(s_cyl[k], gas, linear, f_lin, k_lin, s_lin)
             tens_cyl[k] = hyd_cyl[k]
     stroke = s_ref + (x[2] + x[3] * cy - x[4] * cx + cz - rz[top]) - rd_ref
     rate = 0.0
@@ -472,7 +273,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             theta,
             theta_rate,
         )
-        _interp_into(fluid, t / load_dt, kin)
+        interp_rows(fluid, t / load_dt, kin)
         for i in range(nn):
             hx[i] = -fx[i]
             hz[i] = -fz[i]
@@ -524,8 +325,8 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             for k in range(n_cyl):
                 out_cylinder[j, k] = s_cyl[k] if active[k] else np.nan
                 if active[k]:
-                    es += _end_stop(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
-                    a, b, c = _friction_parts(
+                    es += end_stop_raw(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
+                    a, b, c = friction_parts(
                         fric_cyl[k],
                         rate_cyl[k],
                         stuck_cyl[k],
@@ -549,7 +350,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
                 out_moment[j, e] = bend_stiffness[e] * theta[e]
             out_tension[j] = element_tension(rx, rz, vx, vz, rest_length, ea, axial_damping)
         if step >= i_stats:
-            _statistics(
+            accumulate_statistics(
                 stats,
                 step < i_half,
                 tension,
@@ -569,8 +370,8 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             break
         # ---- platform step ----
         h = t / half_dt
-        _interp_into(exc, h, fexc)
-        _interp_into(ufl, h, uhull)
+        interp_rows(exc, h, fexc)
+        interp_rows(ufl, h, uhull)
         f = _loads(x, v, fexc, uhull, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho)
         for k in range(6):
             restoring = 0.0
@@ -591,7 +392,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         f[5] += cx * fyp - cy * fxp
         for k in range(6):
             f_rad[k] = -f[k]
-        _radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, zwork, v, f)
+        radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, zwork, v, f)
         for k in range(6):
             f_rad[k] += f[k]
         for k in range(6):
@@ -608,7 +409,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             vz_old[i] = vz[i]
         for i in range(1, top):
             fz[i] -= node_weight[i]
-        _implicit_axial_damping(
+        implicit_axial_damping(
             vx, vz, rx, rz, fx, fz, dt, node_mass, added_mass, axial_damping, w_inv, g_work
         )
         for i in range(1, top):
@@ -624,7 +425,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             vconn_cyl[k] = v[2] + v[3] * cyl_y[k] - v[4] * cyl_x[k]
             hyd_cyl[k] = 0.0
             if active[k]:
-                hyd_cyl[k] = _gas_force(s_cyl[k], gas, linear, f_lin, k_lin, s_lin) + _end_stop(
+                hyd_cyl[k] = gas_force(s_cyl[k], gas, linear, f_lin, k_lin, s_lin) + end_stop_raw(
                     s_cyl[k], rate_cyl[k], limit, es_k, es_c
                 )
                 hyd_force += hyd_cyl[k]
@@ -686,8 +487,8 @@ def run_kernel(  # noqa: PLR0913, PLR0915
             if newly_stuck:
                 onset_tension = tension + onset_shift
                 onset_time = t + dt
-                _minmax(stats, 0, onset_tension)
-                _minmax(stats, 16 if step + 1 < i_half else 18, onset_tension)
+                minmax(stats, 0, onset_tension)
+                minmax(stats, 16 if step + 1 < i_half else 18, onset_tension)
                 stats[28] += 1.0
             if was_stuck and not any_stuck and n_events < events.shape[0] and onset_time > 0.0:
                 events[n_events, 0] = onset_time
@@ -730,7 +531,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         stop_force = 0.0
         for k in range(n_cyl):
             if active[k]:
-                stop_force += _end_stop(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
+                stop_force += end_stop_raw(s_cyl[k], rate_cyl[k], limit, es_k, es_c)
         if contact and not in_contact and n_stop < stop_events.shape[0]:
             stop_events[n_stop, 0] = t + dt
             stop_events[n_stop, 1] = extreme
@@ -746,7 +547,7 @@ def run_kernel(  # noqa: PLR0913, PLR0915
         # ---- failure checks ----
         if not (math.isfinite(stroke) and math.isfinite(x[2]) and math.isfinite(rz[top // 2])):
             return NOT_FINITE, step + 1, stroke
-        if 1.0 - gas[0] * extreme / gas[2] <= 0.0 or 1.0 + gas[1] * extreme / gas[4] <= 0.0:
+        if gas_volume_lost(extreme, gas):
             return GAS_VOLUME, step + 1, extreme
         if abs(extreme) > limit + travel:
             return END_STOP_TRAVEL, step + 1, extreme

@@ -22,6 +22,7 @@ from tensim.physics.riser_stress import (
 from tensim.solver import coupled_kernel as reference
 from tensim.solver import imex_kernel as kernel
 from tensim.solver.coupled_model import CoupledModel, cylinder_arguments
+from tensim.solver.cylinders import hydraulic
 from tensim.solver.radiation_modal import modal_step
 from tensim.solver.stick_slip import friction_arguments, gas_arguments
 
@@ -408,7 +409,7 @@ def initial_state(model: CoupledModel, ten: Tensioner) -> State:
     hyd = np.zeros(n_cyl)
     for k in range(n_cyl):
         if ten.active[k]:
-            hyd[k] = kernel._hydraulic(ten, s_cyl[k], 0.0)
+            hyd[k] = hydraulic(ten, s_cyl[k], 0.0)
     scalar = np.zeros(kernel.N_SCALARS)
     x = model.platform_offset.copy()
     cx, cy, cz = model.connection

@@ -33,28 +33,23 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from tensim.physics.mooring import mooring_force_into
-from tensim.physics.riser import axial_forces_into, bending_forces_into
+from tensim.physics.riser import bending_forces_into
 from tensim.physics.riser_angles import flex_joint_angles
-from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.physics.riser_stress import fibre_von_mises_squared
+from tensim.physics.tensioner import end_stop_raw
 from tensim.physics.tensioner_friction import static_friction_bound_raw
-from tensim.solver.coupled_kernel import (
-    END_STOP_TRAVEL,
-    GAS_VOLUME,
-    MOORING_TABLE,
-    NOT_FINITE,
-    OK,
-    _end_stop,
-    _friction_parts,
-    _gas_force,
-    _minmax,
-    _statistics,
+from tensim.solver.coupled_kernel import END_STOP_TRAVEL, GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK
+from tensim.solver.cylinders import (
+    cylinder_strokes,
+    extreme_stroke,
+    friction_parts,
+    gas_volume_lost,
+    hydraulic,
+    same_cylinder,
 )
-from tensim.solver.imex_axial import implicit_axial_solve
-from tensim.solver.imex_tables import _interp_2d, _interp_3d, _modal_radiation_step
-from tensim.solver.platform_kernel import _loads_into
-from tensim.solver.stick_slip import ring_step
+from tensim.solver.imex_platform import connection_motion, platform_step, platform_tilt
+from tensim.solver.imex_riser import axial_state, ring_update, slow_riser_loads
+from tensim.solver.loop_statistics import accumulate_statistics, minmax
 
 #: The loop entry is compiled without numba's reference counting: its arrays belong to the
 #: caller, nothing in the loop allocates, and the atomic increments and decrements of the
@@ -74,170 +69,7 @@ N_STATS = 39
 
 
 @njit(cache=True, error_model="numpy")
-def _tilt(x, d):
-    return x[4] * d[0] - x[3] * d[1]
-
-
-@njit(cache=True, error_model="numpy")
-def _cylinder_strokes(x, top_z, ten, connection, s_cyl):
-    """Stroke of each cylinder [m]; returns the stroke and relative displacement [m] at the
-    moonpool centre."""
-    cz = connection[2]
-    for k in range(s_cyl.size):
-        s_cyl[k] = (
-            ten.s_ref
-            + (x[2] + x[3] * ten.cyl_y[k] - x[4] * ten.cyl_x[k] + cz - top_z)
-            - ten.rd_ref_cyl[k]
-        )
-    z_conn = x[2] + x[3] * connection[1] - x[4] * connection[0] + cz
-    return ten.s_ref + (z_conn - top_z) - ten.rd_ref, z_conn - top_z
-
-
-@njit(cache=True, error_model="numpy")
-def _hydraulic(ten, s, v):
-    """Gas plus end-stop force of one cylinder [N] at stroke s [m], stroke rate v [m/s]."""
-    return _gas_force(s, ten.gas, ten.linear, ten.f_lin, ten.k_lin, ten.s_lin) + _end_stop(
-        s, v, ten.limit, ten.es_k, ten.es_c
-    )
-
-
-@njit(cache=True, error_model="numpy")
-def _same_cylinder(st, ten, k):
-    """Whether cylinder k has the previous one's stroke and rate (both active): the same
-    hydraulic force (cylinders on one ring with no tilt lever arm)."""
-    return (
-        k > 0
-        and ten.active[k - 1]
-        and st.s_cyl[k] == st.s_cyl[k - 1]
-        and st.rate_cyl[k] == st.rate_cyl[k - 1]
-    )
-
-
-@njit(cache=True, error_model="numpy")
-def _slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
-    """Bending, Morison and weight at the predicted mid-step state into ``wk.gx``, ``wk.gz``."""
-    nn = st.rx.size
-    for i in range(nn):
-        wk.mx[i] = st.rx[i] + 0.5 * h * st.vx[i]
-        wk.mz[i] = st.rz[i] + 0.5 * h * st.vz[i]
-        wk.gx[i] = 0.0
-        wk.gz[i] = -rs.node_weight[i]
-    bending_forces_into(
-        wk.mx,
-        wk.mz,
-        st.vx,
-        st.vz,
-        rs.bend_stiffness,
-        rs.bend_damping,
-        0.5 * math.pi,
-        top_axis,
-        wk.gx,
-        wk.gz,
-        wk.theta,
-        wk.theta_rate,
-    )
-    for i in range(nn):
-        wk.hx[i] = -wk.gx[i]
-        wk.hz[i] = -wk.gz[i]
-    _interp_3d(rs.fluid, t_mid / rs.load_dt - rs.fluid_row0, wk.kin)
-    hydro_loads_into(
-        wk.mx,
-        wk.mz,
-        st.vx,
-        st.vz,
-        wk.kin,
-        rs.diameter,
-        rs.wet_length,
-        rs.cd,
-        rs.ca,
-        rs.cdax,
-        rs.rho,
-        wk.gx,
-        wk.gz,
-    )
-    for i in range(nn):  # the Morison part alone, for its work
-        wk.hx[i] += wk.gx[i]
-        wk.hz[i] += wk.gz[i]
-
-
-@njit(cache=True, error_model="numpy")
-def _platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
-    """Semi-implicit Euler step of the platform; returns the mooring status (-1: ok)."""
-    x, v = st.x, st.v
-    status = -1
-    if mo.has:
-        status = mooring_force_into(
-            x,
-            mo.fairleads,
-            mo.anchors,
-            mo.type_index,
-            mo.knots_x,
-            mo.knots_z,
-            mo.coef_h,
-            mo.coef_v,
-            mo.bounds,
-            wk.f_moor,
-            wk.moor_t,
-            wk.spline,
-        )
-        if status >= 0:
-            return status
-    hh = t / pl.half_dt
-    _interp_2d(pl.exc, hh, wk.fexc)
-    _interp_3d(pl.ufl, hh - pl.ufl_row0, wk.uhull)
-    f = wk.f_total
-    _loads_into(
-        x,
-        v,
-        wk.fexc,
-        wk.uhull,
-        pl.stiffness,
-        pl.fconst,
-        pl.blin,
-        pl.bquad,
-        pl.pos,
-        pl.area,
-        pl.cd,
-        pl.mask,
-        pl.rho,
-        f,
-    )
-    for k in range(6):
-        restoring = 0.0
-        for m in range(6):
-            restoring += pl.stiffness[k, m] * x[m]
-        wk.f_hull[k] = f[k] - wk.fexc[k] - pl.fconst[k] + restoring
-        f[k] += wk.f_moor[k]
-    d = pl.d
-    cx, cy = pl.connection[0], pl.connection[1]
-    fxp, fyp = horizontal * d[0], horizontal * d[1]
-    f[0] += fxp
-    f[1] += fyp
-    f[2] -= tension
-    f[3] += -cz * fyp
-    f[4] += cz * fxp
-    for k in range(st.tens_cyl.size):
-        f[3] -= st.tens_cyl[k] * ten.cyl_y[k]
-        f[4] += st.tens_cyl[k] * ten.cyl_x[k]
-    f[5] += cx * fyp - cy * fxp
-    for k in range(6):
-        wk.f_rad[k] = -f[k]
-    _modal_radiation_step(pl, st.zr, wk.zwork, v, f)
-    for k in range(6):
-        wk.f_rad[k] += f[k]
-        wk.v_old[k] = v[k]
-    for k in range(6):
-        acc = 0.0
-        for m in range(6):
-            acc += pl.inv[k, m] * f[m]
-        v[k] += h * acc
-    for k in range(6):
-        x[k] += h * v[k]
-    return status
-
-
-@njit(cache=True, error_model="numpy")
-def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):
+def write_sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):
     """Output sample j of the state at the start of the step."""
     for k in range(6):
         out.platform[j, k] = st.x[k]
@@ -245,8 +77,8 @@ def _sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, botto
     for k in range(st.s_cyl.size):
         out.cylinder[j, k] = st.s_cyl[k] if ten.active[k] else np.nan
         if ten.active[k]:
-            es += _end_stop(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
-            a, b, c = _friction_parts(
+            es += end_stop_raw(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
+            a, b, c = friction_parts(
                 st.fric_cyl[k],
                 st.rate_cyl[k],
                 st.stuck_cyl[k],
@@ -316,126 +148,6 @@ def _node_tension(tension, node):
 
 
 @njit(cache=True, error_model="numpy")
-def _axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
-    """Right sides ``H (F_slow + F_ax)``, the cylinders' gas at the mid-step stroke on the
-    ring, and the implicit axial solve (:func:`implicit_axial_solve`; ``free_bottom``: a
-    released riser). Returns the ring's Delassus scalar ``w`` [1/kg]."""
-    nn = st.rx.size
-    top = nn - 1
-    for i in range(nn):
-        wk.rhs_x[i] = h * (wk.gx[i] + wk.fx[i])
-        wk.rhs_z[i] = h * (wk.gz[i] + wk.fz[i])
-    hyd = 0.0
-    for k in range(st.s_cyl.size):
-        wk.prev_rate[k] = st.rate_cyl[k]
-        wk.prev_stuck[k] = st.stuck_cyl[k]
-        wk.zero[k] = 0.0
-        st.hyd_cyl[k] = 0.0
-        if ten.active[k]:
-            if _same_cylinder(st, ten, k):
-                st.hyd_cyl[k] = st.hyd_cyl[k - 1]
-            else:
-                s_mid = st.s_cyl[k] + 0.5 * h * st.rate_cyl[k]
-                st.hyd_cyl[k] = _hydraulic(ten, s_mid, st.rate_cyl[k])
-            hyd += st.hyd_cyl[k]
-    wk.rhs_z[top] += h * hyd
-    return implicit_axial_solve(
-        h,
-        st.vx,
-        st.vz,
-        wk.tangent_x,
-        wk.tangent_z,
-        wk.length,
-        wk.tension,
-        rs.axial_spring,
-        rs.axial_damping,
-        rs.node_mass,
-        rs.added_mass,
-        wk.rhs_x,
-        wk.rhs_z,
-        top_dx,
-        top_dvx,
-        wk.dvx,
-        wk.dvz,
-        wk.unit_x,
-        wk.unit_z,
-        wk.thomas,
-        free_bottom,
-    )
-
-
-@njit(cache=True, error_model="numpy")
-def _ring_update(st, wk, rs, ten, h, top_dx, top_dvx):
-    """Implicit axial solve and the stick/slip step of the ring; updates the riser state.
-
-    Returns the friction of all cylinders [N] over the step."""
-    top = st.rx.size - 1
-    w = _axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, False)
-    u_free = st.vz[top] + wk.dvz[top]
-    u = ring_step(
-        1.0 / w,
-        h,
-        u_free,
-        wk.vconn_cyl,
-        0.0,
-        wk.zero,
-        ten.active,
-        ten.fs,
-        ten.fc,
-        ten.vl,
-        ten.kv,
-        ten.av,
-        ten.stribeck,
-        ten.viscous,
-        ten.pressure,
-        st.fric_cyl,
-        st.rate_cyl,
-        st.stuck_cyl,
-        wk.ring,
-    )
-    friction = 0.0
-    for k in range(st.s_cyl.size):
-        friction += st.fric_cyl[k]
-    impulse = h * friction
-    for i in range(1, top):
-        dvx = wk.dvx[i] + impulse * wk.unit_x[i]
-        dvz = wk.dvz[i] + impulse * wk.unit_z[i]
-        st.rx[i] += h * (st.vx[i] + 0.5 * dvx)
-        st.rz[i] += h * (st.vz[i] + 0.5 * dvz)
-        st.vx[i] += dvx
-        st.vz[i] += dvz
-    st.rz[top] += 0.5 * h * (st.vz[top] + u)
-    st.vz[top] = u
-    st.rx[top] += top_dx
-    st.vx[top] += top_dvx
-    return friction
-
-
-@njit(cache=True, error_model="numpy")
-def _axial_state(rs, st, wk):
-    """Element tangents, lengths and tensions of the state, and its axial forces in
-    ``wk.fx``, ``wk.fz`` (cleared first)."""
-    for i in range(st.rx.size):
-        wk.fx[i] = 0.0
-        wk.fz[i] = 0.0
-    axial_forces_into(
-        st.rx,
-        st.rz,
-        st.vx,
-        st.vz,
-        rs.rest_length,
-        rs.axial_stiffness,
-        rs.axial_damping,
-        wk.fx,
-        wk.fz,
-        wk.tangent_x,
-        wk.tangent_z,
-        wk.length,
-        wk.tension,
-    )
-
-
-@njit(cache=True, error_model="numpy")
 def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     """Axial state and slow loads of the state at step ``step``; its sample and statistics."""
     h = win.dt
@@ -444,18 +156,18 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     d = pl.d
     cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
     sc = st.scalar
-    _axial_state(rs, st, wk)
+    axial_state(rs, st, wk)
     sc[TOP_TENSION] = wk.tension[top - 1]
     bottom_t = wk.tension[0]
-    tilt = _tilt(st.x, d)
+    tilt = platform_tilt(st.x, d)
     top_angle, flex_upper, flex_lower = flex_joint_angles(  # docs/theory.md#flex-joint-angles
         st.rx, st.rz, rs.rest_length, rs.bend_stiffness, wk.tension[top - 1], bottom_t, tilt
     )
     rd = st.x[2] + st.x[3] * cy - st.x[4] * cx + cz - st.rz[top]
     mid_tilt = tilt + 0.5 * h * (st.v[4] * d[0] - st.v[3] * d[1])
-    _slow_riser_loads(rs, st, wk, (step + 0.5) * h, h, 0.5 * math.pi - mid_tilt)
+    slow_riser_loads(rs, st, wk, (step + 0.5) * h, h, 0.5 * math.pi - mid_tilt)
     if step % win.stride == 0:
-        _sample(
+        write_sample(
             step // win.stride - win.sample0,
             st,
             wk,
@@ -470,7 +182,7 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
         )
     if step >= win.i_stats:
         stats = out.stats
-        _statistics(
+        accumulate_statistics(
             stats,
             step < win.i_half,
             sc[TENSION],
@@ -525,7 +237,7 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     bound = static_friction_bound_raw(1.0, ten.fs, ten.stribeck, ten.pressure)
     sc = st.scalar
     stats = out.stats
-    stroke, _ = _cylinder_strokes(x, st.rz[top], ten, pl.connection, st.s_cyl)
+    stroke, _ = cylinder_strokes(x, st.rz[top], ten, pl.connection, st.s_cyl)
     hyd_force = 0.0
     hyd_k = 0.0
     any_stuck = False
@@ -534,8 +246,8 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     for k in range(st.s_cyl.size):
         if not ten.active[k]:
             hyd_k = 0.0
-        elif not _same_cylinder(st, ten, k):  # else the previous cylinder's force
-            hyd_k = _hydraulic(ten, st.s_cyl[k], st.rate_cyl[k])
+        elif not same_cylinder(st, ten, k):  # else the previous cylinder's force
+            hyd_k = hydraulic(ten, st.s_cyl[k], st.rate_cyl[k])
         if ten.active[k]:
             if st.stuck_cyl[k]:
                 any_stuck = True
@@ -554,8 +266,8 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
         if newly_stuck:
             sc[ONSET_TENSION] = tension + onset_shift
             sc[ONSET_TIME] = t + h
-            _minmax(stats, 0, sc[ONSET_TENSION])
-            _minmax(stats, 16 if step + 1 < win.i_half else 18, sc[ONSET_TENSION])
+            minmax(stats, 0, sc[ONSET_TENSION])
+            minmax(stats, 16 if step + 1 < win.i_half else 18, sc[ONSET_TENSION])
             stats[28] += 1.0
         n_events = int(sc[N_EVENTS])
         if was_stuck and not any_stuck and n_events < out.events.shape[0]:
@@ -570,25 +282,14 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
 
 
 @njit(cache=True, error_model="numpy")
-def _extreme_stroke(st, ten):
-    """The stroke [m] of the active cylinder farthest from mid-stroke."""
-    extreme = 0.0
-    for k in range(st.s_cyl.size):
-        if ten.active[k] and abs(st.s_cyl[k]) > abs(extreme):
-            extreme = st.s_cyl[k]
-    return extreme
-
-
-@njit(cache=True, error_model="numpy")
 def _failure(st, ten):
     """(status, detail) of the state after a step: finite, gas volumes, end-stop travel."""
     top = st.rx.size - 1
-    extreme = _extreme_stroke(st, ten)
+    extreme = extreme_stroke(st, ten)
     stroke = st.scalar[STROKE]
     if not (math.isfinite(stroke) and math.isfinite(st.x[2]) and math.isfinite(st.rz[top // 2])):
         return NOT_FINITE, stroke
-    gas = ten.gas
-    if 1.0 - gas[0] * extreme / gas[2] <= 0.0 or 1.0 + gas[1] * extreme / gas[4] <= 0.0:
+    if gas_volume_lost(extreme, ten.gas):
         return GAS_VOLUME, extreme
     if abs(extreme) > ten.limit + ten.travel:
         return END_STOP_TRAVEL, extreme
@@ -606,27 +307,20 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     """
     h = win.dt
     top = st.rx.size - 1
-    d = pl.d
-    cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
+    cz = pl.connection[2]
     for step in range(start, stop):
         t = step * h
         _observe(step, win, pl, mo, rs, ten, st, wk, out)
         horizontal = wk.fx[top] + wk.gx[top]
-        status = _platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal, cz)
+        status = platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal, cz)
         if status >= 0:
             return MOORING_TABLE, step, float(status)
-        x, v = st.x, st.v
-        gxp = x[0] + x[4] * cz - x[5] * cy + cx
-        gyp = x[1] + x[5] * cx - x[3] * cz + cy
-        new_top_x = d[0] * gxp + d[1] * gyp
-        v_conn_x = d[0] * (v[0] + v[4] * cz - v[5] * cy) + d[1] * (v[1] + v[5] * cx - v[3] * cz)
-        for k in range(st.s_cyl.size):
-            wk.vconn_cyl[k] = v[2] + v[3] * ten.cyl_y[k] - v[4] * ten.cyl_x[k]
+        top_dx, top_dvx = connection_motion(pl, ten, st, wk)
         for i in range(top + 1):
             wk.vx_old[i] = st.vx[i]
             wk.vz_old[i] = st.vz[i]
         was_stuck = st.scalar[ANY_STUCK] > 0.0
-        friction = _ring_update(st, wk, rs, ten, h, new_top_x - st.rx[top], v_conn_x - st.vx[top])
+        friction = ring_update(st, wk, rs, ten, h, top_dx, top_dvx, False, None)
         _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck)
         if step + 1 > win.i_energy:
             _energy(out.stats, st, wk, rs, h)
@@ -672,12 +366,12 @@ def _energy(stats, st, wk, rs, h):
 @njit(cache=True, error_model="numpy")
 def _end_stop_events(stats, st, ten, out, t):
     """End-stop contacts: one event per contact with its largest stroke and force."""
-    extreme = _extreme_stroke(st, ten)
+    extreme = extreme_stroke(st, ten)
     contact = abs(extreme) > ten.limit
     force = 0.0
     for k in range(st.s_cyl.size):
         if ten.active[k]:
-            force += _end_stop(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
+            force += end_stop_raw(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
     sc = st.scalar
     n_stop = int(sc[N_STOP])
     if contact and sc[IN_CONTACT] == 0.0 and n_stop < out.stops.shape[0]:

@@ -31,12 +31,8 @@ import math
 
 from numba import njit
 
-from tensim.physics.mud_column import column_drive_raw, column_energy_raw
+from tensim.physics.mud_column import column_drive_raw, column_energy_raw, column_mass_raw
 from tensim.physics.tensioner import gas_energy_raw
-
-_column_energy = njit(cache=True)(column_energy_raw)
-_gas_energy = njit(cache=True)(gas_energy_raw)
-_drive = njit(cache=True)(column_drive_raw)
 
 #: Slots of the release scalars (tensim.solver.release_kernel) used here.
 E_START, W_PLATFORM, D_TENSIONER, W_LOADS, W_COLUMN, W_EXIT, E_FLUX = range(33, 40)
@@ -66,9 +62,9 @@ def mechanical_energy(rel, rs, ten, st, rsc):
                 ds = s - ten.s_lin
                 energy += ten.f_lin * ds + 0.5 * ten.k_lin * ds * ds
             else:
-                energy += _gas_energy(s, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6])
+                energy += gas_energy_raw(s, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6])
     if rel.column:
-        energy += _column_energy(
+        energy += column_energy_raw(
             rel.bore_area,
             rel.g,
             rel.rho_w,
@@ -114,11 +110,13 @@ def accumulate_work(rel, rs, ten, st, wk, rsc, h, f_col, m_col, w_old, h_old, va
     if rel.column and m_col > 0.0:
         z_exit = rel.z_old[0]
         w_mid = 0.5 * (w_old + rsc[W_COL])
-        drive = _drive(rel.bore_area, rel.g, rel.rho_w, -z_exit, rel.rho_mud, h_old[0], h_old[1])
+        drive = column_drive_raw(
+            rel.bore_area, rel.g, rel.rho_w, -z_exit, rel.rho_mud, h_old[0], h_old[1]
+        )
         pressure = rel.rho_w * rel.g * (-z_exit) * rel.bore_area
         rsc[W_COLUMN] += h * w_mid * (f_col - drive)
         rsc[W_EXIT] += h * w_mid * pressure
-        m_new = rel.bore_area * (rel.rho_mud * rsc[H_MUD] + rel.rho_w * rsc[H_SEA])
+        m_new = column_mass_raw(rel.bore_area, rel.rho_mud, rsc[H_MUD], rel.rho_w, rsc[H_SEA])
         z_mid = 0.5 * (z_exit + st.rz[0])
         rsc[E_FLUX] += (m_new - m_col) * (0.5 * w_mid * w_mid + rel.g * z_mid)
 

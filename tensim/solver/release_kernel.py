@@ -11,7 +11,8 @@ release step; from there this loop advances the same state with:
   column (:mod:`tensim.physics.mud_column`): its wall friction on every node it wets and the
   exit loss at the bottom node act on the riser (explicit: their rates are below 5 1/s);
 - the anti-recoil valve's quadratic damper in the ring's implicit Moreau step with the
-  friction (:func:`tensim.solver.recoil_ring.ring_step_valve`);
+  friction (:func:`tensim.solver.stick_slip.ring_step` with a
+  :class:`~tensim.solver.stick_slip.RingValve`);
 - each outer step ``H`` split into ``sub`` steps (``docs/theory.md#release-time-step``) while
   the release transient lasts, with the platform's radiation step of that length.
 
@@ -29,19 +30,22 @@ from tensim.physics.lmrp import contact_force_raw, drag_force_raw, release_facto
 from tensim.physics.mud_column import (
     column_drive_raw,
     column_lengths_raw,
+    column_mass_raw,
     exit_force_raw,
     inflow_force_raw,
     wall_force_raw,
 )
 from tensim.physics.recoil_valve import (
+    rod_side_pressure_raw,
     valve_area_raw,
+    valve_cap_raw,
     valve_coefficient_raw,
-    valve_pressure_drop_raw,
 )
 from tensim.physics.riser_angles import flex_joint_angles
-from tensim.physics.tensioner import hp_pressure_raw
+from tensim.physics.tensioner import end_stop_raw, hp_pressure_raw
 from tensim.solver import release_energy as energy
-from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK, _end_stop
+from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK
+from tensim.solver.cylinders import cylinder_strokes, gas_volume_lost, hydraulic
 from tensim.solver.imex_kernel import (
     FRICTION,
     HYD_FORCE,
@@ -49,29 +53,11 @@ from tensim.solver.imex_kernel import (
     STROKE,
     TENSION,
     TOP_TENSION,
-    _axial_solve,
-    _axial_state,
-    _cylinder_strokes,
-    _hydraulic,
-    _platform_step,
-    _sample,
-    _slow_riser_loads,
-    _tilt,
+    write_sample,
 )
-from tensim.solver.recoil_ring import ring_step_valve
-
-_contact = njit(cache=True)(contact_force_raw)
-_drag = njit(cache=True)(drag_force_raw)
-_release_factor = njit(cache=True)(release_factor_raw)
-_drive = njit(cache=True)(column_drive_raw)
-_lengths = njit(cache=True)(column_lengths_raw)
-_exit = njit(cache=True)(exit_force_raw)
-_inflow = njit(cache=True)(inflow_force_raw)
-_wall = njit(cache=True)(wall_force_raw)
-_area = njit(cache=True)(valve_area_raw)
-_coefficient = njit(cache=True)(valve_coefficient_raw)
-_drop = njit(cache=True)(valve_pressure_drop_raw)
-_hp = njit(cache=True)(hp_pressure_raw)
+from tensim.solver.imex_platform import connection_motion, platform_step, platform_tilt
+from tensim.solver.imex_riser import axial_state, ring_update, slow_riser_loads
+from tensim.solver.stick_slip import RingValve
 
 # Slots of the release scalars ``rs``.
 (STARTED, REACTION, Z_LATCH, H_MUD, H_SEA, W_COL, T_TRIGGER, AREA, DP, LIFTED) = range(10)
@@ -117,25 +103,25 @@ def _column_loads(rel, rs, st, wk, rsc):
     nn = st.rz.size
     area, d = rel.bore_area, rel.bore_diameter
     h_col = rsc[H_MUD] + rsc[H_SEA]
-    mass = area * (rel.rho_mud * rsc[H_MUD] + rel.rho_w * rsc[H_SEA])
+    mass = column_mass_raw(area, rel.rho_mud, rsc[H_MUD], rel.rho_w, rsc[H_SEA])
     if mass <= 0.0:
         return 0.0, 0.0
     rho = mass / (area * h_col)
     w = rsc[W_COL]
     z0 = st.rz[0]
     top = z0 + h_col
-    force = _drive(area, rel.g, rel.rho_w, -z0, rel.rho_mud, rsc[H_MUD], rsc[H_SEA])
+    force = column_drive_raw(area, rel.g, rel.rho_w, -z0, rel.rho_mud, rsc[H_MUD], rsc[H_SEA])
     for i in range(nn):
         low = st.rz[i] - 0.5 * (st.rz[i] - st.rz[i - 1]) if i > 0 else st.rz[0]
         high = st.rz[i] + 0.5 * (st.rz[i + 1] - st.rz[i]) if i < nn - 1 else st.rz[i]
         wet = min(high, top) - low
         if wet > 0.0:
-            f = _wall(w - st.vz[i], rho, d, wet, rel.viscosity, rel.darcy)
+            f = wall_force_raw(w - st.vz[i], rho, d, wet, rel.viscosity, rel.darcy)
             force += f
             wk.gz[i] -= f
     w_exit = w - st.vz[0]
-    f_exit = _exit(w_exit, rho, area, rel.k_exit)
-    force += f_exit + _inflow(w_exit, w, rel.rho_w, area)
+    f_exit = exit_force_raw(w_exit, rho, area, rel.k_exit)
+    force += f_exit + inflow_force_raw(w_exit, w, rel.rho_w, area)
     wk.gz[0] -= f_exit
     return force, mass
 
@@ -147,9 +133,9 @@ def _bottom_loads(rel, st, wk, rsc, t_mid):
     clearance = st.rz[0] - rsc[Z_LATCH]
     wk.gz[0] += (
         -rel.lmrp_weight
-        + _drag(v0, rel.rho_w, rel.lmrp_cd, rel.lmrp_area)
-        + rsc[REACTION] * _release_factor(t_mid, rel.t_release, rel.ramp)
-        + _contact(clearance, v0, rel.contact_k, rel.contact_c)
+        + drag_force_raw(v0, rel.rho_w, rel.lmrp_cd, rel.lmrp_area)
+        + rsc[REACTION] * release_factor_raw(t_mid, rel.t_release, rel.ramp)
+        + contact_force_raw(clearance, v0, rel.contact_k, rel.contact_c)
     )
 
 
@@ -158,70 +144,29 @@ def _valve(rel, ten, st, rsc, t):
     """Valve coefficient [N s2/m2] at t, the caps per cylinder into ``caps``."""
     if not rel.has_valve:
         return 0.0
-    area = _area(t, rsc[T_TRIGGER], rel.lag, rel.closing_time, rel.open_area, rel.min_area)
+    area = valve_area_raw(t, rsc[T_TRIGGER], rel.lag, rel.closing_time, rel.open_area, rel.min_area)
     rsc[AREA] = area
     gas = ten.gas
     for k in range(st.s_cyl.size):
-        p_gas = _hp(st.s_cyl[k], gas[0], gas[2], gas[3], gas[6])
-        rel.caps[k] = gas[0] * max(p_gas - rel.p_floor, 0.0)
-    return _coefficient(gas[0], rel.rho_oil, rel.cd, area, rel.k_line, rel.line_area)
-
-
-@njit(cache=True)
-def _ring_release(rel, rs, ten, st, wk, h, top_dx, top_dvx, c_valve, valve_cyl):
-    """Implicit axial solve (free bottom) and the ring's Moreau step with the valve;
-    updates the riser state. Returns the friction plus valve force of all cylinders [N]."""
-    top = st.rx.size - 1
-    w = _axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, True)  # the bottom node free
-    law = (ten.fs, ten.fc, ten.vl, ten.kv, ten.av, ten.stribeck, ten.viscous, ten.pressure)
-    u = ring_step_valve(
-        1.0 / w,
-        h,
-        st.vz[top] + wk.dvz[top],
-        wk.vconn_cyl,
-        0.0,
-        ten.active,
-        law,
-        c_valve,
-        rel.caps,
-        st.fric_cyl,
-        valve_cyl,
-        st.rate_cyl,
-        st.stuck_cyl,
-        wk.ring,
-    )
-    pull = 0.0
-    for k in range(st.s_cyl.size):
-        pull += st.fric_cyl[k] + valve_cyl[k]
-    impulse = h * pull
-    for i in range(top):
-        dvx = wk.dvx[i] + impulse * wk.unit_x[i]
-        dvz = wk.dvz[i] + impulse * wk.unit_z[i]
-        st.rx[i] += h * (st.vx[i] + 0.5 * dvx)
-        st.rz[i] += h * (st.vz[i] + 0.5 * dvz)
-        st.vx[i] += dvx
-        st.vz[i] += dvz
-    st.rz[top] += 0.5 * h * (st.vz[top] + u)
-    st.vz[top] = u
-    st.rx[top] += top_dx
-    st.vx[top] += top_dvx
-    return pull
+        p_gas = hp_pressure_raw(st.s_cyl[k], gas[0], gas[2], gas[3], gas[6])
+        rel.caps[k] = valve_cap_raw(gas[0], p_gas, rel.p_floor)
+    return valve_coefficient_raw(gas[0], rel.rho_oil, rel.cd, area, rel.k_line, rel.line_area)
 
 
 @njit(cache=True)
 def _loads(rel, pl, rs, st, wk, rsc, t, h):
     """Axial state, slow loads and the release's extra loads at t; returns the column's
     (force, mass)."""
-    _axial_state(rs, st, wk)
+    axial_state(rs, st, wk)
     d = pl.d
-    tilt = _tilt(st.x, d) + 0.5 * h * (st.v[4] * d[0] - st.v[3] * d[1])
-    _slow_riser_loads(rs, st, wk, t + 0.5 * h, h, 0.5 * math.pi - tilt)
+    tilt = platform_tilt(st.x, d) + 0.5 * h * (st.v[4] * d[0] - st.v[3] * d[1])
+    slow_riser_loads(rs, st, wk, t + 0.5 * h, h, 0.5 * math.pi - tilt)
     if rsc[STARTED] == 0.0:  # the wellhead's reaction balances node 0 at the release
         rsc[STARTED] = 1.0
         rsc[REACTION] = 0.0
         _bottom_loads(rel, st, wk, rsc, t + 0.5 * h)
         rsc[REACTION] = -(wk.fz[0] + wk.gz[0])
-        wk.gz[0] += rsc[REACTION] * _release_factor(t + 0.5 * h, rel.t_release, rel.ramp)
+        wk.gz[0] += rsc[REACTION] * release_factor_raw(t + 0.5 * h, rel.t_release, rel.ramp)
     else:
         _bottom_loads(rel, st, wk, rsc, t + 0.5 * h)
     if rel.column:
@@ -236,32 +181,23 @@ def _sub_step(rel, pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl):
     cz = pl.connection[2]
     f_col, m_col = _loads(rel, pl, rs, st, wk, rsc, t, h)
     horizontal = wk.fx[top] + wk.gx[top]
-    status = _platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal, cz)
+    status = platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal, cz)
     if status >= 0:
         return status
-    x, v, d = st.x, st.v, pl.d
-    cx, cy = pl.connection[0], pl.connection[1]
-    gxp = x[0] + x[4] * cz - x[5] * cy + cx
-    gyp = x[1] + x[5] * cx - x[3] * cz + cy
-    new_top_x = d[0] * gxp + d[1] * gyp
-    v_conn_x = d[0] * (v[0] + v[4] * cz - v[5] * cy) + d[1] * (v[1] + v[5] * cx - v[3] * cz)
-    for k in range(st.s_cyl.size):
-        wk.vconn_cyl[k] = v[2] + v[3] * ten.cyl_y[k] - v[4] * ten.cyl_x[k]
+    top_dx, top_dvx = connection_motion(pl, ten, st, wk)
     v0_old = st.vz[0]
     u_old = st.vz[top]
-    c_valve = _valve(rel, ten, st, rsc, t + h)
+    valve = RingValve(_valve(rel, ten, st, rsc, t + h), rel.caps, valve_cyl)
     energy.save_positions(rel, st)
     w_old, h_old = rsc[W_COL], (rsc[H_MUD], rsc[H_SEA])
-    pull = _ring_release(
-        rel, rs, ten, st, wk, h, new_top_x - st.rx[top], v_conn_x - st.vx[top], c_valve, valve_cyl
-    )
+    pull = ring_update(st, wk, rs, ten, h, top_dx, top_dvx, True, valve)  # the bottom free
     if rel.column and m_col > 0.0:
         w_old = rsc[W_COL]
         rsc[W_COL] = w_old + h * f_col / m_col
         dh = h * (0.5 * (w_old + rsc[W_COL]) - 0.5 * (v0_old + st.vz[0]))
         if dh < 0.0:
             rsc[EXIT_FLOW] += -dh
-        rsc[H_MUD], rsc[H_SEA] = _lengths(rsc[H_MUD], rsc[H_SEA], dh)
+        rsc[H_MUD], rsc[H_SEA] = column_lengths_raw(rsc[H_MUD], rsc[H_SEA], dh)
     _tensioner_release(rel, pl, ten, st, rsc, pull, t + h)
     _records(rel, rs, ten, st, wk, rsc, t + h, h, u_old, valve_cyl)
     energy.accumulate_work(rel, rs, ten, st, wk, rsc, h, f_col, m_col, w_old, h_old, valve_cyl)
@@ -274,11 +210,11 @@ def _tensioner_release(rel, pl, ten, st, rsc, pull, t):
     top = st.rx.size - 1
     v = st.v
     cx, cy = pl.connection[0], pl.connection[1]
-    stroke, _ = _cylinder_strokes(st.x, st.rz[top], ten, pl.connection, st.s_cyl)
+    stroke, _ = cylinder_strokes(st.x, st.rz[top], ten, pl.connection, st.s_cyl)
     hyd = 0.0
     for k in range(st.s_cyl.size):
         if ten.active[k]:
-            hyd += _hydraulic(ten, st.s_cyl[k], st.rate_cyl[k])
+            hyd += hydraulic(ten, st.s_cyl[k], st.rate_cyl[k])
     sc = st.scalar
     sc[TENSION], sc[STROKE] = hyd + pull, stroke
     sc[RATE] = v[2] + v[3] * cy - v[4] * cx - st.vz[top]
@@ -316,16 +252,16 @@ def _records(rel, rs, ten, st, wk, rsc, t, h, u_old, valve_cyl):
     dp_max = 0.0
     for k in range(st.s_cyl.size):
         if ten.active[k]:
-            p_gas = _hp(st.s_cyl[k], gas[0], gas[2], gas[3], gas[6])
+            p_gas = hp_pressure_raw(st.s_cyl[k], gas[0], gas[2], gas[3], gas[6])
             dp = -valve_cyl[k] / gas[0]  # valve force = -A_r dp
             dp_max = dp if abs(dp) > abs(dp_max) else dp_max
-            rsc[P_MIN] = min(rsc[P_MIN], max(p_gas - dp, rel.p_floor))
+            rsc[P_MIN] = min(rsc[P_MIN], rod_side_pressure_raw(p_gas, dp, rel.p_floor))
             if st.s_cyl[k] < -ten.limit:
                 rsc[STOP_HIT] = 1.0
                 if not math.isfinite(rsc[T_STOP]):
                     rsc[T_STOP] = t
                     rsc[STOP_V] = st.rate_cyl[k]
-                force = _end_stop(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
+                force = end_stop_raw(st.s_cyl[k], st.rate_cyl[k], ten.limit, ten.es_k, ten.es_c)
                 rsc[STOP_F] = min(rsc[STOP_F], force)
     rsc[DP] = dp_max
     if rel.column:
@@ -359,11 +295,11 @@ def _sample_release(j, rel, pl, rs, ten, st, wk, out, rsc, rout):
     cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
     rd = st.x[2] + st.x[3] * cy - st.x[4] * cx + cz - st.rz[top]
     st.scalar[TOP_TENSION] = wk.tension[top - 1]
-    tilt = _tilt(st.x, pl.d)
+    tilt = platform_tilt(st.x, pl.d)
     _, flex_upper, flex_lower = flex_joint_angles(  # docs/theory.md#flex-joint-angles
         st.rx, st.rz, rs.rest_length, rs.bend_stiffness, wk.tension[top - 1], wk.tension[0], tilt
     )
-    _sample(
+    write_sample(
         j, st, wk, rs, ten, out, 0.5 * math.pi - tilt, rd, flex_upper, flex_lower, wk.tension[0]
     )
     row = rout[j]
@@ -412,9 +348,7 @@ def run_release(win, pl_fine, pl, mo, rs, ten, rel, st, wk, out, rsc, rout, trac
         extreme = st.scalar[STROKE]
         if not (math.isfinite(extreme) and math.isfinite(st.rz[top // 2])):
             return NOT_FINITE, step + 1, extreme
-        gas = ten.gas
         for k in range(st.s_cyl.size):
-            s = st.s_cyl[k]
-            if 1.0 - gas[0] * s / gas[2] <= 0.0 or 1.0 + gas[1] * s / gas[4] <= 0.0:
-                return GAS_VOLUME, step + 1, s
+            if gas_volume_lost(st.s_cyl[k], ten.gas):
+                return GAS_VOLUME, step + 1, st.s_cyl[k]
     return OK, min(stop, win.n_steps), 0.0

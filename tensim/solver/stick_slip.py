@@ -34,20 +34,37 @@ the platform), so the peak is a spike a few ms wide and the tension of the first
 step under-reads it by an amount that depends on dt (about 0.5 % of the range at 2 ms).
 :func:`stick_onset_tension` gives the exact one-sided limit at the onset; the solver's
 statistics include it as an event value, which removes the dt dependence of the range.
+
+**The anti-recoil valve** (docs/theory.md#anti-recoil-valve). After a release each
+cylinder's force is ``F_k(v_k) + V_k(v_k)``: the friction plus the valve's quadratic damper
+``V_k = c v|v|`` (:func:`tensim.physics.recoil_valve.valve_force_raw`, limited to ``-cap_k``
+on the recoil side by the cavitation floor). ``V_k`` is continuous, zero at rest and
+non-decreasing in ``v``, so :func:`ring_step` keeps its structure with the valve in the
+smooth part of ``G``; its slope (about ``2 Z`` at 2 m/s) is inside the implicit solve and
+sets no step limit.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
 
+from tensim.physics.recoil_valve import valve_force_raw
 from tensim.physics.tensioner import Tensioner
 from tensim.physics.tensioner_friction import slip_friction_raw, static_friction_bound_raw
 
 _MAX_ITERATIONS = 100
+
+
+class RingValve(NamedTuple):
+    """The anti-recoil valve of every cylinder in :func:`ring_step` (module docstring)."""
+
+    coefficient: float  # c [N s2/m2] of the damper c v|v|
+    cap: np.ndarray  # (n,) recoil-side limit of each cylinder's valve force [N]
+    force: np.ndarray  # (n,) written: each cylinder's valve force over the step [N]
 
 
 @njit(cache=True, error_model="numpy")
@@ -150,12 +167,13 @@ def riser_top_step(
 
 
 @njit(cache=True, error_model="numpy")
-def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):
-    """``G(u) = m (u - v_free) / dt - sum_k F_k(v_conn_k - u)`` and ``dG/du``.
+def _ring_residual(u, mass, dt, v_free, v_conn, weight, law, valve):
+    """``G(u) = m (u - v_free) / dt - sum_k (F_k + V_k)(v_conn_k - u)`` and ``dG/du``.
 
     The sum runs over the cylinders with ``weight[k] > 0``, each with the slip law of one
     cylinder (``law`` = (fs, fc, vl, kv, av, stribeck, viscous, pressure); F(0) = 0) times
-    its weight: cylinders with equal ``v_conn`` are evaluated once (:func:`_weights`).
+    its weight: cylinders with equal ``v_conn`` are evaluated once (:func:`_weights`). The
+    valve's ``V_k`` only with a :class:`RingValve` (else None).
     """
     value = mass * (u - v_free) / dt
     slope = mass / dt
@@ -163,18 +181,26 @@ def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):
         v = v_conn[k] - u
         if weight[k] > 0.0 and v != 0.0:
             force, d_force = slip_friction_raw(v, weight[k], *law)
+            if valve is not None:
+                damper, d_damper = valve_force_raw(v, valve.coefficient, valve.cap[k])
+                force += damper
+                d_force += d_damper
             value -= force
             slope += d_force
     return value, slope
 
 
 @njit(cache=True, error_model="numpy")
-def _weights(v_conn, active, skip, weight):
+def _weights(v_conn, active, skip, weight, valve):
     """Multiplicity of each active, not ``skip``-ped (``skip[k] != 0``) cylinder among those
-    with the same ``v_conn`` (the first of a group counts them all, the others 0)."""
+    with the same ``v_conn`` (the first of a group counts them all, the others 0). With a
+    valve every cylinder counts alone (each has its own cap)."""
     for k in range(v_conn.size):
         weight[k] = 0.0
         if not active[k] or skip[k] != 0.0:
+            continue
+        if valve is not None:
+            weight[k] = 1.0
             continue
         first = k
         for j in range(k):
@@ -185,22 +211,22 @@ def _weights(v_conn, active, skip, weight):
 
 
 @njit(cache=True, error_model="numpy")
-def _outward(u, direction, mass, dt, v_free, v_conn, weight, law):
+def _outward(u, direction, mass, dt, v_free, v_conn, weight, law, valve):
     """A point beyond ``u`` in ``direction`` (-1 or +1) where G has that direction's sign."""
     step = max(abs(v_free - u), 1e-3)
     point = u + direction * step
-    while _ring_residual(point, mass, dt, v_free, v_conn, weight, law)[0] * direction < 0:
+    while _ring_residual(point, mass, dt, v_free, v_conn, weight, law, valve)[0] * direction < 0:
         step *= 2.0
         point += direction * step
     return point
 
 
 @njit(cache=True, error_model="numpy")
-def _root(lo, hi, mass, dt, v_free, v_conn, weight, law):
+def _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve):
     """Root of the smooth G on (lo, hi) (G(lo) < 0 < G(hi)): Newton safeguarded by bisection."""
     u = 0.5 * (lo + hi)
     for _ in range(_MAX_ITERATIONS):
-        g, dg = _ring_residual(u, mass, dt, v_free, v_conn, weight, law)
+        g, dg = _ring_residual(u, mass, dt, v_free, v_conn, weight, law, valve)
         if g > 0.0:
             hi = u
         else:
@@ -235,6 +261,7 @@ def ring_step(
     rate: np.ndarray,
     stuck: np.ndarray,
     work: np.ndarray,
+    valve: RingValve | None = None,
 ) -> float:
     """Moreau step of a tension ring held by several cylinders, each with its own stroke.
 
@@ -252,7 +279,9 @@ def ring_step(
     the smooth G between two breakpoints (all slipping). With all cylinders at one point
     this is exactly :func:`riser_top_step` with ``n`` cylinders. Writes ``friction``,
     ``rate`` and ``stuck`` (per cylinder) and returns the ring's velocity at the end of the
-    step; ``work`` (3 n,) is scratch. Inactive (failed) cylinders get zeros.
+    step; ``work`` (3 n,) is scratch. Inactive (failed) cylinders get zeros. ``valve``: the
+    anti-recoil valve's damper added to each cylinder's force (module docstring; writes
+    ``valve.force``), None without one.
     """
     law = (fs, fc, vl, kv, av, stribeck, viscous, pressure)
     n = v_conn.size
@@ -289,8 +318,8 @@ def ring_step(
         for k in range(n):
             group[k] = 1.0 if active[k] and v_conn[k] == point else 0.0
             size += 1 if group[k] != 0.0 else 0
-        _weights(v_conn, active, group, weight)
-        g_mid, _ = _ring_residual(point, mass, dt, v_free, v_conn, weight, law)
+        _weights(v_conn, active, group, weight, valve)
+        g_mid, _ = _ring_residual(point, mass, dt, v_free, v_conn, weight, law, valve)
         if bound > 0.0 and g_mid - size * bound <= 0.0 <= g_mid + size * bound:
             solution, share = point, g_mid / size  # the group sticks and closes the balance
             break
@@ -301,28 +330,26 @@ def ring_step(
     if not math.isfinite(solution):  # all slip: the root of the smooth G in (lower, upper)
         for k in range(n):
             group[k] = 0.0
-        _weights(v_conn, active, group, weight)
+        _weights(v_conn, active, group, weight, valve)
         upper = work[i] if solution == -np.inf else np.inf
+        start = upper if upper < np.inf else v_free
         lo = (
             lower
             if lower > -np.inf
-            else _outward(
-                upper if upper < np.inf else v_free,
-                -1.0,
-                mass,
-                dt,
-                v_free,
-                v_conn,
-                weight,
-                law,
-            )
+            else _outward(start, -1.0, mass, dt, v_free, v_conn, weight, law, valve)
         )
-        hi = upper if upper < np.inf else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law)
-        solution = _root(lo, hi, mass, dt, v_free, v_conn, weight, law)
+        hi = (
+            upper
+            if upper < np.inf
+            else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law, valve)
+        )
+        solution = _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve)
     for k in range(n):
         friction[k] = 0.0
         rate[k] = 0.0
         stuck[k] = False
+        if valve is not None:
+            valve.force[k] = 0.0
         if group[k] != 0.0:
             friction[k] = share
             stuck[k] = True
@@ -332,6 +359,8 @@ def ring_step(
                 friction[k] = friction[k - 1]  # the same law at the same rate
             elif rate[k] != 0.0:
                 friction[k], _ = slip_friction_raw(rate[k], 1.0, *law)
+            if valve is not None and rate[k] != 0.0:
+                valve.force[k], _ = valve_force_raw(rate[k], valve.coefficient, valve.cap[k])
     return solution
 
 

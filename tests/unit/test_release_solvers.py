@@ -10,8 +10,7 @@ import pytest
 
 from tensim.physics.riser import axial_forces_into
 from tensim.solver.imex_axial import implicit_axial_solve
-from tensim.solver.recoil_ring import ring_step_valve
-from tensim.solver.stick_slip import ring_step
+from tensim.solver.stick_slip import RingValve, ring_step
 
 
 def _chain(n: int = 12) -> dict[str, np.ndarray]:
@@ -82,21 +81,20 @@ def test_valve_off_is_the_ring_step() -> None:
         u_a = ring_step(
             3e4, 0.005, v_free, v_conn, 0.0, np.zeros(3), active, *LAW, *out_a, np.zeros(9)
         )
-        u_b = ring_step_valve(
+        u_b = ring_step(
             3e4,
             0.005,
             v_free,
             v_conn,
             0.0,
+            np.zeros(3),
             active,
-            LAW,
-            0.0,
-            np.full(3, np.inf),
+            *LAW,
             out_b[0],
-            out_b[1],
             out_b[2],
             out_b[3],
-            np.zeros(3),
+            np.zeros(9),
+            RingValve(0.0, np.full(3, np.inf), out_b[1]),
         )
         assert u_b == pytest.approx(u_a, rel=1e-12, abs=1e-12)
         np.testing.assert_allclose(out_b[0], out_a[0], rtol=1e-12)
@@ -110,21 +108,20 @@ def test_valve_only_closed_form() -> None:
     active = np.ones(n, dtype=np.bool_)
     fric, valve, rate, stuck = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n, dtype=np.bool_)
     v_free = 4.0  # riser rising: stroke rate v = -u < 0
-    u = ring_step_valve(
+    u = ring_step(
         mass,
         dt,
         v_free,
         v_conn,
         0.0,
+        np.zeros(n),
         active,
-        law,
-        c,
-        np.full(n, np.inf),
+        *law,
         fric,
-        valve,
         rate,
         stuck,
-        np.zeros(n),
+        np.zeros(3 * n),
+        RingValve(c, np.full(n, np.inf), valve),
     )
     # m/dt (u - v_free) = -n c u^2  ->  n c u^2 + m/dt u - m/dt v_free = 0
     a, b = n * c, mass / dt
@@ -132,7 +129,8 @@ def test_valve_only_closed_form() -> None:
     assert u == pytest.approx(expected, rel=1e-10)
     assert valve.sum() == pytest.approx(-n * c * expected**2, rel=1e-10)
     cap = np.full(n, 1.0e4)  # cavitation floor: the valve force is capped
-    u = ring_step_valve(
-        mass, dt, v_free, v_conn, 0.0, active, law, c, cap, fric, valve, rate, stuck, np.zeros(n)
-    )
+    u = ring_step(
+        mass, dt, v_free, v_conn, 0.0, np.zeros(n), active, *law, fric, rate, stuck,
+        np.zeros(3 * n), RingValve(c, cap, valve),
+    )  # fmt: skip
     assert u == pytest.approx(v_free - dt * n * 1.0e4 / mass, rel=1e-10)

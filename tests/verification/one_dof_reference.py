@@ -13,18 +13,19 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from tensim.physics.tensioner import Tensioner, hydraulic_force_raw, hydraulic_stiffness_raw
+from tensim.physics.tensioner import (
+    Tensioner,
+    end_stop_raw,
+    hydraulic_force_raw,
+    hydraulic_stiffness_raw,
+)
 from tensim.physics.tensioner_friction import static_friction_bound_raw
-from tensim.solver.coupled_kernel import _end_stop
 from tensim.solver.stick_slip import (
     friction_arguments,
     gas_arguments,
     riser_top_step,
     stick_onset_tension,
 )
-
-_hydraulic_force = njit(cache=True, error_model="numpy")(hydraulic_force_raw)
-_hydraulic_stiffness = njit(cache=True, error_model="numpy")(hydraulic_stiffness_raw)
 
 
 @njit(cache=True, error_model="numpy")
@@ -57,8 +58,8 @@ def _one_dof_kernel(
     n, fs, fc, vl, kv, av, stribeck, viscous, pressure = friction_args
     limit, stop_stiffness, stop_damping = stop
     bound = static_friction_bound_raw(n, fs, stribeck, pressure)
-    f0 = _hydraulic_force(s0, ar, ap, va0, pa0, vb0, pb0, k)
-    k0 = _hydraulic_stiffness(s0, ar, ap, va0, pa0, vb0, pb0, k)
+    f0 = hydraulic_force_raw(s0, ar, ap, va0, pa0, vb0, pb0, k)
+    k0 = hydraulic_stiffness_raw(s0, ar, ap, va0, pa0, vb0, pb0, k)
     preload = n * f0  # static tension = spring preload + weight
     omega = 2.0 * math.pi / period
     tension = np.empty(n_steps)
@@ -83,8 +84,8 @@ def _one_dof_kernel(
         if linear:
             gas_force = n * (f0 + k0 * (s - s0))
         else:
-            gas_force = n * _hydraulic_force(s, ar, ap, va0, pa0, vb0, pb0, k)
-        gas_force += n * _end_stop(s, v, limit, stop_stiffness, stop_damping)
+            gas_force = n * hydraulic_force_raw(s, ar, ap, va0, pa0, vb0, pb0, k)
+        gas_force += n * end_stop_raw(s, v, limit, stop_stiffness, stop_damping)
         other = -preload - spring * z - damping * u
         friction, v_new, now_stuck, u = riser_top_step(
             mass, dt, u, up, other, gas_force, n, fs, fc, vl, kv, av, stribeck, viscous, pressure

@@ -53,8 +53,7 @@ def test_streamed_file_equals_the_file_written_whole(tmp_path, monkeypatch):
 
 def test_modal_radiation_step_equals_the_dense_step():
     from tensim.solver import imex_inputs as inputs
-    from tensim.solver.coupled_kernel import _radiation_step
-    from tensim.solver.imex_kernel import _modal_radiation_step
+    from tensim.solver.loop_tables import modal_radiation_step, radiation_step
 
     model = coupled_model.build_coupled_model(
         tensim.load_case(CASES / "regular1.yaml", ["solver.duration=10", "output.transient=0"])
@@ -66,11 +65,11 @@ def test_modal_radiation_step_equals_the_dense_step():
     for k in range(2000):
         v = np.sin(0.01 * k * np.arange(1, 7))
         f_dense, f_modal = np.zeros(6), np.zeros(6)
-        _radiation_step(
+        radiation_step(
             pl.phi, pl.gamma, pl.cr, pl.block_start, pl.block_in, pl.block_out, dense, work, v,
             f_dense,
         )  # fmt: skip
-        _modal_radiation_step(pl, modal, work, v, f_modal)
+        modal_radiation_step(pl, modal, work, v, f_modal)
         largest = max(largest, float(np.max(np.abs(f_dense))))
         error = max(error, float(np.max(np.abs(f_modal - f_dense))))
     assert pl.rad_val.size < 3 * n  # block diagonal: at most two entries per row

@@ -1,0 +1,114 @@
+"""The platform's part of an imex step (docs/theory.md#coupled-integrator), shared by the
+connected loop (:mod:`tensim.solver.imex_kernel`) and the released one
+(:mod:`tensim.solver.release_kernel`): mooring and hull loads at ``t`` with the tensioner's
+tension and the riser's horizontal force at the connection, the semi-implicit Euler step,
+the radiation states by the exact zero-order-hold step, and the connection point's motion
+that the riser top follows. Small-angle kinematics (the hydrodynamics are linear).
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+from tensim.physics.mooring import mooring_force_into
+from tensim.solver.loop_tables import interp_2d, interp_3d, modal_radiation_step
+from tensim.solver.platform_kernel import _loads_into
+
+
+@njit(cache=True, error_model="numpy")
+def platform_tilt(x, d):
+    """Tilt of the platform in the riser plane [rad] (heading vector ``d``)."""
+    return x[4] * d[0] - x[3] * d[1]
+
+
+@njit(cache=True, error_model="numpy")
+def platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
+    """Semi-implicit Euler step of the platform; returns the mooring status (-1: ok)."""
+    x, v = st.x, st.v
+    status = -1
+    if mo.has:
+        status = mooring_force_into(
+            x,
+            mo.fairleads,
+            mo.anchors,
+            mo.type_index,
+            mo.knots_x,
+            mo.knots_z,
+            mo.coef_h,
+            mo.coef_v,
+            mo.bounds,
+            wk.f_moor,
+            wk.moor_t,
+            wk.spline,
+        )
+        if status >= 0:
+            return status
+    hh = t / pl.half_dt
+    interp_2d(pl.exc, hh, wk.fexc)
+    interp_3d(pl.ufl, hh - pl.ufl_row0, wk.uhull)
+    f = wk.f_total
+    _loads_into(
+        x,
+        v,
+        wk.fexc,
+        wk.uhull,
+        pl.stiffness,
+        pl.fconst,
+        pl.blin,
+        pl.bquad,
+        pl.pos,
+        pl.area,
+        pl.cd,
+        pl.mask,
+        pl.rho,
+        f,
+    )
+    for k in range(6):
+        restoring = 0.0
+        for m in range(6):
+            restoring += pl.stiffness[k, m] * x[m]
+        wk.f_hull[k] = f[k] - wk.fexc[k] - pl.fconst[k] + restoring
+        f[k] += wk.f_moor[k]
+    d = pl.d
+    cx, cy = pl.connection[0], pl.connection[1]
+    fxp, fyp = horizontal * d[0], horizontal * d[1]
+    f[0] += fxp
+    f[1] += fyp
+    f[2] -= tension
+    f[3] += -cz * fyp
+    f[4] += cz * fxp
+    for k in range(st.tens_cyl.size):
+        f[3] -= st.tens_cyl[k] * ten.cyl_y[k]
+        f[4] += st.tens_cyl[k] * ten.cyl_x[k]
+    f[5] += cx * fyp - cy * fxp
+    for k in range(6):
+        wk.f_rad[k] = -f[k]
+    modal_radiation_step(pl, st.zr, wk.zwork, v, f)
+    for k in range(6):
+        wk.f_rad[k] += f[k]
+        wk.v_old[k] = v[k]
+    for k in range(6):
+        acc = 0.0
+        for m in range(6):
+            acc += pl.inv[k, m] * f[m]
+        v[k] += h * acc
+    for k in range(6):
+        x[k] += h * v[k]
+    return status
+
+
+@njit(cache=True, error_model="numpy")
+def connection_motion(pl, ten, st, wk):
+    """The riser top's prescribed horizontal motion over the step just taken by the
+    platform: returns (displacement [m], velocity change [m/s]) of the top node in the riser
+    plane; the vertical velocity of each cylinder's connection point into ``wk.vconn_cyl``."""
+    x, v, d = st.x, st.v, pl.d
+    cx, cy, cz = pl.connection[0], pl.connection[1], pl.connection[2]
+    top = st.rx.size - 1
+    gxp = x[0] + x[4] * cz - x[5] * cy + cx
+    gyp = x[1] + x[5] * cx - x[3] * cz + cy
+    new_top_x = d[0] * gxp + d[1] * gyp
+    v_conn_x = d[0] * (v[0] + v[4] * cz - v[5] * cy) + d[1] * (v[1] + v[5] * cx - v[3] * cz)
+    for k in range(st.s_cyl.size):
+        wk.vconn_cyl[k] = v[2] + v[3] * ten.cyl_y[k] - v[4] * ten.cyl_x[k]
+    return new_top_x - st.rx[top], v_conn_x - st.vx[top]
