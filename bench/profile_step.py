@@ -52,8 +52,8 @@ def _parts():
     from tensim.physics.riser import axial_forces_into, bending_forces_into
     from tensim.physics.riser_hydro import hydro_loads_into
     from tensim.solver import imex_kernel as k
+    from tensim.solver.coupled_platform import platform_step
     from tensim.solver.imex_axial import implicit_axial_solve
-    from tensim.solver.imex_platform import platform_step
     from tensim.solver.imex_riser import ring_update, slow_riser_loads
     from tensim.solver.loop_statistics import accumulate_statistics
     from tensim.solver.loop_tables import interp_2d, interp_3d, modal_radiation_step
@@ -130,7 +130,7 @@ def _parts():
     def platform(n, pl, mo, ten, st, saved, wk, t, h, tension):
         for _ in range(n):
             _restore(st, saved)
-            platform_step(pl, mo, ten, st, wk, t, h, tension, 0.0, pl.connection[2])
+            platform_step(pl, mo, ten, st, wk, t, h, tension, 0.0)
 
     @njit
     def axial_solve(n, rs, st, wk, h):

@@ -19,6 +19,7 @@ of the stored case, where the summary statistics are taken); ``start`` / ``end``
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -350,6 +351,17 @@ def _read(path: Path) -> Result:
         raise CaseError(f"{path}: not a tensim result file ({exc})") from None
 
 
+#: The figures of result files by ``--kind``: (pyplot, results, channels) -> figure.
+_RESULT_FIGURES: dict[str, Callable[[Any, list[Result], list[str]], Any]] = {
+    "hysteresis": lambda plt, results, _: _hysteresis(plt, results),
+    "friction": lambda plt, results, _: _friction(plt, results),
+    "timeseries": _timeseries,
+    "spectrum": lambda plt, results, _: _spectrum(plt, results),
+    "rainflow": lambda plt, results, _: _rainflow(plt, results),
+    "exceedance": _exceedance,
+}
+
+
 def make_plot(
     source: Path,
     kind: str,
@@ -387,20 +399,9 @@ def make_plot(
                 )
                 for r in results
             ]
-        if kind == "hysteresis":
-            fig = _hysteresis(plt, results)
-        elif kind == "friction":
-            fig = _friction(plt, results)
-        elif kind == "timeseries":
-            fig = _timeseries(plt, results, channels)
-        elif kind == "spectrum":
-            fig = _spectrum(plt, results)
-        elif kind == "rainflow":
-            fig = _rainflow(plt, results)
-        elif kind == "exceedance":
-            fig = _exceedance(plt, results, channels)
-        else:
+        if kind not in _RESULT_FIGURES:
             raise CaseError(f"--kind {kind}: unknown plot kind")
+        fig = _RESULT_FIGURES[kind](plt, results, channels)
     target = out if out is not None else source.with_name(f"{source.stem}_{kind}.{fmt}")
     if target.suffix.lstrip(".") != fmt and out is None:
         target = target.with_suffix(f".{fmt}")

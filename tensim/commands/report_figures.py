@@ -66,20 +66,34 @@ def fig03_friction_velocity(cyclic: Result, path: Path) -> str:
     return _save(fig, path)
 
 
-def fig04_stribeck_time(cyclic: Result, path: Path) -> str:
-    """Paper Fig. 4: Stribeck friction and piston velocity against time."""
+def _twin_time_plot(
+    result: Result, left: tuple[str, float, str], right: tuple[str, str], title: str, path: Path
+) -> str:
+    """The last 20 s of two channels against time: ``left`` (channel, divisor, axis label)
+    on the left axis, ``right`` (channel, axis label) on a twin axis."""
     plt = pyplot()
-    keep = _last_cycle(cyclic, 20.0)
+    keep = _last_cycle(result, 20.0)
     fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot(cyclic.time[keep], cyclic["friction_stribeck"][keep] / 1e3, label="Stribeck friction")
+    ax.plot(result.time[keep], result[left[0]][keep] / left[1])
     twin = ax.twinx()
-    twin.plot(cyclic.time[keep], cyclic["stroke_rate"][keep], "C1", lw=0.9, label="velocity")
+    twin.plot(result.time[keep], result[right[0]][keep], "C1", lw=0.9)
     ax.set_xlabel("time [s]")
-    ax.set_ylabel("Stribeck friction [kN]")
-    twin.set_ylabel("piston velocity [m/s]")
-    ax.set_title("Stribeck friction and piston velocity (paper Fig. 4)")
+    ax.set_ylabel(left[2])
+    twin.set_ylabel(right[1])
+    ax.set_title(title)
     ax.grid(True, alpha=0.3)
     return _save(fig, path)
+
+
+def fig04_stribeck_time(cyclic: Result, path: Path) -> str:
+    """Paper Fig. 4: Stribeck friction and piston velocity against time."""
+    return _twin_time_plot(
+        cyclic,
+        ("friction_stribeck", 1e3, "Stribeck friction [kN]"),
+        ("stroke_rate", "piston velocity [m/s]"),
+        "Stribeck friction and piston velocity (paper Fig. 4)",
+        path,
+    )
 
 
 def fig05_tension_stroke(cyclic: Mapping[str, Result], path: Path) -> str:
@@ -99,18 +113,13 @@ def fig05_tension_stroke(cyclic: Mapping[str, Result], path: Path) -> str:
 
 def fig06_tension_time(cyclic: Result, path: Path) -> str:
     """Paper Fig. 6: tension and piston displacement against time (hysteretic)."""
-    plt = pyplot()
-    keep = _last_cycle(cyclic, 20.0)
-    fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot(cyclic.time[keep], cyclic["tension"][keep] / MN, label="tension")
-    twin = ax.twinx()
-    twin.plot(cyclic.time[keep], cyclic["stroke"][keep], "C1", lw=0.9)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("tension [MN]")
-    twin.set_ylabel("piston displacement [m]")
-    ax.set_title("Tension and piston displacement, hysteretic (paper Fig. 6)")
-    ax.grid(True, alpha=0.3)
-    return _save(fig, path)
+    return _twin_time_plot(
+        cyclic,
+        ("tension", MN, "tension [MN]"),
+        ("stroke", "piston displacement [m]"),
+        "Tension and piston displacement, hysteretic (paper Fig. 6)",
+        path,
+    )
 
 
 def fig07_loss_ratios(cyclic: Result, path: Path) -> str:

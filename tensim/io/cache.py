@@ -46,6 +46,13 @@ def case_cache_dir(case_path: Path) -> Path:
     return Path(value) if value else Path(case_path).resolve().parent / CACHE_FOLDER
 
 
+def source_cache_dir(source: str | Path) -> Path:
+    """:func:`case_cache_dir` of a case loaded from ``source`` (the working folder's when
+    ``source`` is no file, e.g. a case built in memory)."""
+    path = Path(source)
+    return case_cache_dir(path if path.exists() else Path.cwd() / "case.yaml")
+
+
 def numba_cache_dir() -> Path | None:
     """``$NUMBA_CACHE_DIR`` when set; None means numba's default (``__pycache__`` beside
     each compiled module)."""

@@ -23,24 +23,10 @@ import numpy as np
 
 from tensim._version import __version__
 from tensim.channels import describe
-from tensim.result import Result
+from tensim.result import Result, jsonable
 
 #: Samples per HDF5 chunk along time.
 CHUNK_SAMPLES = 4096
-
-
-def _jsonable(value: Any) -> Any:
-    """JSON-ready copy of a summary or metadata value (non-finite floats as strings), as
-    the whole-file writer stores them (read back by :func:`tensim.io.hdf5.read_result`)."""
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return str(value)
-    return value
 
 
 class StreamWriter:
@@ -88,9 +74,9 @@ class StreamWriter:
         f.attrs["seed"] = int(meta.get("seed", -1))
         f.attrs["wall_time"] = float(meta.get("wall_time", math.nan))
         f.attrs["complete"] = bool(meta.get("complete", False))
-        self.group.attrs["summary_json"] = json.dumps(_jsonable(result.summary))
+        self.group.attrs["summary_json"] = json.dumps(jsonable(result.summary))
         rest = {k: v for k, v in meta.items() if k != "case_yaml"}
-        self.group.attrs["metadata_json"] = json.dumps(_jsonable(rest))
+        self.group.attrs["metadata_json"] = json.dumps(jsonable(rest))
         if "time" not in self.group:
             self._append("time", np.zeros(0), compressed=False)
         if result.static:

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from tensim.io.atomic import atomic_path
-from tensim.io.cache import cache_key, case_cache_dir
+from tensim.io.cache import cache_key, source_cache_dir
 
 LOG = logging.getLogger(__name__)
 
@@ -36,13 +36,6 @@ def _locked(path: Path) -> Iterator[None]:
             fcntl.flock(stream, fcntl.LOCK_UN)
 
 
-def state_folder(source: str) -> Path:
-    """Cache folder of a case whose file is ``source`` (a name that is no file: the working
-    folder's)."""
-    path = Path(source)
-    return case_cache_dir(path if path.exists() else Path.cwd() / "case.yaml")
-
-
 def locked_arrays(
     source: str,
     prefix: str,
@@ -51,7 +44,7 @@ def locked_arrays(
     folder: Path | None = None,
 ) -> tuple[dict[str, np.ndarray], bool]:
     """(arrays, read from the cache) for ``payload``: read, or computed and stored."""
-    folder = state_folder(source) if folder is None else Path(folder)
+    folder = source_cache_dir(source) if folder is None else Path(folder)
     path = folder / f"{prefix}-{cache_key(payload)[:20]}.npz"
     try:
         with _locked(path.with_suffix(".lock")):

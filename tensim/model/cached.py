@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tensim.io.cache import cached_arrays, case_cache_dir
+from tensim.io.cache import cached_arrays, source_cache_dir
 
 PACKAGE = Path(__file__).resolve().parents[1]
 #: Set to 1 to compute everything afresh (no cache files read or written).
@@ -41,8 +41,7 @@ def cache_dir_of(source: str) -> Path | None:
     was not read from a file); None when ``TENSIM_NO_CACHE`` is set."""
     if os.environ.get(NO_CACHE_ENV, "") not in ("", "0"):
         return None
-    path = Path(source)
-    return case_cache_dir(path if path.exists() else Path.cwd() / "case.yaml")
+    return source_cache_dir(source)
 
 
 def cached_case_arrays(

@@ -17,7 +17,7 @@ import numpy as np
 from tensim.case.mooring_schema import LineTypeSpec, MooringSection
 from tensim.case.schema import Case
 from tensim.errors import CaseError
-from tensim.io.cache import cached_arrays, case_cache_dir
+from tensim.io.cache import cached_arrays, source_cache_dir
 from tensim.physics.mooring import MooringSystem
 from tensim.physics.mooring_line import LineSegment, LineType, span_for_tension
 from tensim.physics.mooring_table import TABLE_FORMAT, FairleadForceTable, tabulate
@@ -43,13 +43,12 @@ def mooring_of_case(case: Case) -> MooringSystem | None:
     if case.mooring is None:
         return None
     env = case.environment
-    source = Path(case.source)
     return build_mooring(
         case.mooring,
         env.water_depth,
         env.water_density,
         env.gravity,
-        case_cache_dir(source if source.exists() else Path.cwd() / "case.yaml"),
+        source_cache_dir(case.source),
     )
 
 

@@ -157,6 +157,23 @@ def tabulate(
 
 
 @njit(cache=True, error_model="numpy")
+def _span(knots: np.ndarray, x: float) -> int:
+    """Knot span ``l`` with ``knots[l] <= x < knots[l+1]`` (the last span closed)."""
+    n_coef = knots.size - _DEGREE - 1
+    if x >= knots[n_coef]:
+        return n_coef - 1
+    low = _DEGREE
+    high = n_coef
+    while high - low > 1:
+        mid = (low + high) // 2
+        if x < knots[mid]:
+            high = mid
+        else:
+            low = mid
+    return low
+
+
+@njit(cache=True, error_model="numpy")
 def _cubic_basis_into(
     knots: np.ndarray,
     x: float,
@@ -171,19 +188,7 @@ def _cubic_basis_into(
     Returns the knot span ``l``; ``values`` and ``slopes`` hold ``N_{l-3..l}`` and their
     derivatives at x (no allocation, for the time loop).
     """
-    n_coef = knots.size - _DEGREE - 1
-    if x >= knots[n_coef]:
-        span = n_coef - 1
-    else:
-        low = _DEGREE
-        high = n_coef
-        while high - low > 1:
-            mid = (low + high) // 2
-            if x < knots[mid]:
-                high = mid
-            else:
-                low = mid
-        span = low
+    span = _span(knots, x)
     ndu[0, 0] = 1.0
     for j in range(1, _DEGREE + 1):
         left[j] = x - knots[span + 1 - j]
@@ -204,23 +209,6 @@ def _cubic_basis_into(
             slope -= ndu[r, _DEGREE - 1] / ndu[_DEGREE, r]
         slopes[r] = _DEGREE * slope
     return span
-
-
-@njit(cache=True, error_model="numpy")
-def _span(knots: np.ndarray, x: float) -> int:
-    """Knot span ``l`` with ``knots[l] <= x < knots[l+1]`` (the last span closed)."""
-    n_coef = knots.size - _DEGREE - 1
-    if x >= knots[n_coef]:
-        return n_coef - 1
-    low = _DEGREE
-    high = n_coef
-    while high - low > 1:
-        mid = (low + high) // 2
-        if x < knots[mid]:
-            high = mid
-        else:
-            low = mid
-    return low
 
 
 @njit(cache=True, error_model="numpy")

@@ -156,6 +156,19 @@ class Tensioner:
             return 0.0
         return self.static_friction * (float(self.stribeck) + float(self.pressure))
 
+    @property
+    def gas_parameters(self) -> tuple[float, float, float, float, float, float, float]:
+        """``(Ar, Ap, VA0, PA0, VB0, PB0, k)``: the gas arguments of the ``*_raw`` laws."""
+        return (
+            self.rod_annulus_area,
+            self.piston_area,
+            self.hp_volume,
+            self.hp_pressure,
+            self.lp_volume,
+            self.lp_pressure,
+            self.gas_exponent,
+        )
+
     def with_operating_stroke(self, s0: float) -> Tensioner:
         """A copy at another static stroke."""
         return replace(self, operating_stroke=s0)
@@ -179,33 +192,11 @@ class Tensioner:
 
     def gas_force(self, s: np.ndarray | float) -> np.ndarray:
         """Nonlinear gas force of one cylinder [N] (Eq. 7)."""
-        return np.asarray(
-            hydraulic_force_raw(
-                s,
-                self.rod_annulus_area,
-                self.piston_area,
-                self.hp_volume,
-                self.hp_pressure,
-                self.lp_volume,
-                self.lp_pressure,
-                self.gas_exponent,
-            )
-        )
+        return np.asarray(hydraulic_force_raw(s, *self.gas_parameters))
 
     def gas_stiffness(self, s: np.ndarray | float) -> np.ndarray:
         """dF_hyd/ds of one cylinder [N/m]."""
-        return np.asarray(
-            hydraulic_stiffness_raw(
-                s,
-                self.rod_annulus_area,
-                self.piston_area,
-                self.hp_volume,
-                self.hp_pressure,
-                self.lp_volume,
-                self.lp_pressure,
-                self.gas_exponent,
-            )
-        )
+        return np.asarray(hydraulic_stiffness_raw(s, *self.gas_parameters))
 
     def hydraulic_force(self, s: np.ndarray | float) -> np.ndarray:
         """Hydraulic force of one cylinder [N] in the selected model (linear: tangent at s0)."""

@@ -35,6 +35,7 @@ from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.physics.tensioner import end_stop_raw
 from tensim.physics.tensioner_friction import static_friction_bound_raw
+from tensim.solver.coupled_platform import connection_loads_into
 from tensim.solver.cylinders import friction_parts, gas_force, gas_volume_lost
 from tensim.solver.euler_axial import implicit_axial_damping
 from tensim.solver.loop_statistics import accumulate_statistics, minmax
@@ -379,17 +380,7 @@ def run_kernel(
                 restoring += stiffness[k, m] * x[m]
             f_hull[k] = f[k] - fexc[k] - fconst[k] + restoring
             f[k] += f_moor[k]
-        horizontal = fx[top]
-        fxp, fyp = horizontal * d[0], horizontal * d[1]
-        f[0] += fxp
-        f[1] += fyp
-        f[2] -= tension
-        f[3] += -cz * fyp
-        f[4] += cz * fxp
-        for k in range(n_cyl):
-            f[3] -= tens_cyl[k] * cyl_y[k]
-            f[4] += tens_cyl[k] * cyl_x[k]
-        f[5] += cx * fyp - cy * fxp
+        connection_loads_into(f, fx[top], tension, d, connection, tens_cyl, cyl_x, cyl_y)
         for k in range(6):
             f_rad[k] = -f[k]
         radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, zwork, v, f)

@@ -21,6 +21,7 @@ import numpy as np
 from tensim.case.schema import Case
 from tensim.errors import RunError
 from tensim.physics.lmrp import lmrp_properties
+from tensim.physics.tensioner import hp_pressure_raw
 from tensim.result import Result
 from tensim.solver import coupled_kernel as kernel
 from tensim.solver import imex_inputs as inputs
@@ -229,9 +230,8 @@ def _set_down_pressure(model: CoupledModel, tension: float) -> float:
     s0 = model.static_stroke
     per_cylinder = tension / t.n_active
     lp = float(t.lp_pressure_at(s0)) * t.piston_area
-    return (per_cylinder + lp) / (
-        t.rod_annulus_area * (1.0 - t.rod_annulus_area * s0 / t.hp_volume) ** (-t.gas_exponent)
-    )
+    per_precharge = hp_pressure_raw(s0, t.rod_annulus_area, t.hp_volume, 1.0, t.gas_exponent)
+    return (per_cylinder + lp) / (t.rod_annulus_area * per_precharge)
 
 
 def run_connected(

@@ -39,6 +39,7 @@ from tensim.physics.riser_stress import fibre_von_mises_squared
 from tensim.physics.tensioner import end_stop_raw
 from tensim.physics.tensioner_friction import static_friction_bound_raw
 from tensim.solver.coupled_kernel import END_STOP_TRAVEL, GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK
+from tensim.solver.coupled_platform import connection_motion, platform_step, platform_tilt
 from tensim.solver.cylinders import (
     cylinder_strokes,
     extreme_stroke,
@@ -47,7 +48,6 @@ from tensim.solver.cylinders import (
     hydraulic,
     same_cylinder,
 )
-from tensim.solver.imex_platform import connection_motion, platform_step, platform_tilt
 from tensim.solver.imex_riser import axial_state, ring_update, slow_riser_loads
 from tensim.solver.loop_statistics import accumulate_statistics, minmax
 
@@ -307,12 +307,11 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     """
     h = win.dt
     top = st.rx.size - 1
-    cz = pl.connection[2]
     for step in range(start, stop):
         t = step * h
         _observe(step, win, pl, mo, rs, ten, st, wk, out)
         horizontal = wk.fx[top] + wk.gx[top]
-        status = platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal, cz)
+        status = platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal)
         if status >= 0:
             return MOORING_TABLE, step, float(status)
         top_dx, top_dvx = connection_motion(pl, ten, st, wk)

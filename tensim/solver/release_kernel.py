@@ -45,6 +45,7 @@ from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.tensioner import end_stop_raw, hp_pressure_raw
 from tensim.solver import release_energy as energy
 from tensim.solver.coupled_kernel import GAS_VOLUME, MOORING_TABLE, NOT_FINITE, OK
+from tensim.solver.coupled_platform import connection_motion, platform_step, platform_tilt
 from tensim.solver.cylinders import cylinder_strokes, gas_volume_lost, hydraulic
 from tensim.solver.imex_kernel import (
     FRICTION,
@@ -55,7 +56,6 @@ from tensim.solver.imex_kernel import (
     TOP_TENSION,
     write_sample,
 )
-from tensim.solver.imex_platform import connection_motion, platform_step, platform_tilt
 from tensim.solver.imex_riser import axial_state, ring_update, slow_riser_loads
 from tensim.solver.stick_slip import RingValve
 
@@ -178,10 +178,9 @@ def _loads(rel, pl, rs, st, wk, rsc, t, h):
 def _sub_step(rel, pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl):
     """One step of length h [s] from t [s]; returns the mooring status (-1: ok)."""
     top = st.rx.size - 1
-    cz = pl.connection[2]
     f_col, m_col = _loads(rel, pl, rs, st, wk, rsc, t, h)
     horizontal = wk.fx[top] + wk.gx[top]
-    status = platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal, cz)
+    status = platform_step(pl, mo, ten, st, wk, t, h, st.scalar[TENSION], horizontal)
     if status >= 0:
         return status
     top_dx, top_dvx = connection_motion(pl, ten, st, wk)

@@ -409,12 +409,4 @@ def friction_arguments(tensioner: Tensioner) -> tuple[Any, ...]:
 
 def gas_arguments(tensioner: Tensioner) -> tuple[float, ...]:
     """``(Ar, Ap, VA0, PA0, VB0, PB0, k)`` for :func:`hydraulic_force_raw` in a kernel."""
-    return (
-        tensioner.rod_annulus_area,
-        tensioner.piston_area,
-        tensioner.hp_volume,
-        tensioner.hp_pressure,
-        tensioner.lp_volume,
-        tensioner.lp_pressure,
-        tensioner.gas_exponent,
-    )
+    return tensioner.gas_parameters

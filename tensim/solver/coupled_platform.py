@@ -1,9 +1,10 @@
-"""The platform's part of an imex step (docs/theory.md#coupled-integrator), shared by the
-connected loop (:mod:`tensim.solver.imex_kernel`) and the released one
-(:mod:`tensim.solver.release_kernel`): mooring and hull loads at ``t`` with the tensioner's
-tension and the riser's horizontal force at the connection, the semi-implicit Euler step,
-the radiation states by the exact zero-order-hold step, and the connection point's motion
-that the riser top follows. Small-angle kinematics (the hydrodynamics are linear).
+"""The platform's part of a coupled step (docs/theory.md#coupled-integrator): the riser's
+and the tensioner's loads on the platform at the connection (both loops), and for the imex
+loops, connected (:mod:`tensim.solver.imex_kernel`) and released
+(:mod:`tensim.solver.release_kernel`), the whole platform step: mooring and hull loads at
+``t``, the semi-implicit Euler step, the radiation states by the exact zero-order-hold step,
+and the connection point's motion that the riser top follows. Small-angle kinematics (the
+hydrodynamics are linear).
 """
 
 from __future__ import annotations
@@ -22,8 +23,29 @@ def platform_tilt(x, d):
 
 
 @njit(cache=True, error_model="numpy")
-def platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
-    """Semi-implicit Euler step of the platform; returns the mooring status (-1: ok)."""
+def connection_loads_into(f, horizontal, tension, d, connection, tens_cyl, cyl_x, cyl_y):
+    """Add the riser's and the tensioner's loads on the platform to ``f`` (6,) [N, N m]: the
+    riser's horizontal force [N] in the riser plane (heading vector ``d``) at the connection
+    point (body frame [m]), the tension [N] down, and each cylinder's tension ``tens_cyl``
+    [N] at its position (``cyl_x``, ``cyl_y``) [m] in roll and pitch."""
+    cx, cy, cz = connection[0], connection[1], connection[2]
+    fxp, fyp = horizontal * d[0], horizontal * d[1]
+    f[0] += fxp
+    f[1] += fyp
+    f[2] -= tension
+    f[3] += -cz * fyp
+    f[4] += cz * fxp
+    for k in range(tens_cyl.size):
+        f[3] -= tens_cyl[k] * cyl_y[k]
+        f[4] += tens_cyl[k] * cyl_x[k]
+    f[5] += cx * fyp - cy * fxp
+
+
+@njit(cache=True, error_model="numpy")
+def platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal):
+    """Semi-implicit Euler step h [s] of the platform from t [s] with the tensioner's ``tension``
+    and the riser's ``horizontal`` force [N] at the connection; returns the mooring status
+    (-1: ok)."""
     x, v = st.x, st.v
     status = -1
     if mo.has:
@@ -69,18 +91,9 @@ def platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal, cz):
             restoring += pl.stiffness[k, m] * x[m]
         wk.f_hull[k] = f[k] - wk.fexc[k] - pl.fconst[k] + restoring
         f[k] += wk.f_moor[k]
-    d = pl.d
-    cx, cy = pl.connection[0], pl.connection[1]
-    fxp, fyp = horizontal * d[0], horizontal * d[1]
-    f[0] += fxp
-    f[1] += fyp
-    f[2] -= tension
-    f[3] += -cz * fyp
-    f[4] += cz * fxp
-    for k in range(st.tens_cyl.size):
-        f[3] -= st.tens_cyl[k] * ten.cyl_y[k]
-        f[4] += st.tens_cyl[k] * ten.cyl_x[k]
-    f[5] += cx * fyp - cy * fxp
+    connection_loads_into(
+        f, horizontal, tension, pl.d, pl.connection, st.tens_cyl, ten.cyl_x, ten.cyl_y
+    )
     for k in range(6):
         wk.f_rad[k] = -f[k]
     modal_radiation_step(pl, st.zr, wk.zwork, v, f)
