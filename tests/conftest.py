@@ -1,15 +1,17 @@
-"""Shared fixtures: reference data location, case folder, the MSS semi-submersible (hull and
-WAMIT database) and the HYSY-981 mooring system."""
+"""Shared fixtures: reference data location, case folder, the paper's tensioner and its
+shared regular-waves-1 run, the MSS semi-submersible (hull and WAMIT database) and the
+HYSY-981 mooring system. Their numbers live in the helper modules :mod:`coupled_runs` (case
+folder, shortened window, the in-process run cache) and :mod:`mss_semisub`."""
 
 from __future__ import annotations
 
 import os
+import shutil
 from pathlib import Path
 
 import pytest
-
-REPO = Path(__file__).resolve().parents[1]
-CASES = REPO / "cases"
+from coupled_runs import CASES, SHORT, coupled_run
+from mss_semisub import MSS_HULL, WAMIT_G, WAMIT_RHO
 
 
 @pytest.fixture(scope="session")
@@ -34,22 +36,21 @@ def cases_dir() -> Path:
     return CASES
 
 
-#: Water density [kg/m3] and gravity [m/s2] of the WAMIT run of the MSS semi-submersible.
-WAMIT_RHO, WAMIT_G = 1025.0, 9.81
-#: The MSS semi-submersible (``shared/data/mss-semisub``) as a tensim hull [m]: 115 x 80 m,
-#: draft 21 m, columns 17.6 m square with 8.8 m corner radii (so round).
-MSS_HULL = {
-    "draft": 21.0,
-    "pontoon_length": 115.0,
-    "pontoon_width": 18.0,
-    "pontoon_height": 10.0,
-    "pontoon_spacing": 62.0,
-    "pontoon_end_radius": 9.0,
-    "column_length": 17.6,
-    "column_width": 17.6,
-    "column_corner_radius": 8.8,
-    "column_spacing_x": 62.0,
-}
+@pytest.fixture(scope="session")
+def paper_tensioner():
+    """The paper's tensioner: 3 cylinders at 6.17 MN nominal, defaults otherwise (at its
+    operating point)."""
+    from tensim.case.tensioner_schema import TensionerSection
+    from tensim.solver.operating_point import tensioner_from_section
+
+    return tensioner_from_section(TensionerSection(n_cylinders=3, nominal_tension=6.17e6))
+
+
+@pytest.fixture(scope="session")
+def regular1_short():
+    """The shortened regular-waves-1 run (:data:`coupled_runs.SHORT`), run once per process
+    and shared with the modules that call :func:`coupled_runs.coupled_run` directly."""
+    return coupled_run("regular1", *SHORT)
 
 
 @pytest.fixture
@@ -72,6 +73,15 @@ def wamit_mss(reference_data):
     from tensim.io.wamit import read_wamit
 
     return read_wamit(reference_data / "mss-semisub" / "semisub.1", WAMIT_RHO, WAMIT_G)
+
+
+@pytest.fixture
+def wamit_mss_copy(reference_data, tmp_path) -> Path:
+    """A fresh copy of the MSS WAMIT files in ``tmp_path`` as ``s.1``, ``s.3``, ``s.hst``,
+    ``s.frc`` and ``s.9`` (tests may damage them); the path of ``s.1``."""
+    for ext in (".1", ".3", ".hst", ".frc", ".9"):
+        shutil.copy(reference_data / "mss-semisub" / f"semisub{ext}", tmp_path / f"s{ext}")
+    return tmp_path / "s.1"
 
 
 @pytest.fixture(scope="session")

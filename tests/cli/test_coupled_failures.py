@@ -19,7 +19,7 @@ import re
 
 import h5py
 import pytest
-from coupled_runs import CASES, SHORT, coupled_run
+from coupled_runs import CASES, SHORT
 from typer.testing import CliRunner
 
 from tensim.cli import app
@@ -111,14 +111,14 @@ def test_too_large_imex_dt_names_its_explicit_limits(tmp_path):
     assert "end stop" in result.output and "(got 0.05 s)" in result.output
 
 
-def test_n_minus_one_runs_with_lower_mean_tension(tmp_path):
+def test_n_minus_one_runs_with_lower_mean_tension(tmp_path, regular1_short):
     result = invoke("regular1", tmp_path, "tensioner.n_failed=1")
     assert result.exit_code == 0, result.output
     row = read_summary(tmp_path / "summary.csv")
     assert row["status"] == "ok"
     with h5py.File(tmp_path / "regular1.h5") as f:
         assert bool(f.attrs["complete"]) is True
-    intact = coupled_run("regular1", *SHORT).summary
+    intact = regular1_short.summary
     mean = float(row["tension_mean"])
     print(f"N-1 mean tension {mean / 1e6:.4f} MN, intact {intact['tension_mean'] / 1e6:.4f} MN")
     # two of three cylinders keep the intact operating point (docs/theory.md#operating-point); the

@@ -12,13 +12,13 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+from coupled_runs import CASES
 from typer.testing import CliRunner
 
 import tensim
 from tensim.cli import app
 
 RUNNER = CliRunner()
-CASES = Path(__file__).resolve().parents[2] / "cases"
 #: Connected to 15 s (cached), set-down to 20 s, release at the next 0 deg phase, 10 s after.
 SHORT = [
     "--set",

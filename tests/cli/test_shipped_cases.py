@@ -14,13 +14,13 @@ from pathlib import Path
 
 import h5py
 import pytest
+from coupled_runs import CASES
 from typer.testing import CliRunner
 
 from tensim.case.load import load_case
 from tensim.cli import app
 
 RUNNER = CliRunner()
-CASES = Path(__file__).resolve().parents[2] / "cases"
 SHIPPED = sorted(p.relative_to(CASES).as_posix() for p in CASES.rglob("*.yaml"))
 SHORT = ["--set", "solver.duration=30", "--set", "output.transient=10"]
 #: Disconnect cases: connected to 20 s (cached there), release at 24 s, 6 s released.

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from coupled_runs import CASES
 
 import tensim
 from tensim.io.cache import cache_key
@@ -17,7 +18,6 @@ from tensim.solver import disconnect as dc
 from tensim.solver.connected_cache import cached_connected, connected_payload
 from tensim.solver.coupled_model import build_coupled_model
 
-CASES = Path(__file__).resolve().parents[2] / "cases"
 SHORT = [
     "solver.duration=45",
     "output.transient=10",

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
+from coupled_runs import CASES
 
 import tensim
 from tensim.errors import CaseError
 
-CASES = Path(__file__).resolve().parents[2] / "cases"
 LMRP = "disconnect={time: 100, lmrp: {mass: 150 t, volume: 19}}"
 
 

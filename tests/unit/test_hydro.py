@@ -2,33 +2,32 @@
 
 from __future__ import annotations
 
-import shutil
-
 import numpy as np
 import pytest
+from mss_semisub import WAMIT_G, WAMIT_RHO
 
 from tensim.errors import CaseError
 from tensim.io.hydro_db import load_database, save_database
 from tensim.io.wamit import read_wamit
-
-RHO, G = 1025.0, 9.81
 
 
 def test_wamit_dimensionalisation(wamit_mss):
     """Hand check against rows of semisub.1, .3 and .hst (ULEN = 1)."""
     k10 = int(np.argmin(np.abs(wamit_mss.periods - 10.0)))
     w = 2 * np.pi / 10.0
-    assert wamit_mss.added_mass[k10, 2, 2] == pytest.approx(5.961171e4 * RHO)
-    assert wamit_mss.radiation_damping[k10, 2, 2] == pytest.approx(4.913216e3 * RHO * w)
-    assert wamit_mss.added_mass_infinite[2, 2] == pytest.approx(5.784468e4 * RHO)
+    assert wamit_mss.added_mass[k10, 2, 2] == pytest.approx(5.961171e4 * WAMIT_RHO)
+    assert wamit_mss.radiation_damping[k10, 2, 2] == pytest.approx(4.913216e3 * WAMIT_RHO * w)
+    assert wamit_mss.added_mass_infinite[2, 2] == pytest.approx(5.784468e4 * WAMIT_RHO)
     # .3 row: 10 s, 0 deg, mode 3: Re -5.266772E+02, Im 3.776315E+02 (exp(+iwt), kept)
-    assert wamit_mss.excitation[k10, 0, 2] == pytest.approx((-526.6772 + 377.6315j) * RHO * G)
-    assert wamit_mss.hydrostatic_stiffness[2, 2] == pytest.approx(973.1387 * RHO * G)
+    assert wamit_mss.excitation[k10, 0, 2] == pytest.approx(
+        (-526.6772 + 377.6315j) * WAMIT_RHO * WAMIT_G
+    )
+    assert wamit_mss.hydrostatic_stiffness[2, 2] == pytest.approx(973.1387 * WAMIT_RHO * WAMIT_G)
     # weight term removed: C44 buoyancy = .hst C44 + rho g V zg, zg = -0.5 m
     assert wamit_mss.hydrostatic_stiffness[3, 3] == pytest.approx(
-        (2.803592e5 - 50712.0 * 0.5) * RHO * G
+        (2.803592e5 - 50712.0 * 0.5) * WAMIT_RHO * WAMIT_G
     )
-    assert wamit_mss.volume == pytest.approx(51979800.0 / RHO)
+    assert wamit_mss.volume == pytest.approx(51979800.0 / WAMIT_RHO)
     assert np.degrees(wamit_mss.heading).tolist() == pytest.approx(list(range(0, 190, 10)))
 
 
@@ -49,36 +48,30 @@ def test_netcdf_round_trip(wamit_mss, tmp_path):
     assert back.volume == wamit_mss.volume
 
 
-def _copy(reference_data, tmp_path):
-    for ext in (".1", ".3", ".hst", ".frc"):
-        shutil.copy(reference_data / "mss-semisub" / f"semisub{ext}", tmp_path / f"s{ext}")
-    return tmp_path / "s.1"
-
-
-def test_nan_in_wamit_file_is_a_case_error(reference_data, tmp_path):
-    path = _copy(reference_data, tmp_path)
+def test_nan_in_wamit_file_is_a_case_error(wamit_mss_copy):
+    path = wamit_mss_copy
     lines = path.read_text().splitlines()
     lines[30] = lines[30].replace(lines[30].split()[3], "NaN")
     path.write_text("\n".join(lines))
     with pytest.raises(CaseError, match=r"s\.1:\d+: NaN or infinite value"):
-        read_wamit(path, RHO, G)
+        read_wamit(path, WAMIT_RHO, WAMIT_G)
 
 
-def test_missing_mode_in_excitation_is_a_case_error(reference_data, tmp_path):
-    path = _copy(reference_data, tmp_path)
+def test_missing_mode_in_excitation_is_a_case_error(wamit_mss_copy, tmp_path):
+    path = wamit_mss_copy
     p3 = tmp_path / "s.3"
     rows = [r for r in p3.read_text().splitlines() if r.split()[2] != "6"]
     p3.write_text("\n".join(rows))
     with pytest.raises(CaseError, match=r"lacks the modes \['yaw'\]"):
-        read_wamit(path, RHO, G)
+        read_wamit(path, WAMIT_RHO, WAMIT_G)
 
 
-def test_missing_degree_of_freedom_is_a_case_error(reference_data, tmp_path):
-    path = _copy(reference_data, tmp_path)
+def test_missing_degree_of_freedom_is_a_case_error(wamit_mss_copy):
+    path = wamit_mss_copy
     rows = [r for r in path.read_text().splitlines() if not (r.split()[1] == "4" == r.split()[2])]
     path.write_text("\n".join(rows))
     with pytest.raises(CaseError, match="degree of freedom roll is missing"):
-        read_wamit(path, RHO, G)
+        read_wamit(path, WAMIT_RHO, WAMIT_G)
 
 
 def test_nan_in_netcdf_is_a_case_error(wamit_mss, tmp_path):

@@ -82,11 +82,8 @@ def test_unknown_coordinates_fall_back_to_numbers():
     assert "node_z" not in result.coordinates()
 
 
-def test_coupled_result_is_labelled(tmp_path):
-    from coupled_runs import SHORT, coupled_run
-
-    result = coupled_run("regular1", *SHORT)
-    path = write_result(result, tmp_path / "regular1.h5")
+def test_coupled_result_is_labelled(tmp_path, regular1_short):
+    path = write_result(regular1_short, tmp_path / "regular1.h5")
     with xr.open_dataset(path, group="regular1", engine="h5netcdf") as ds:
         assert ds.sizes["element"] == 60 and ds.sizes["node"] == 61
         assert float(ds["node"][0]) == 0.0 and float(ds["node"][-1]) == pytest.approx(1500.0)

@@ -12,10 +12,10 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
-import shutil
 
 import numpy as np
 import pytest
+from mss_semisub import WAMIT_G, WAMIT_RHO
 
 from tensim.case.schema import Case
 from tensim.errors import CaseError
@@ -26,7 +26,6 @@ from tensim.physics.drift import MeanDrift, mean_drift_force
 from tensim.physics.waves import ramp_factor, regular_components
 from tensim.solver.platform import force_models
 
-RHO, G = 1025.0, 9.81
 DEPTH = 1.0e4
 
 
@@ -52,15 +51,15 @@ ROWS = [
 def test_wamit_9_dimensionalisation(wamit_mss, period, heading, mode, dbar):
     k, h = _index(wamit_mss, period, heading)
     ulen = 1.0
-    scale = RHO * G * (ulen if mode <= 3 else ulen**2)
+    scale = WAMIT_RHO * WAMIT_G * (ulen if mode <= 3 else ulen**2)
     assert wamit_mss.mean_drift[k, h, mode - 1] == pytest.approx(dbar * scale, rel=1e-6)
 
 
 def test_wamit_9_length_unit(reference_data):
     """ULEN = 2: forces scale with L, moments with L^2 (the formula above)."""
     path = reference_data / "mss-semisub" / "semisub.9"
-    _, _, d1 = read_wamit_9(path, RHO, G, ulen=1.0)
-    _, _, d2 = read_wamit_9(path, RHO, G, ulen=2.0)
+    _, _, d1 = read_wamit_9(path, WAMIT_RHO, WAMIT_G, ulen=1.0)
+    _, _, d2 = read_wamit_9(path, WAMIT_RHO, WAMIT_G, ulen=2.0)
     np.testing.assert_allclose(d2[..., :3], 2 * d1[..., :3], rtol=1e-12)
     np.testing.assert_allclose(d2[..., 3:], 4 * d1[..., 3:], rtol=1e-12)
 
@@ -68,7 +67,7 @@ def test_wamit_9_length_unit(reference_data):
 def test_regular_wave_force_is_a_squared_times_coefficient(wamit_mss):
     """a = 2 m: F = 4 D(omega) on the grid; linear in omega between grid points."""
     k, h = _index(wamit_mss, 10.0, 0.0)
-    c = regular_components(2.0, 10.0, 0.0, 0.7, DEPTH, G)
+    c = regular_components(2.0, 10.0, 0.0, 0.7, DEPTH, WAMIT_G)
     np.testing.assert_allclose(
         mean_drift_force(wamit_mss, c), 4 * wamit_mss.mean_drift[k, h], rtol=1e-12
     )
@@ -77,13 +76,13 @@ def test_regular_wave_force_is_a_squared_times_coefficient(wamit_mss):
     w, w1, w2 = 2 * math.pi / 8.25, wamit_mss.omega[k1], wamit_mss.omega[k2]
     f = (w - w1) / (w2 - w1)
     expected = 4 * ((1 - f) * wamit_mss.mean_drift[k1, 0] + f * wamit_mss.mean_drift[k2, 0])
-    c = regular_components(2.0, 8.25, 0.0, 0.0, DEPTH, G)
+    c = regular_components(2.0, 8.25, 0.0, 0.0, DEPTH, WAMIT_G)
     np.testing.assert_allclose(mean_drift_force(wamit_mss, c), expected, rtol=1e-12)
 
 
 def test_heading_is_interpolated(wamit_mss):
     k, _ = _index(wamit_mss, 10.0, 0.0)
-    c = regular_components(1.0, 10.0, math.radians(5.0), 0.0, DEPTH, G)
+    c = regular_components(1.0, 10.0, math.radians(5.0), 0.0, DEPTH, WAMIT_G)
     expected = 0.5 * (wamit_mss.mean_drift[k, 0] + wamit_mss.mean_drift[k, 1])
     np.testing.assert_allclose(mean_drift_force(wamit_mss, c), expected, rtol=1e-12)
 
@@ -91,7 +90,7 @@ def test_heading_is_interpolated(wamit_mss):
 @pytest.mark.parametrize(("period", "end_period"), [(3.0, 4.5), (200.0, 100.0)])
 def test_outside_the_band_holds_the_end_value_and_warns(wamit_mss, caplog, period, end_period):
     k, h = _index(wamit_mss, end_period, 0.0)
-    c = regular_components(2.0, period, 0.0, 0.0, DEPTH, G)
+    c = regular_components(2.0, period, 0.0, 0.0, DEPTH, WAMIT_G)
     with caplog.at_level(logging.WARNING, logger="tensim.physics.drift"):
         force = mean_drift_force(wamit_mss, c)
     np.testing.assert_allclose(force, 4 * wamit_mss.mean_drift[k, h], rtol=1e-12)
@@ -126,7 +125,7 @@ def _case(mean_drift: bool) -> Case:
     return Case.model_validate(
         {
             "name": "drift",
-            "environment": {"water_depth": DEPTH, "gravity": G},
+            "environment": {"water_depth": DEPTH, "gravity": WAMIT_G},
             "waves": {"kind": "airy", "amplitude": 2.0, "period": 8.0},
             "platform": {
                 "hydro_database": "unused.1",
@@ -159,25 +158,19 @@ def test_force_models_include_drift_only_when_enabled(wamit_mss):
     np.testing.assert_allclose(on.wave_load(), on.excitation + drift, rtol=1e-12)
 
 
-def _copy(reference_data, tmp_path):
-    for ext in (".1", ".3", ".hst", ".frc", ".9"):
-        shutil.copy(reference_data / "mss-semisub" / f"semisub{ext}", tmp_path / f"s{ext}")
-    return tmp_path / "s.1"
-
-
-def test_drift_file_with_other_periods_is_a_case_error(reference_data, tmp_path):
-    path = _copy(reference_data, tmp_path)
+def test_drift_file_with_other_periods_is_a_case_error(wamit_mss_copy, tmp_path):
+    path = wamit_mss_copy
     p9 = tmp_path / "s.9"
     rows = [r for r in p9.read_text().splitlines() if float(r.split()[0]) != 10.0]
     p9.write_text("\n".join(rows))
     with pytest.raises(CaseError, match=r"s\.9: its 28 periods differ from the 29 of the \.1"):
-        read_wamit(path, RHO, G)
+        read_wamit(path, WAMIT_RHO, WAMIT_G)
 
 
-def test_drift_file_missing_a_mode_is_a_case_error(reference_data, tmp_path):
-    path = _copy(reference_data, tmp_path)
+def test_drift_file_missing_a_mode_is_a_case_error(wamit_mss_copy, tmp_path):
+    path = wamit_mss_copy
     p9 = tmp_path / "s.9"
     rows = [r for r in p9.read_text().splitlines() if r.split()[3] != "3"]
     p9.write_text("\n".join(rows))
     with pytest.raises(CaseError, match=r"s\.9: period .* lacks the modes \['heave'\]"):
-        read_wamit(path, RHO, G)
+        read_wamit(path, WAMIT_RHO, WAMIT_G)

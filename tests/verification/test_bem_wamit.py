@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from mss_semisub import WAMIT_G, WAMIT_RHO
 
 from tensim.physics.bem import BemSettings, run_bem
 
-RHO, G = 1025.0, 9.81
 PERIODS = np.array([5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 30.0])  # WAMIT grid points
 DOFS = {"surge": 0, "heave": 2, "pitch": 4}
 
@@ -23,7 +23,7 @@ DOFS = {"surge": 0, "heave": 2, "pitch": 4}
 @pytest.fixture(scope="session")
 def capytaine_mss(mss_hull):
     settings = BemSettings(
-        omega=2 * np.pi / PERIODS, heading=np.array([0.0]), panel_size=4.0, rho=RHO, g=G
+        omega=2 * np.pi / PERIODS, heading=np.array([0.0]), panel_size=4.0, rho=WAMIT_RHO, g=WAMIT_G
     )
     return run_bem(mss_hull, settings)
 

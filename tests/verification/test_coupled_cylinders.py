@@ -11,10 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from coupled_runs import SHORT
 
 import tensim
-
-SHORT = ["solver.duration=300", "output.transient=200"]
 
 
 @pytest.fixture(scope="module")

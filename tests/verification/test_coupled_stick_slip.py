@@ -28,20 +28,15 @@ DT = 0.002  # [s] the shipped solver.dt
 
 
 @pytest.fixture(scope="module")
-def base():
-    return coupled_run("regular1", *SHORT)
-
-
-@pytest.fixture(scope="module")
 def tensioner():
     case = tensim.load_case(CASES / "regular1.yaml")
     return tensioner_from_section(case.tensioner)
 
 
-def test_window_is_steady(base):
+def test_window_is_steady(regular1_short):
     # docs/theory.md#statistics: the two halves of the window agree within 1 % for regular waves;
     # this shortened window is far inside that.
-    assert base.summary["transient_drift"] < 1e-3
+    assert regular1_short.summary["transient_drift"] < 1e-3
 
 
 def test_static_friction(tensioner):
@@ -49,8 +44,8 @@ def test_static_friction(tensioner):
     assert tensioner.n_active == N_ACTIVE
 
 
-def test_tension_drop_onset_to_breakaway_is_4_fs_n(base, record_property):
-    events = np.asarray(base.metadata["stick_events"], dtype=float)
+def test_tension_drop_onset_to_breakaway_is_4_fs_n(regular1_short, record_property):
+    events = np.asarray(regular1_short.metadata["stick_events"], dtype=float)
     # 100 s window at T = 10 s: two reversals per period, so about 20 stick events
     assert len(events) >= 18
     onset, onset_tension, breakaway, last_stuck_tension = events.T
@@ -67,8 +62,8 @@ def test_tension_drop_onset_to_breakaway_is_4_fs_n(base, record_property):
     )  # docs/validation.md#stick-slip-and-convergence: within 2 %
 
 
-def test_tension_extremes_identity(base, tensioner, record_property):
-    s = base.summary
+def test_tension_extremes_identity(regular1_short, tensioner, record_property):
+    s = regular1_short.summary
     expected_max = N_ACTIVE * (float(tensioner.hydraulic_force(s["stroke_max"])) + 2 * FS)
     expected_min = N_ACTIVE * (float(tensioner.hydraulic_force(s["stroke_min"])) - 2 * FS)
     record_property(
@@ -78,12 +73,12 @@ def test_tension_extremes_identity(base, tensioner, record_property):
     assert s["tension_min"] == pytest.approx(expected_min, rel=5e-4)  # 0.05 %
 
 
-def test_tension_range_converged_in_dt(base, record_property):
+def test_tension_range_converged_in_dt(regular1_short, record_property):
     fine = coupled_run("regular1", *SHORT, f"solver.dt={DT / 10}")
-    change = fine.summary["tension_range"] / base.summary["tension_range"] - 1
+    change = fine.summary["tension_range"] / regular1_short.summary["tension_range"] - 1
     record_property("tension_range_change_dt_over_10", float(change))
     print(
-        f"tension range {base.summary['tension_range']:.1f} N at dt, "
+        f"tension range {regular1_short.summary['tension_range']:.1f} N at dt, "
         f"{fine.summary['tension_range']:.1f} N at dt / 10: {change:+.2e}"
     )
     assert (

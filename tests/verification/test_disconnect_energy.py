@@ -13,14 +13,13 @@ and cylinder strokes with the adiabatic law (independent of the kernel's accumul
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from coupled_runs import CASES
 
 import tensim
 
-CASES = Path(__file__).resolve().parents[2] / "cases"
 T_RELEASE = 60.0
 AR = math.pi / 4 * (0.560**2 - 0.230**2)
 AP = math.pi / 4 * 0.560**2

@@ -14,15 +14,14 @@ not move; the column's fastest outflow and first stop against the energy integra
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from coupled_runs import CASES
 from scipy.integrate import solve_ivp
 
 import tensim
 
-CASES = Path(__file__).resolve().parents[2] / "cases"
 T_RELEASE = 5.0
 LMRP_MASS = 150.0e3
 LMRP_WEIGHT = 1.3e6

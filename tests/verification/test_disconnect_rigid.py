@@ -18,14 +18,13 @@ stroke change, which is what the gas law sees.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from coupled_runs import CASES
 
 import tensim
 
-CASES = Path(__file__).resolve().parents[2] / "cases"
 T_RELEASE = 5.0
 RHO_S, RHO_W, G = 7850.0, 1025.0, 9.80665
 OUTER, INNER, LENGTH = 0.5334, 0.508, 1500.0

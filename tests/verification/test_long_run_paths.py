@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from coupled_runs import CASES
+from coupled_runs import CASES, SHORT
 
 import tensim
 from tensim import api
@@ -21,12 +21,11 @@ from tensim.io.cache import cached_arrays
 from tensim.io.hdf5 import read_result
 from tensim.solver import coupled_model
 
-SHORT_IRREGULAR = ["solver.duration=300", "output.transient=200"]
 SUMMARY = ("tension_min", "tension_max", "stroke_min", "stroke_max", "flex_joint_angle_max")
 
 
 def test_blocked_kinematics_reproduce_the_whole_run_tables(monkeypatch):
-    case = tensim.load_case(CASES / "irregular.yaml", SHORT_IRREGULAR)
+    case = tensim.load_case(CASES / "irregular.yaml", list(SHORT))
     whole = tensim.run(case)
     monkeypatch.setattr(coupled_model, "KINEMATICS_TABLE_LIMIT", 0.0)
     monkeypatch.setattr("tensim.solver.coupled.BLOCK_TIME", 60.0)  # several blocks

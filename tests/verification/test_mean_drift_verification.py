@@ -27,6 +27,7 @@ import math
 
 import numpy as np
 import pytest
+from mss_semisub import WAMIT_G
 
 from tensim.case.schema import Case
 from tensim.model.platform import build_platform_model
@@ -35,7 +36,6 @@ from tensim.physics.spectra import make_spectrum
 from tensim.physics.waves import irregular_components, repeat_period
 from tensim.solver.platform import simulate, simulate_numpy
 
-RHO, G = 1025.0, 9.81
 DEPTH = 1.0e4
 SEEDS = 20
 DURATION = 3600.0  # [s]: repeat period 3700 s, df = 2.7e-4 Hz
@@ -57,7 +57,7 @@ def test_irregular_sea_mean_over_seeds_matches_the_spectral_integral(wamit_mss, 
     spectrum = _spectrum()
     heading = math.radians(heading_deg)
     expected = _expected(wamit_mss, spectrum, heading)
-    fixed = irregular_components(spectrum, heading, DEPTH, DURATION, 1, False, G)
+    fixed = irregular_components(spectrum, heading, DEPTH, DURATION, 1, False, WAMIT_G)
     riemann = mean_drift_force(wamit_mss, fixed)
     horizontal = [0, 1] if heading_deg else [0]
     for dof in [*horizontal, 2]:
@@ -82,7 +82,7 @@ def _case(mean_drift: bool, duration: float, ramp: float | None = None) -> Case:
     return Case.model_validate(
         {
             "name": "drift",
-            "environment": {"water_depth": DEPTH, "gravity": G},
+            "environment": {"water_depth": DEPTH, "gravity": WAMIT_G},
             "waves": {"kind": "airy", "amplitude": 2.0, "period": 8.0, "heading_deg": 0.0},
             "platform": {
                 "hydro_database": "unused.1",

@@ -15,11 +15,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+from coupled_runs import CASES
 
 import tensim
 
 DATA = Path(__file__).parent / "data" / "no_disconnect_eab5c41.npz"
-CASES = Path(__file__).resolve().parents[2] / "cases"
 
 
 ROUND_OFF = 1e-9  # of the channel's largest magnitude

@@ -20,6 +20,7 @@ import math
 
 import numpy as np
 import pytest
+from mss_semisub import WAMIT_G
 from scipy.optimize import least_squares
 
 from tensim.case.schema import Case
@@ -27,7 +28,6 @@ from tensim.model.platform import build_platform_model
 from tensim.physics.excitation import response_amplitude
 from tensim.solver.platform import simulate
 
-RHO, G = 1025.0, 9.81
 AMPLITUDE = 0.5
 TOLERANCE = 0.03
 HEAVE_PERIOD, PITCH_PERIOD = 22.5, 40.0  # [s] free periods of the MSS semisub, approximate
@@ -44,7 +44,7 @@ def _case(period: float, duration: float, dt: float, method: str, damping=None, 
     return Case.model_validate(
         {
             "name": "td_fd",
-            "environment": {"water_depth": 1.0e4, "gravity": G},
+            "environment": {"water_depth": 1.0e4, "gravity": WAMIT_G},
             "waves": waves,
             "platform": platform,
             "solver": {"dt": dt, "duration": duration, "ramp": 2 * max(period, 1.0)},

@@ -15,8 +15,6 @@ from tensim.physics.radiation import (
     reconstructed_added_mass,
 )
 
-RHO, G = 1025.0, 9.81
-
 
 def test_added_mass_rebuilt_from_damping(wamit_mss):
     """Ogilvie: A(w) from K(t) matches WAMIT's A(w) at 8-15 s within 5 % of its variation."""

@@ -26,10 +26,8 @@ import scipy.linalg
 from scipy.optimize import brentq
 
 from tensim.case.riser_schema import RiserSection
-from tensim.case.tensioner_schema import TensionerSection
 from tensim.model.riser import build_riser
 from tensim.physics.riser_statics import riser_modes, riser_statics
-from tensim.solver.operating_point import tensioner_from_section
 
 RHO, G, DEPTH = 1025.0, 9.80665, 1500.0
 TOP_TENSION = 6.17e6
@@ -40,21 +38,25 @@ EI = 207e9 * math.pi / 64 * (0.5334**4 - 0.508**4)
 RING = 30000.0
 
 
-TENSIONER = tensioner_from_section(TensionerSection(n_cylinders=3, nominal_tension=6.17e6))
-K_TOP = 3 * float(TENSIONER.gas_stiffness(TENSIONER.operating_stroke))
+@pytest.fixture(scope="module")
+def k_top(paper_tensioner) -> float:
+    """The tensioner's linear stiffness at the top [N/m]: 3 cylinders at the operating stroke."""
+    return 3 * float(paper_tensioner.gas_stiffness(paper_tensioner.operating_stroke))
 
 
-def _solved(section: RiserSection):
-    model = build_riser(section, DEPTH, RHO, G, top_stiffness=K_TOP)
+def _solved(section: RiserSection, k_top: float):
+    model = build_riser(section, DEPTH, RHO, G, top_stiffness=k_top)
     x, z, tension = riser_statics(model, TOP_TENSION)
-    modes = riser_modes(model, x, z, top_stiffness=K_TOP)
+    modes = riser_modes(model, x, z, top_stiffness=k_top)
     return model, z, modes
 
 
 @pytest.fixture(scope="module")
-def solved():
+def solved(k_top):
     return {
-        key: _solved(RiserSection(grading=key[0], n_elements=key[1], internal_fluid_density=key[2]))
+        key: _solved(
+            RiserSection(grading=key[0], n_elements=key[1], internal_fluid_density=key[2]), k_top
+        )
         for key in [
             ("graded", 60, RHO),
             ("graded", 120, RHO),
@@ -65,14 +67,14 @@ def solved():
     }
 
 
-def axial_reference(contents_density: float) -> float:
-    """First axial frequency [Hz] of the bar with the top mass and spring."""
+def axial_reference(contents_density: float, k_top: float) -> float:
+    """First axial frequency [Hz] of the bar with the top mass and spring k_top [N/m]."""
     mu = 7850 * (AREA_OUT - AREA_IN) + contents_density * AREA_IN
     speed = math.sqrt(EA / mu)
 
     def residual(bl: float) -> float:
         omega = bl * speed / 1500.0
-        return EA * bl / 1500.0 * math.cos(bl) - (RING * omega**2 - K_TOP) * math.sin(bl)
+        return EA * bl / 1500.0 * math.cos(bl) - (RING * omega**2 - k_top) * math.sin(bl)
 
     bl = brentq(residual, 0.1, math.pi / 2 + 0.5, xtol=1e-14)
     return bl * speed / 1500.0 / (2 * math.pi)
@@ -96,17 +98,17 @@ def lateral_reference(bottom: float, top: float, length: float, mass: float) -> 
     return math.sqrt(eigenvalue / mass) / (2 * math.pi)
 
 
-def test_top_stiffness_is_the_spec_value() -> None:
-    assert float(TENSIONER.gas_stiffness(0.0)) == pytest.approx(73856.0, rel=1e-4)
-    assert K_TOP == pytest.approx(3 * 69980.0, rel=1e-3)
+def test_top_stiffness_is_the_spec_value(paper_tensioner, k_top) -> None:
+    assert float(paper_tensioner.gas_stiffness(0.0)) == pytest.approx(73856.0, rel=1e-4)
+    assert k_top == pytest.approx(3 * 69980.0, rel=1e-3)
 
 
 @pytest.mark.parametrize("key", [("graded", 60, RHO), ("uniform", 60, RHO), ("graded", 60, 1500.0)])
-def test_axial_frequency_matches_the_bar(solved, key) -> None:
+def test_axial_frequency_matches_the_bar(solved, k_top, key) -> None:
     _, _, modes = solved[key]
     frequency = modes.omega[modes.first(axial=True)] / (2 * math.pi)
-    assert frequency == pytest.approx(axial_reference(key[2]), rel=0.02)
-    assert frequency == pytest.approx(axial_reference(key[2]), rel=1e-3)  # measured 4e-5
+    assert frequency == pytest.approx(axial_reference(key[2], k_top), rel=0.02)
+    assert frequency == pytest.approx(axial_reference(key[2], k_top), rel=1e-3)  # measured 4e-5
 
 
 @pytest.mark.parametrize("key", [("graded", 60, RHO), ("uniform", 60, RHO)])
