@@ -21,8 +21,11 @@ See ``docs/theory.md#coupled-integrator``. One step ``H`` (about 20 ms, set by
 
 The loop advances ``state`` from ``start`` to ``stop`` and can be resumed from it (runs in
 chunks for progress and interruption). Inputs are named tuples per subsystem
-(:mod:`tensim.solver.imex_inputs`). The same function runs uncompiled (``.py_func``) as the
-plain-Python path of the tests.
+(:mod:`tensim.solver.imex_inputs`). The step helpers it shares with the released loop
+(:mod:`tensim.solver.release_kernel`) are in :mod:`tensim.solver.coupled_platform`,
+:mod:`tensim.solver.imex_riser` and :mod:`tensim.solver.cylinders`; this module keeps the
+observation of a state (samples, statistics, series) and the end-of-step records. The same
+function runs uncompiled (``.py_func``) as the plain-Python path of the tests.
 """
 
 from __future__ import annotations
