@@ -241,6 +241,65 @@ def _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve):
 
 
 @njit(cache=True, error_model="numpy")
+def _sorted_breakpoints(v_conn, active, out):
+    """The active cylinders' ``v_conn`` in increasing order into ``out`` (insertion sort);
+    returns their number."""
+    count = 0
+    for k in range(v_conn.size):
+        if active[k]:
+            j = count
+            while j > 0 and out[j - 1] > v_conn[k]:
+                out[j] = out[j - 1]
+                j -= 1
+            out[j] = v_conn[k]
+            count += 1
+    return count
+
+
+@njit(cache=True, error_model="numpy")
+def _slip_root(lower, upper, mass, dt, v_free, v_conn, active, group, weight, law, valve):
+    """Ring velocity with every cylinder slipping: the root of the smooth G between the
+    breakpoints ``lower`` and ``upper`` (bracketed outward where they are infinite); clears
+    the sticking ``group``."""
+    for k in range(v_conn.size):
+        group[k] = 0.0
+    _weights(v_conn, active, group, weight, valve)
+    start = upper if upper < np.inf else v_free
+    lo = (
+        lower
+        if lower > -np.inf
+        else _outward(start, -1.0, mass, dt, v_free, v_conn, weight, law, valve)
+    )
+    hi = (
+        upper if upper < np.inf else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law, valve)
+    )
+    return _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve)
+
+
+@njit(cache=True, error_model="numpy")
+def _cylinder_forces(solution, share, v_conn, active, group, law, friction, rate, stuck, valve):
+    """Each cylinder's friction, stroke rate and stuck flag (and valve force) at the ring
+    velocity ``solution``: the sticking ``group`` shares ``share``, the others slip."""
+    for k in range(v_conn.size):
+        friction[k] = 0.0
+        rate[k] = 0.0
+        stuck[k] = False
+        if valve is not None:
+            valve.force[k] = 0.0
+        if group[k] != 0.0:
+            friction[k] = share
+            stuck[k] = True
+        elif active[k]:
+            rate[k] = v_conn[k] - solution
+            if k > 0 and active[k - 1] and group[k - 1] == 0.0 and rate[k - 1] == rate[k]:
+                friction[k] = friction[k - 1]  # the same law at the same rate
+            elif rate[k] != 0.0:
+                friction[k], _ = slip_friction_raw(rate[k], 1.0, *law)
+            if valve is not None and rate[k] != 0.0:
+                valve.force[k], _ = valve_force_raw(rate[k], valve.coefficient, valve.cap[k])
+
+
+@njit(cache=True, error_model="numpy")
 def ring_step(
     mass: float,
     dt: float,
@@ -295,15 +354,7 @@ def ring_step(
     weight = work[2 * n : 3 * n]
     for k in range(n):
         group[k] = 0.0
-    count = 0  # breakpoints in increasing order (insertion sort)
-    for k in range(n):
-        if active[k]:
-            j = count
-            while j > 0 and work[j - 1] > v_conn[k]:
-                work[j] = work[j - 1]
-                j -= 1
-            work[j] = v_conn[k]
-            count += 1
+    count = _sorted_breakpoints(v_conn, active, work)
     lower = -np.inf
     solution = np.inf
     share = 0.0
@@ -328,39 +379,11 @@ def ring_step(
             break
         lower = point
     if not math.isfinite(solution):  # all slip: the root of the smooth G in (lower, upper)
-        for k in range(n):
-            group[k] = 0.0
-        _weights(v_conn, active, group, weight, valve)
         upper = work[i] if solution == -np.inf else np.inf
-        start = upper if upper < np.inf else v_free
-        lo = (
-            lower
-            if lower > -np.inf
-            else _outward(start, -1.0, mass, dt, v_free, v_conn, weight, law, valve)
+        solution = _slip_root(
+            lower, upper, mass, dt, v_free, v_conn, active, group, weight, law, valve
         )
-        hi = (
-            upper
-            if upper < np.inf
-            else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law, valve)
-        )
-        solution = _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve)
-    for k in range(n):
-        friction[k] = 0.0
-        rate[k] = 0.0
-        stuck[k] = False
-        if valve is not None:
-            valve.force[k] = 0.0
-        if group[k] != 0.0:
-            friction[k] = share
-            stuck[k] = True
-        elif active[k]:
-            rate[k] = v_conn[k] - solution
-            if k > 0 and active[k - 1] and group[k - 1] == 0.0 and rate[k - 1] == rate[k]:
-                friction[k] = friction[k - 1]  # the same law at the same rate
-            elif rate[k] != 0.0:
-                friction[k], _ = slip_friction_raw(rate[k], 1.0, *law)
-            if valve is not None and rate[k] != 0.0:
-                valve.force[k], _ = valve_force_raw(rate[k], valve.coefficient, valve.cap[k])
+    _cylinder_forces(solution, share, v_conn, active, group, law, friction, rate, stuck, valve)
     return solution
 
 
