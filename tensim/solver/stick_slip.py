@@ -34,20 +34,37 @@ the platform), so the peak is a spike a few ms wide and the tension of the first
 step under-reads it by an amount that depends on dt (about 0.5 % of the range at 2 ms).
 :func:`stick_onset_tension` gives the exact one-sided limit at the onset; the solver's
 statistics include it as an event value, which removes the dt dependence of the range.
+
+**The anti-recoil valve** (docs/theory.md#anti-recoil-valve). After a release each
+cylinder's force is ``F_k(v_k) + V_k(v_k)``: the friction plus the valve's quadratic damper
+``V_k = c v|v|`` (:func:`tensim.physics.recoil_valve.valve_force_raw`, limited to ``-cap_k``
+on the recoil side by the cavitation floor). ``V_k`` is continuous, zero at rest and
+non-decreasing in ``v``, so :func:`ring_step` keeps its structure with the valve in the
+smooth part of ``G``; its slope (about ``2 Z`` at 2 m/s) is inside the implicit solve and
+sets no step limit.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
 
+from tensim.physics.recoil_valve import valve_force_raw
 from tensim.physics.tensioner import Tensioner
 from tensim.physics.tensioner_friction import slip_friction_raw, static_friction_bound_raw
 
 _MAX_ITERATIONS = 100
+
+
+class RingValve(NamedTuple):
+    """The anti-recoil valve of every cylinder in :func:`ring_step` (module docstring)."""
+
+    coefficient: float  # c [N s2/m2] of the damper c v|v|
+    cap: np.ndarray  # (n,) recoil-side limit of each cylinder's valve force [N]
+    force: np.ndarray  # (n,) written: each cylinder's valve force over the step [N]
 
 
 @njit(cache=True, error_model="numpy")
@@ -150,12 +167,13 @@ def riser_top_step(
 
 
 @njit(cache=True, error_model="numpy")
-def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):
-    """``G(u) = m (u - v_free) / dt - sum_k F_k(v_conn_k - u)`` and ``dG/du``.
+def _ring_residual(u, mass, dt, v_free, v_conn, weight, law, valve):
+    """``G(u) = m (u - v_free) / dt - sum_k (F_k + V_k)(v_conn_k - u)`` and ``dG/du``.
 
     The sum runs over the cylinders with ``weight[k] > 0``, each with the slip law of one
     cylinder (``law`` = (fs, fc, vl, kv, av, stribeck, viscous, pressure); F(0) = 0) times
-    its weight: cylinders with equal ``v_conn`` are evaluated once (:func:`_weights`).
+    its weight: cylinders with equal ``v_conn`` are evaluated once (:func:`_weights`). The
+    valve's ``V_k`` only with a :class:`RingValve` (else None).
     """
     value = mass * (u - v_free) / dt
     slope = mass / dt
@@ -163,18 +181,26 @@ def _ring_residual(u, mass, dt, v_free, v_conn, weight, law):
         v = v_conn[k] - u
         if weight[k] > 0.0 and v != 0.0:
             force, d_force = slip_friction_raw(v, weight[k], *law)
+            if valve is not None:
+                damper, d_damper = valve_force_raw(v, valve.coefficient, valve.cap[k])
+                force += damper
+                d_force += d_damper
             value -= force
             slope += d_force
     return value, slope
 
 
 @njit(cache=True, error_model="numpy")
-def _weights(v_conn, active, skip, weight):
+def _weights(v_conn, active, skip, weight, valve):
     """Multiplicity of each active, not ``skip``-ped (``skip[k] != 0``) cylinder among those
-    with the same ``v_conn`` (the first of a group counts them all, the others 0)."""
+    with the same ``v_conn`` (the first of a group counts them all, the others 0). With a
+    valve every cylinder counts alone (each has its own cap)."""
     for k in range(v_conn.size):
         weight[k] = 0.0
         if not active[k] or skip[k] != 0.0:
+            continue
+        if valve is not None:
+            weight[k] = 1.0
             continue
         first = k
         for j in range(k):
@@ -185,22 +211,22 @@ def _weights(v_conn, active, skip, weight):
 
 
 @njit(cache=True, error_model="numpy")
-def _outward(u, direction, mass, dt, v_free, v_conn, weight, law):
+def _outward(u, direction, mass, dt, v_free, v_conn, weight, law, valve):
     """A point beyond ``u`` in ``direction`` (-1 or +1) where G has that direction's sign."""
     step = max(abs(v_free - u), 1e-3)
     point = u + direction * step
-    while _ring_residual(point, mass, dt, v_free, v_conn, weight, law)[0] * direction < 0:
+    while _ring_residual(point, mass, dt, v_free, v_conn, weight, law, valve)[0] * direction < 0:
         step *= 2.0
         point += direction * step
     return point
 
 
 @njit(cache=True, error_model="numpy")
-def _root(lo, hi, mass, dt, v_free, v_conn, weight, law):
+def _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve):
     """Root of the smooth G on (lo, hi) (G(lo) < 0 < G(hi)): Newton safeguarded by bisection."""
     u = 0.5 * (lo + hi)
     for _ in range(_MAX_ITERATIONS):
-        g, dg = _ring_residual(u, mass, dt, v_free, v_conn, weight, law)
+        g, dg = _ring_residual(u, mass, dt, v_free, v_conn, weight, law, valve)
         if g > 0.0:
             hi = u
         else:
@@ -212,6 +238,65 @@ def _root(lo, hi, mass, dt, v_free, v_conn, weight, law):
             return candidate
         u = candidate
     return u
+
+
+@njit(cache=True, error_model="numpy")
+def _sorted_breakpoints(v_conn, active, out):
+    """The active cylinders' ``v_conn`` in increasing order into ``out`` (insertion sort);
+    returns their number."""
+    count = 0
+    for k in range(v_conn.size):
+        if active[k]:
+            j = count
+            while j > 0 and out[j - 1] > v_conn[k]:
+                out[j] = out[j - 1]
+                j -= 1
+            out[j] = v_conn[k]
+            count += 1
+    return count
+
+
+@njit(cache=True, error_model="numpy")
+def _slip_root(lower, upper, mass, dt, v_free, v_conn, active, group, weight, law, valve):
+    """Ring velocity with every cylinder slipping: the root of the smooth G between the
+    breakpoints ``lower`` and ``upper`` (bracketed outward where they are infinite); clears
+    the sticking ``group``."""
+    for k in range(v_conn.size):
+        group[k] = 0.0
+    _weights(v_conn, active, group, weight, valve)
+    start = upper if upper < np.inf else v_free
+    lo = (
+        lower
+        if lower > -np.inf
+        else _outward(start, -1.0, mass, dt, v_free, v_conn, weight, law, valve)
+    )
+    hi = (
+        upper if upper < np.inf else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law, valve)
+    )
+    return _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve)
+
+
+@njit(cache=True, error_model="numpy")
+def _cylinder_forces(solution, share, v_conn, active, group, law, friction, rate, stuck, valve):
+    """Each cylinder's friction, stroke rate and stuck flag (and valve force) at the ring
+    velocity ``solution``: the sticking ``group`` shares ``share``, the others slip."""
+    for k in range(v_conn.size):
+        friction[k] = 0.0
+        rate[k] = 0.0
+        stuck[k] = False
+        if valve is not None:
+            valve.force[k] = 0.0
+        if group[k] != 0.0:
+            friction[k] = share
+            stuck[k] = True
+        elif active[k]:
+            rate[k] = v_conn[k] - solution
+            if k > 0 and active[k - 1] and group[k - 1] == 0.0 and rate[k - 1] == rate[k]:
+                friction[k] = friction[k - 1]  # the same law at the same rate
+            elif rate[k] != 0.0:
+                friction[k], _ = slip_friction_raw(rate[k], 1.0, *law)
+            if valve is not None and rate[k] != 0.0:
+                valve.force[k], _ = valve_force_raw(rate[k], valve.coefficient, valve.cap[k])
 
 
 @njit(cache=True, error_model="numpy")
@@ -235,6 +320,7 @@ def ring_step(
     rate: np.ndarray,
     stuck: np.ndarray,
     work: np.ndarray,
+    valve: RingValve | None = None,
 ) -> float:
     """Moreau step of a tension ring held by several cylinders, each with its own stroke.
 
@@ -252,7 +338,9 @@ def ring_step(
     the smooth G between two breakpoints (all slipping). With all cylinders at one point
     this is exactly :func:`riser_top_step` with ``n`` cylinders. Writes ``friction``,
     ``rate`` and ``stuck`` (per cylinder) and returns the ring's velocity at the end of the
-    step; ``work`` (3 n,) is scratch. Inactive (failed) cylinders get zeros.
+    step; ``work`` (3 n,) is scratch. Inactive (failed) cylinders get zeros. ``valve``: the
+    anti-recoil valve's damper added to each cylinder's force (module docstring; writes
+    ``valve.force``), None without one.
     """
     law = (fs, fc, vl, kv, av, stribeck, viscous, pressure)
     n = v_conn.size
@@ -266,15 +354,7 @@ def ring_step(
     weight = work[2 * n : 3 * n]
     for k in range(n):
         group[k] = 0.0
-    count = 0  # breakpoints in increasing order (insertion sort)
-    for k in range(n):
-        if active[k]:
-            j = count
-            while j > 0 and work[j - 1] > v_conn[k]:
-                work[j] = work[j - 1]
-                j -= 1
-            work[j] = v_conn[k]
-            count += 1
+    count = _sorted_breakpoints(v_conn, active, work)
     lower = -np.inf
     solution = np.inf
     share = 0.0
@@ -289,8 +369,8 @@ def ring_step(
         for k in range(n):
             group[k] = 1.0 if active[k] and v_conn[k] == point else 0.0
             size += 1 if group[k] != 0.0 else 0
-        _weights(v_conn, active, group, weight)
-        g_mid, _ = _ring_residual(point, mass, dt, v_free, v_conn, weight, law)
+        _weights(v_conn, active, group, weight, valve)
+        g_mid, _ = _ring_residual(point, mass, dt, v_free, v_conn, weight, law, valve)
         if bound > 0.0 and g_mid - size * bound <= 0.0 <= g_mid + size * bound:
             solution, share = point, g_mid / size  # the group sticks and closes the balance
             break
@@ -299,39 +379,11 @@ def ring_step(
             break
         lower = point
     if not math.isfinite(solution):  # all slip: the root of the smooth G in (lower, upper)
-        for k in range(n):
-            group[k] = 0.0
-        _weights(v_conn, active, group, weight)
         upper = work[i] if solution == -np.inf else np.inf
-        lo = (
-            lower
-            if lower > -np.inf
-            else _outward(
-                upper if upper < np.inf else v_free,
-                -1.0,
-                mass,
-                dt,
-                v_free,
-                v_conn,
-                weight,
-                law,
-            )
+        solution = _slip_root(
+            lower, upper, mass, dt, v_free, v_conn, active, group, weight, law, valve
         )
-        hi = upper if upper < np.inf else _outward(lo, 1.0, mass, dt, v_free, v_conn, weight, law)
-        solution = _root(lo, hi, mass, dt, v_free, v_conn, weight, law)
-    for k in range(n):
-        friction[k] = 0.0
-        rate[k] = 0.0
-        stuck[k] = False
-        if group[k] != 0.0:
-            friction[k] = share
-            stuck[k] = True
-        elif active[k]:
-            rate[k] = v_conn[k] - solution
-            if k > 0 and active[k - 1] and group[k - 1] == 0.0 and rate[k - 1] == rate[k]:
-                friction[k] = friction[k - 1]  # the same law at the same rate
-            elif rate[k] != 0.0:
-                friction[k], _ = slip_friction_raw(rate[k], 1.0, *law)
+    _cylinder_forces(solution, share, v_conn, active, group, law, friction, rate, stuck, valve)
     return solution
 
 
@@ -380,12 +432,4 @@ def friction_arguments(tensioner: Tensioner) -> tuple[Any, ...]:
 
 def gas_arguments(tensioner: Tensioner) -> tuple[float, ...]:
     """``(Ar, Ap, VA0, PA0, VB0, PB0, k)`` for :func:`hydraulic_force_raw` in a kernel."""
-    return (
-        tensioner.rod_annulus_area,
-        tensioner.piston_area,
-        tensioner.hp_volume,
-        tensioner.hp_pressure,
-        tensioner.lp_volume,
-        tensioner.lp_pressure,
-        tensioner.gas_exponent,
-    )
+    return tensioner.gas_parameters

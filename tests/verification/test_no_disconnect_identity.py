@@ -11,14 +11,12 @@ so the check can fail both ways.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
+from coupled_runs import CASES
 
 import tensim
 
-CASES = Path(__file__).resolve().parents[2] / "cases"
 ROUND_OFF = 1e-9  # of the channel's largest magnitude
 SET_DOWN_START = 270.0  # [s] settle_time 300 s less the 30 s set-down
 CHANNELS = ("tension", "stroke", "heave", "riser_top_tension", "riser_effective_tension")
