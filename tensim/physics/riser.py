@@ -459,15 +459,30 @@ def element_tension(
     ea: np.ndarray,
     axial_damping: np.ndarray,
 ) -> np.ndarray:
-    """Effective tension of each element [N], (N,): ``EA (l - l0)/l0 + c dl/dt``."""
+    """Effective tension of each element [N], (N,): :func:`tension_of_element`."""
     n = x.size - 1
     out = np.empty(n)
     for j in range(n):
-        dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
-        length = math.sqrt(dx * dx + dz * dz)
-        rate = ((vx[j + 1] - vx[j]) * dx + (vz[j + 1] - vz[j]) * dz) / length
-        out[j] = ea[j] * (length - rest_length[j]) / rest_length[j] + axial_damping[j] * rate
+        out[j] = tension_of_element(x, z, vx, vz, rest_length, ea, axial_damping, j)
     return out
+
+
+@njit(cache=True, error_model="numpy")
+def tension_of_element(
+    x: np.ndarray,
+    z: np.ndarray,
+    vx: np.ndarray,
+    vz: np.ndarray,
+    rest_length: np.ndarray,
+    ea: np.ndarray,
+    axial_damping: np.ndarray,
+    j: int,
+) -> float:
+    """Effective tension of element ``j`` [N]: ``EA (l - l0)/l0 + c dl/dt``."""
+    dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
+    length = math.sqrt(dx * dx + dz * dz)
+    rate = ((vx[j + 1] - vx[j]) * dx + (vz[j + 1] - vz[j]) * dz) / length
+    return ea[j] * (length - rest_length[j]) / rest_length[j] + axial_damping[j] * rate
 
 
 @njit(cache=True, error_model="numpy")

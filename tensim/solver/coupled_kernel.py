@@ -30,7 +30,7 @@ import numpy as np
 from numba import njit
 
 from tensim.physics.mooring import mooring_force_into
-from tensim.physics.riser import element_tension, internal_forces_into
+from tensim.physics.riser import element_tension, internal_forces_into, tension_of_element
 from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.physics.tensioner import end_stop_raw
@@ -283,19 +283,10 @@ def run_kernel(
             hx[i] += fx[i]
             hz[i] += fz[i]
         # riser observables of this state (effective tension includes the dashpot)
-        dx0, dz0 = rx[1] - rx[0], rz[1] - rz[0]
-        l0 = math.sqrt(dx0 * dx0 + dz0 * dz0)
-        bottom_t = (
-            ea[0] * (l0 - rest_length[0]) / rest_length[0]
-            + axial_damping[0] * (vx[1] * dx0 + vz[1] * dz0) / l0
-        )
+        bottom_t = tension_of_element(rx, rz, vx, vz, rest_length, ea, axial_damping, 0)
+        top_t = tension_of_element(rx, rz, vx, vz, rest_length, ea, axial_damping, top - 1)
         dxt, dzt = rx[top] - rx[top - 1], rz[top] - rz[top - 1]
         lt = math.sqrt(dxt * dxt + dzt * dzt)
-        top_rate = ((vx[top] - vx[top - 1]) * dxt + (vz[top] - vz[top - 1]) * dzt) / lt
-        top_t = (
-            ea[top - 1] * (lt - rest_length[top - 1]) / rest_length[top - 1]
-            + axial_damping[top - 1] * top_rate
-        )
         top_angle, flex_upper, flex_lower = flex_joint_angles(  # docs/theory.md#flex-joint-angles
             rx, rz, rest_length, bend_stiffness, top_t, bottom_t, tilt
         )
