@@ -83,6 +83,28 @@ def implicit_axial_solve(
     then ``dvz[0]``, ``unit_z[0]`` are its entries.
     """
     n = vx.size - 1
+    _add_known_motion(
+        h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
+        rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
+    )  # fmt: skip
+    first = 0 if free_bottom else 1
+    _eliminate_forward(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work, first)
+    _substitute_back(work, first, dvx, dvz, unit_x, unit_z)
+    dvx[0], unit_x[0] = 0.0, 0.0
+    if not free_bottom:
+        dvz[0], unit_z[0] = 0.0, 0.0
+    dvx[n], unit_x[n] = 0.0, 0.0
+    return unit_z[n]
+
+
+@njit(cache=True, error_model="numpy")
+def _add_known_motion(
+    h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
+    rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
+):  # fmt: skip
+    """The known-motion terms of each element added to ``rhs`` (:func:`implicit_axial_solve`),
+    and the elements' ``S`` blocks stored in ``work`` columns 12-14."""
+    n = vx.size - 1
     # known-motion terms: dr0 = H v (free) / top_dx (top, horizontal); dv0 = top_dvx (top)
     for j in range(n):
         s = _element_blocks(
@@ -102,9 +124,15 @@ def implicit_axial_solve(
         rhs_z[j] += fz
         rhs_x[j + 1] -= fx
         rhs_z[j + 1] -= fz
+
+
+@njit(cache=True, error_model="numpy")
+def _eliminate_forward(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work, first):
+    """Forward elimination of the block Thomas algorithm over nodes ``first..N`` (2x2 blocks:
+    node masses with the normal added mass, and the elements' ``S`` blocks in ``work``)."""
+    n = node_mass.size - 1
     # block Thomas over nodes 1..n; work columns: 0-3 inverse of the reduced diagonal,
     # 4-7 upper block S_{i,i+1}, 8-9 reduced right side, 12-14 element j's S block
-    first = 0 if free_bottom else 1
     for i in range(first, n + 1):
         if i > 0:
             sb_xx, sb_xz, sb_zz = work[i - 1, 12], work[i - 1, 13], work[i - 1, 14]
@@ -158,6 +186,13 @@ def implicit_axial_solve(
         if i == 0:  # the bottom node's horizontal row is trivial
             work[i, 4], work[i, 5] = 0.0, 0.0
         work[i, 8], work[i, 9] = b0, b1
+
+
+@njit(cache=True, error_model="numpy")
+def _substitute_back(work, first, dvx, dvz, unit_x, unit_z):
+    """Back substitution of the block Thomas algorithm, for the right side (``dv``) and for a
+    unit vertical load on the top node (``S^-1 e``)."""
+    n = dvx.size - 1
     # back substitution for the right side and for the unit ring load
     next_x, next_z, next_ux, next_uz = 0.0, 0.0, 0.0, 0.0
     for i in range(n, first - 1, -1):
@@ -173,8 +208,3 @@ def implicit_axial_solve(
         next_ux = work[i, 0] * e0 + work[i, 1] * e1
         next_uz = work[i, 2] * e0 + work[i, 3] * e1
         dvx[i], dvz[i], unit_x[i], unit_z[i] = next_x, next_z, next_ux, next_uz
-    dvx[0], unit_x[0] = 0.0, 0.0
-    if not free_bottom:
-        dvz[0], unit_z[0] = 0.0, 0.0
-    dvx[n], unit_x[n] = 0.0, 0.0
-    return unit_z[n]
