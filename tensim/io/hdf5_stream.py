@@ -4,7 +4,9 @@
 The file has the layout of :mod:`tensim.io.hdf5` (one run group, ``time``, one dataset per
 channel with ``units`` / ``long_name``, ``static/``, the summary and metadata as JSON
 attributes, ``complete``), so :func:`tensim.io.hdf5.read_result` reads it unchanged. The
-datasets grow along time (chunked, gzip level 1); the run's arrays are never held whole.
+datasets grow along time (chunked, gzip level 1); the run's arrays are never held whole:
+samples are kept until they fill whole chunks, which are written once each (appending a
+few rows at a time to a compressed chunk would decompress and recompress it every time).
 The file is written beside its target and renamed into place by :meth:`StreamWriter.close`
 (atomic, as :func:`tensim.io.hdf5.write_result`); a run that fails or is interrupted is
 closed with ``complete = False`` and keeps the samples written so far.
@@ -50,16 +52,34 @@ class StreamWriter:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
-        self.file = h5py.File(self.tmp, "w")
+        # whole chunks are written once each: no chunk cache (it would keep them all)
+        self.file = h5py.File(self.tmp, "w", rdcc_nbytes=0)
         self.group = self.file.create_group(name)
         self.samples = 0
+        self.pending: dict[str, list[np.ndarray]] = {}
+        self.pending_rows = 0
 
     def __call__(self, time: np.ndarray, channels: dict[str, np.ndarray]) -> None:
-        """Append samples: ``time`` (n,) [s] and channels whose first axis is time."""
-        self._append("time", np.asarray(time, dtype=float), compressed=False)
-        for name, data in channels.items():
-            self._append(name, np.asarray(data), compressed=True)
-        self.samples += int(np.asarray(time).shape[0])
+        """Append samples: ``time`` (n,) [s] and channels whose first axis is time (the same
+        channels every call; copied, so the caller may reuse its buffers)."""
+        rows = int(np.asarray(time).shape[0])
+        arrays = {"time": np.asarray(time, dtype=float), **channels}
+        for name, data in arrays.items():
+            self.pending.setdefault(name, []).append(np.array(data))
+        self.samples += rows
+        self.pending_rows += rows
+        if self.pending_rows >= CHUNK_SAMPLES:
+            self._flush(self.pending_rows - self.pending_rows % CHUNK_SAMPLES)
+
+    def _flush(self, rows: int) -> None:
+        """Write the first ``rows`` pending samples of every dataset."""
+        if rows == 0:
+            return
+        for name, parts in self.pending.items():
+            data = np.concatenate(parts)
+            self._append(name, data[:rows], compressed=name != "time")
+            self.pending[name] = [data[rows:]]
+        self.pending_rows -= rows
 
     def _append(self, name: str, data: np.ndarray, compressed: bool) -> None:
         if name not in self.group:
@@ -81,6 +101,7 @@ class StreamWriter:
     def close(self, result: Result) -> Path:
         """Write the summary, metadata and static arrays of ``result``, close and move the
         file into place; returns the path."""
+        self._flush(self.pending_rows)
         meta = result.metadata
         f = self.file
         f.attrs["tensim_version"] = __version__

@@ -36,10 +36,12 @@ def test_blocked_kinematics_reproduce_the_whole_run_tables(monkeypatch):
     assert np.max(np.abs(blocked["heave"] - whole["heave"])) < 1e-8
 
 
-def test_streamed_file_equals_the_file_written_whole(tmp_path, monkeypatch):
+@pytest.mark.parametrize("chunk", [4096, 64])  # 64: whole chunks written as runs go on
+def test_streamed_file_equals_the_file_written_whole(tmp_path, monkeypatch, chunk):
     case = tensim.load_case(CASES / "regular1.yaml", ["solver.duration=60", "output.transient=20"])
     api.run_and_write(case, tmp_path / "whole")
     monkeypatch.setattr(api, "STREAM_SAMPLES", 10)
+    monkeypatch.setattr("tensim.io.hdf5_stream.CHUNK_SAMPLES", chunk)
     api.run_and_write(case, tmp_path / "streamed")
     a = read_result(tmp_path / "whole" / "regular1.h5")
     b = read_result(tmp_path / "streamed" / "regular1.h5")
