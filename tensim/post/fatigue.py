@@ -142,8 +142,11 @@ def fibre_stresses(wall: np.ndarray, moment: np.ndarray, params: FatigueParamete
     inertia = riser_stress.second_moment(params.outer_diameter, params.inner_diameter)
     wall = np.asarray(wall, dtype=float)
     moment = np.asarray(moment, dtype=float)
-    columns = [
-        riser_stress.fibre_stress(
+    angles = circumference_angles(params.n_points)
+    # filled column by column, no copies: a 3-hour record's stresses are 30 MB per location
+    out = np.empty((np.broadcast(wall, moment).size, angles.size))
+    for j, theta in enumerate(angles):
+        out[:, j] = riser_stress.fibre_stress(
             wall,  # type: ignore[arg-type]
             moment,  # type: ignore[arg-type]
             float(theta),
@@ -151,9 +154,8 @@ def fibre_stresses(wall: np.ndarray, moment: np.ndarray, params: FatigueParamete
             inertia,
             params.outer_diameter,
         )
-        for theta in circumference_angles(params.n_points)
-    ]
-    return params.scf * np.column_stack(columns)
+    out *= params.scf
+    return out
 
 
 def turning_points(signal: np.ndarray) -> np.ndarray:
