@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 
 from tensim.case.platform_schema import HullSection, PlatformSection
 from tensim.case.schema import Case
@@ -28,7 +29,8 @@ from tensim.physics.hull_drag import DragElements, hull_drag_elements
 from tensim.physics.hull_mass import MassProperties, balanced_mass
 from tensim.physics.hydro import HydroDatabase
 from tensim.physics.radiation import RadiationStateSpace, fit_state_space, impulse_response
-from tensim.physics.waves import WaveField, ramp_factor, sampled_kinematics
+from tensim.physics.waves import WaveField
+from tensim.physics.waves_tables import sampled_kinematics
 
 LOG = logging.getLogger(__name__)
 
@@ -59,7 +61,8 @@ class PlatformModel:
     """Arrays of the platform's equation of motion (module docstring), SI, about the origin.
 
     ``excitation`` (2n+1, 6) and ``fluid_velocity`` (2n+1, n_drag, 3) are sampled at
-    ``t0 + k dt / 2`` (ramp included) for a run of ``n_steps`` steps of ``dt`` [s].
+    ``t0 + k dt / 2`` (ramp included) for a run of ``n_steps`` steps of ``dt`` [s]; the
+    fluid velocity holds the components the drag law reads (zeros in the others).
     ``kernel`` (nk, 6, 6) is K(t) at ``k dt / 2`` over the radiation memory (convolution).
     ``mean_drift`` (6,) [N, N m]: the constant mean drift load (zeros unless
     ``platform.mean_drift``), applied under the wave ramp of ``ramp_duration`` [s]; it is not
@@ -295,19 +298,33 @@ def _cached_fluid_velocity(
 
 
 def _fluid_velocity(
-    field_: WaveField, drag: DragElements, dt: float, n: int, row0: int = 0
+    field_: WaveField,
+    drag: DragElements,
+    dt: float,
+    n: int,
+    row0: int = 0,
+    dtype: npt.DTypeLike = np.float64,
 ) -> np.ndarray:
-    """Ramped fluid velocity (n, n_drag, 3) [m/s] at the drag strips on ``(row0 + k) dt``."""
+    """Ramped fluid velocity (n, n_drag, 3) [m/s] of ``dtype`` at the drag strips on
+    ``(row0 + k) dt``: the components each strip's drag law reads
+    (:attr:`DragElements.used_components`), the others zero."""
     if drag.size == 0 or field_.components.size == 0:
-        return np.zeros((n, drag.size, 3))
-    t = dt * (row0 + np.arange(n))
-    velocity, _ = sampled_kinematics(field_, t[0], dt, n, drag.positions, acceleration=False)
-    velocity *= np.asarray(ramp_factor(t, field_.ramp_duration)).reshape(n, 1, 1)
+        return np.zeros((n, drag.size, 3), dtype=dtype)
+    velocity, _ = sampled_kinematics(
+        field_,
+        dt * row0,
+        dt,
+        n,
+        drag.positions,
+        acceleration=False,
+        dtype=dtype,
+        needed=drag.used_components,
+    )
     return velocity
 
 
 def hull_fluid_block(model: PlatformModel, field_: WaveField, row0: int, n: int) -> np.ndarray:
     """Rows ``row0 .. row0 + n - 1`` of the hull-drag fluid velocity in the sea ``field_`` on
     the half-step grid (the rows :attr:`PlatformModel.fluid_velocity` holds for a whole
-    run) [m/s]."""
-    return _fluid_velocity(field_, model.drag, model.dt / 2, n, row0)
+    run) [m/s], in single precision as the coupled model keeps them."""
+    return _fluid_velocity(field_, model.drag, model.dt / 2, n, row0, np.float32)

@@ -39,6 +39,12 @@ class DragElements:
         """Number of elements."""
         return int(self.positions.shape[0])
 
+    @property
+    def used_components(self) -> np.ndarray:
+        """(n, 3) bool: the fluid velocity components the drag law reads at each element
+        (those of its speed and those with a drag area); the others never enter a force."""
+        return (self.speed_mask != 0.0) | (self.areas * self.cd != 0.0)
+
 
 def hull_drag_elements(
     geom: HullGeometry, column_cd: float, pontoon_heave_cd: float, strip_length: float

@@ -41,6 +41,7 @@ is continued above ``z = 0`` up to the crest); irregular seas use Wheeler stretc
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,6 +60,13 @@ BREAKING_STEEPNESS = 0.142
 #: exceeds the duration (and at least MIN_REPEAT_PERIOD) [s].
 REPEAT_PERIOD_STEP = 100.0
 MIN_REPEAT_PERIOD = 1000.0
+
+#: Columns of each quantity the sea is evaluated for (``WaveField._evaluate``): dynamic
+#: pressure; velocity (x, y, z); velocity and local acceleration.
+QUANTITY_COLUMNS = {"pressure": 1, "velocity": 3, "kinematics": 6}
+#: The power of omega in each quantity's coefficients (its highest derivative): weights
+#: the components in the stretching's height count (``waves_synthesis.level_count``).
+WEIGHT_ORDER = {"pressure": 0, "velocity": 1, "kinematics": 2}
 
 _NEWTON_ITERATIONS = 8
 
@@ -117,14 +125,15 @@ def ramp_factor(t: np.ndarray | float, ramp_duration: float) -> np.ndarray:
 
 
 def _seabed_terms(k: np.ndarray, z: np.ndarray, depth: float) -> tuple[np.ndarray, ...]:
-    """``exp(kz)``, ``exp(-k(z+2h))``, ``q = exp(-2kh)``, ``1 - q``, ``1 + q`` (broadcast)."""
+    """``exp(kz)``, ``exp(-k(z+2h))`` (broadcast over k and z), ``q = exp(-2kh)``,
+    ``1 - q``, ``1 + q`` (shaped as k; they broadcast with the others)."""
     up = np.exp(k * z)
     if math.isinf(depth):
         zero = np.zeros_like(up)
         return up, zero, zero, np.ones_like(up), np.ones_like(up)
     down = np.exp(-k * (z + 2.0 * depth))
-    q = np.exp(-2.0 * k * depth) * np.ones_like(up)
-    return up, down, q, -np.expm1(-2.0 * k * depth) * np.ones_like(up), 1.0 + q
+    q = np.exp(-2.0 * k * depth)
+    return up, down, q, -np.expm1(-2.0 * k * depth), 1.0 + q
 
 
 def depth_profiles(
@@ -318,19 +327,65 @@ class WaveField:
             eta += synthesis.harmonic_sum(2.0 * c.omega, coefficients, t0, dt, n)
         return eta
 
+    @property
+    def unidirectional(self) -> bool:
+        """True if every component travels the same way (the horizontal kinematics are one
+        series along that heading)."""
+        heading = self.components.heading
+        return bool(heading.size and np.all(heading == heading[0]))
+
+    def _reduced_coefficients(
+        self, z: np.ndarray, phase: np.ndarray, quantity: str, select: np.ndarray | None = None
+    ) -> np.ndarray:
+        """(r, m, n_c) coefficients at heights z (m,) with the phase factors (n_c, m) of the
+        independent columns of ``quantity`` (:meth:`_expand`), or of the ``select`` ones:
+        pressure [p]; velocity [u_h, w] in a unidirectional sea (u_h along the heading),
+        [u, v, w] otherwise; kinematics: those and their local accelerations."""
+        c = self.components
+        horizontal, vertical, pressure_profile = depth_profiles(c.k[None, :], z[:, None], c.depth)
+        a_phase = c.amplitude * phase.T
+        if quantity == "pressure":
+            return (self.water_density * self.gravity * pressure_profile * a_phase)[None]
+        wa = c.omega * a_phase
+        along = wa * horizontal
+        if self.unidirectional:
+            parts = [along, 1j * wa * vertical]
+        else:
+            parts = [along * np.cos(c.heading), along * np.sin(c.heading), 1j * wa * vertical]
+        if quantity == "kinematics":
+            parts += [1j * c.omega * part for part in parts]
+        if select is not None:
+            parts = [parts[i] for i in select]
+        return np.stack(parts)
+
+    def _reduced_selection(self, needed: np.ndarray, quantity: str) -> np.ndarray:
+        """(m, r) the reduced columns that give the ``needed`` (m, 3) velocity components
+        (x, y, z) of each point (and their accelerations)."""
+        if quantity == "pressure":
+            return np.ones((needed.shape[0], 1), dtype=bool)
+        if self.unidirectional:
+            needed = np.column_stack([needed[:, 0] | needed[:, 1], needed[:, 2]])
+        return np.tile(needed, 2) if quantity == "kinematics" else needed
+
+    def _expand(self, reduced: np.ndarray, quantity: str) -> np.ndarray:
+        """The columns of ``quantity`` (last axis: 1 pressure, 3 velocity, 6 velocity and
+        acceleration) from the reduced ones of :meth:`_reduced_coefficients`, which are
+        linear in them (coefficients or series alike)."""
+        if quantity == "pressure" or not self.unidirectional:
+            return reduced
+        beta = self.components.heading[0]
+        cos, sin = np.cos(beta), np.sin(beta)
+        parts = []
+        for first in range(0, reduced.shape[-1], 2):
+            horizontal = reduced[..., first]
+            parts += [horizontal * cos, horizontal * sin, reduced[..., first + 1]]
+        return np.stack(parts, axis=-1)
+
     def _linear_coefficients(self, z: np.ndarray, phase: np.ndarray, pressure: bool) -> np.ndarray:
         """(n_c, m, q) coefficients at heights z (m,): q = 6 (velocity, acceleration) or 1."""
-        c = self.components
-        horizontal, vertical, pressure_profile = depth_profiles(c.k[:, None], z[None, :], c.depth)
-        a_phase = c.amplitude[:, None] * phase
-        if pressure:
-            return (self.water_density * self.gravity * pressure_profile * a_phase)[..., None]
-        wa = (c.omega[:, None] * a_phase)[..., None]
-        direction = np.stack([np.cos(c.heading), np.sin(c.heading)], axis=-1)[:, None, :]
-        velocity = np.concatenate(
-            [wa * horizontal[..., None] * direction, 1j * wa * vertical[..., None]], axis=-1
-        )
-        return np.concatenate([velocity, 1j * c.omega[:, None, None] * velocity], axis=-1)
+        quantity = "pressure" if pressure else "kinematics"
+        reduced = self._reduced_coefficients(z, phase, quantity).transpose(2, 1, 0)
+        return self._expand(reduced, quantity)
 
     def _second_order_series(
         self,
@@ -361,25 +416,70 @@ class WaveField:
         coefficients = np.concatenate([velocity, 2j * c.omega[:, None, None] * velocity], axis=-1)
         return synthesis.harmonic_sum(2 * c.omega, coefficients, t0, dt, n)
 
-    def _evaluate(
-        self, t0: float, dt: float, n: int, points: np.ndarray, pressure: bool
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """(n, m, q) kinematics (q = 6) or dynamic pressure (q = 1), and the elevation (n, m)."""
-        x, y, z = points[:, 0], points[:, 1], points[:, 2]
-        q = 1 if pressure else 6
+    def _distinct(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The distinct points (d, 3) as the sea sees them and, per point, its row there: in
+        a unidirectional sea points at the same height and distance along the heading
+        (e.g. port and starboard in head seas) have the same kinematics, bit for bit."""
+        key = points
+        if self.unidirectional:
+            beta = self.components.heading[:1]
+            along = np.outer(np.cos(beta), points[:, 0]) + np.outer(np.sin(beta), points[:, 1])
+            key = np.column_stack([along[0], points[:, 2]])
+        _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+        return points[first], inverse.reshape(-1)
+
+    def point_series(
+        self,
+        t0: float,
+        dt: float,
+        n: int,
+        points: np.ndarray,
+        quantity: str,
+        needed: np.ndarray | None = None,
+    ) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """Per distinct point (:meth:`_distinct`): (the rows of ``points`` (m, 3) at it, its
+        series (n, q) of ``quantity`` (a key of :data:`QUANTITY_COLUMNS`; columns as
+        :meth:`_expand`), its elevation (n,)) on ``t0 + dt*arange(n)``; zero in air, ramp
+        not applied.
+
+        ``needed`` (m, 3) bool: the velocity components (x, y, z) each point needs (with
+        their accelerations); a stretched sea evaluates only those of some row at the point
+        (the others are zero). One point at a time: the temporaries are a point's."""
         c = self.components
-        if c.size == 0:
-            return np.zeros((n, points.shape[0], q)), np.zeros((n, points.shape[0]))
+        distinct, inverse = self._distinct(points)
+        x, y, z = distinct[:, 0], distinct[:, 1], distinct[:, 2]
         eta = self.elevation(t0, dt, n, x, y)
         if self.stretching:
-            out = self._stretched(t0, dt, n, x, y, z, eta, pressure)
-        else:
-            coefficients = self._linear_coefficients(z, c.phase_factor(x, y), pressure)
-            out = synthesis.harmonic_sum(c.omega, coefficients, t0, dt, n)
-            if self.second_order:
-                out += self._second_order_series(z, x, y, t0, dt, n, pressure)
-        dry = z[None, :] > eta
-        out[dry] = 0.0
+            wanted = np.zeros((distinct.shape[0], 3), dtype=bool)
+            np.logical_or.at(wanted, inverse, True if needed is None else needed)
+            select = self._reduced_selection(wanted, quantity)
+            for i in range(distinct.shape[0]):
+                reduced = self._stretched(t0, dt, n, distinct[i], eta[:, i], quantity, select[i])
+                yield np.flatnonzero(inverse == i), self._expand(reduced, quantity), eta[:, i]
+            return
+        coefficients = self._reduced_coefficients(z, c.phase_factor(x, y), quantity)
+        series = synthesis.harmonic_rows(c.omega, coefficients.reshape(-1, c.size), t0, dt, n)
+        out = self._expand(
+            series.reshape(coefficients.shape[:2] + (n,)).transpose(2, 1, 0), quantity
+        )
+        if self.second_order:
+            q = QUANTITY_COLUMNS[quantity]
+            out += self._second_order_series(z, x, y, t0, dt, n, quantity == "pressure")[..., :q]
+        out[z[None, :] > eta] = 0.0
+        for i in range(distinct.shape[0]):
+            yield np.flatnonzero(inverse == i), out[:, i], eta[:, i]
+
+    def _evaluate(
+        self, t0: float, dt: float, n: int, points: np.ndarray, quantity: str
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(n, m, q) of ``quantity`` (:meth:`_expand`) and the elevation (n, m) at points."""
+        m = points.shape[0]
+        out = np.zeros((n, m, QUANTITY_COLUMNS[quantity]))
+        eta = np.zeros((n, m))
+        if self.components.size:
+            for rows, series, elevation in self.point_series(t0, dt, n, points, quantity):
+                out[:, rows] = series[:, None, :]
+                eta[:, rows] = elevation[:, None]
         return out, eta
 
     def _stretched(
@@ -387,29 +487,35 @@ class WaveField:
         t0: float,
         dt: float,
         n: int,
-        x: np.ndarray,
-        y: np.ndarray,
-        z: np.ndarray,
+        point: np.ndarray,
         eta: np.ndarray,
-        pressure: bool,
+        quantity: str,
+        select: np.ndarray,
     ) -> np.ndarray:
+        """Wheeler-stretched reduced columns (n, r) at a point (3,) under the elevation eta
+        (n,) there, the ``select`` (r,) bool ones (the others zero); zero in air."""
         c = self.components
         h = c.depth
-        out = np.zeros((n, z.size, 1 if pressure else 6))
-        for i in range(z.size):
-            phase = c.phase_factor(x[i : i + 1], y[i : i + 1])
-            zs = z[i] - eta[:, i] if math.isinf(h) else h * (z[i] - eta[:, i]) / (h + eta[:, i])
+        x, y, z = point
+        out = np.zeros((n, select.size))
+        columns = np.flatnonzero(select)
+        if columns.size == 0:
+            return out
+        phase = c.phase_factor(x, y)
+        zs = z - eta if math.isinf(h) else h * (z - eta) / (h + eta)
 
-            def coefficients_at(level: float, phase: np.ndarray = phase) -> np.ndarray:
-                return self._linear_coefficients(np.array([level]), phase, pressure)[:, 0, :]
+        def coefficients_at(levels: np.ndarray) -> np.ndarray:
+            return self._reduced_coefficients(levels, phase, quantity, columns)
 
-            wet = zs <= 0.0
-            top = float(zs[wet].max()) if np.any(wet) else 0.0
-            profile, _, _ = depth_profiles(c.k, np.array(top), h)
-            weight = c.omega**2 * np.abs(c.amplitude) * profile
-            out[:, i, :] = synthesis.stretched_series(
-                c.omega, coefficients_at, zs, weight, c.k, t0, dt
-            )
+        wet = zs <= 0.0
+        top = float(zs[wet].max()) if np.any(wet) else 0.0
+        profile, _, _ = depth_profiles(c.k, np.array(top), h)
+        weight = c.omega ** WEIGHT_ORDER[quantity] * np.abs(c.amplitude) * profile
+        series = synthesis.stretched_series(
+            c.omega, coefficients_at, zs, weight, c.k, t0, dt, columns.size
+        )
+        out[:, columns] = series.T
+        out[z > eta] = 0.0
         return out
 
     def kinematics(
@@ -422,7 +528,7 @@ class WaveField:
         included.
         """
         points = np.atleast_2d(np.asarray(points, dtype=float))
-        out, _ = self._evaluate(t0, dt, n, points, pressure=False)
+        out, _ = self._evaluate(t0, dt, n, points, "kinematics")
         return out[..., :3], out[..., 3:]
 
     def dynamic_pressure(self, t0: float, dt: float, n: int, points: np.ndarray) -> np.ndarray:
@@ -432,33 +538,6 @@ class WaveField:
         NOT applied.
         """
         points = np.atleast_2d(np.asarray(points, dtype=float))
-        out, eta = self._evaluate(t0, dt, n, points, pressure=True)
+        out, eta = self._evaluate(t0, dt, n, points, "pressure")
         z = points[None, :, 2]
         return np.where(z > eta, self.water_density * self.gravity * z, out[..., 0])
-
-
-#: Samples per block when long records of kinematics are built (bounds the temporaries).
-KINEMATICS_BLOCK = 4096
-
-
-def sampled_kinematics(
-    field_: WaveField,
-    t0: float,
-    dt: float,
-    n: int,
-    points: np.ndarray,
-    acceleration: bool = True,
-) -> tuple[np.ndarray, np.ndarray | None]:
-    """:meth:`WaveField.kinematics` on ``t0 + dt * arange(n)``, built in blocks of
-    :data:`KINEMATICS_BLOCK` samples so a 3-hour record needs no more memory than its
-    result; ``acceleration=False`` keeps only the velocity. Ramp not applied."""
-    points = np.atleast_2d(np.asarray(points, dtype=float))
-    velocity = np.empty((n, points.shape[0], 3))
-    accel = np.empty((n, points.shape[0], 3)) if acceleration else None
-    for start in range(0, n, KINEMATICS_BLOCK):
-        count = min(KINEMATICS_BLOCK, n - start)
-        v, a = field_.kinematics(t0 + start * dt, dt, count, points)
-        velocity[start : start + count] = v
-        if accel is not None:
-            accel[start : start + count] = a
-    return velocity, accel

@@ -43,7 +43,8 @@ from tensim.physics.mooring import MooringSystem
 from tensim.physics.riser import RiserModel, wetted
 from tensim.physics.riser_statics import riser_statics
 from tensim.physics.tensioner import Tensioner
-from tensim.physics.waves import WaveField, ramp_factor, sampled_kinematics
+from tensim.physics.waves import WaveField, ramp_factor
+from tensim.physics.waves_tables import plane_kinematics
 from tensim.solver.operating_point import tensioner_from_section
 
 LOG = logging.getLogger(__name__)
@@ -177,17 +178,8 @@ def _riser_fluid(
     """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] at static riser nodes on
     the load grid ``(row0 + k) load_dt``."""
     points = np.column_stack([x * d[0], x * d[1], z])
-    out = np.zeros((n_load, x.size, 4), dtype=np.float32)  # 7 digits: ample for kinematics
-    if field_.components.size:
-        t = load_dt * (row0 + np.arange(n_load))
-        velocity, acceleration = sampled_kinematics(field_, t[0], load_dt, n_load, points)
-        assert acceleration is not None
-        ramp = np.asarray(ramp_factor(t, field_.ramp_duration))
-        ramp = ramp.reshape(n_load, 1)
-        out[..., 0] = ramp * (velocity[..., 0] * d[0] + velocity[..., 1] * d[1])
-        out[..., 1] = ramp * velocity[..., 2]
-        out[..., 2] = ramp * (acceleration[..., 0] * d[0] + acceleration[..., 1] * d[1])
-        out[..., 3] = ramp * acceleration[..., 2]
+    # single precision (7 digits): ample for kinematics
+    out = plane_kinematics(field_, load_dt * row0, load_dt, n_load, points, d, np.float32)
     current = case.environment.current
     if current is not None:
         flow = current_velocity(
@@ -259,7 +251,7 @@ def kinematics_block(
     half = model.platform.dt / 2.0
     h0 = max(int(math.floor(t_start / half)) - 1, 0)
     h1 = int(math.ceil(t_stop / half)) + 2
-    hull = hull_fluid_block(model.platform, model.waves, h0, h1 - h0).astype(np.float32)
+    hull = hull_fluid_block(model.platform, model.waves, h0, h1 - h0)
     return r0, riser, h0, hull
 
 
