@@ -32,7 +32,7 @@ LOG = logging.getLogger(__name__)
 #: Simulated time per chunk of the imex loop [s] (progress and interruption points).
 CHUNK_TIME = 20.0
 #: Simulated time per kinematics table of a long run [s] (``kinematics_blocked``).
-BLOCK_TIME = 400.0
+BLOCK_TIME = 800.0
 #: Output samples per block of the riser envelopes (bounded memory on long runs).
 ENVELOPE_ROWS = 4096
 #: Status of a run stopped by Ctrl-C.
@@ -183,7 +183,8 @@ def simulate_imex(
         while step < model.n_steps and status == kernel.OK:
             stop = min(step + chunk, model.n_steps)
             mark = wallclock.perf_counter()
-            if model.kinematics_blocked:
+            if model.kinematics_blocked and not _covered(model, args, step, stop):
+                args = _without_tables(args)  # free the old block before the next is built
                 args = _with_block(model, args, step, stop)
             outside += wallclock.perf_counter() - mark
             status, step, detail = function(*args, step, stop)
@@ -224,21 +225,35 @@ def _emit_samples(model: CoupledModel, args: tuple[Any, ...], step: int, emit: E
     return (win._replace(sample0=end), *args[1:])
 
 
-def _with_block(model: CoupledModel, args: tuple[Any, ...], start: int, stop: int) -> tuple:
-    """The loop's inputs with kinematics tables covering steps ``start .. stop`` (the last
-    observed state at ``stop`` included) for a model with ``kinematics_blocked``: the
-    current tables when they cover them, else new ones over ``BLOCK_TIME`` from ``start``
-    (long blocks: the chirp-z synthesis costs about the same for 200 or 8000 samples)."""
-    win, pl, mo, rs, *rest = args
+def _covered(model: CoupledModel, args: tuple[Any, ...], start: int, stop: int) -> bool:
+    """True if the loop's kinematics tables cover steps ``start .. stop`` (the last observed
+    state at ``stop`` included), with a row either side for the interpolation."""
+    pl, rs = args[1], args[3]
     t_start, t_stop = start * model.dt, (stop + 1) * model.dt
-    covered = rs.fluid.shape[0] > 0 and (
+    return rs.fluid.shape[0] > 0 and (
         (rs.fluid_row0 + 1) * model.load_dt <= t_start
         and (rs.fluid_row0 + rs.fluid.shape[0] - 3) * model.load_dt >= t_stop
         and (pl.ufl_row0 + 1) * pl.half_dt <= t_start
         and (pl.ufl_row0 + pl.ufl.shape[0] - 3) * pl.half_dt >= t_stop
     )
-    if covered:
-        return args
+
+
+def _without_tables(args: tuple[Any, ...]) -> tuple[Any, ...]:
+    """The loop's inputs with empty kinematics tables (no rows; not views of the old ones,
+    which are freed)."""
+    win, pl, mo, rs, *rest = args
+    pl = pl._replace(ufl=np.zeros((0, *pl.ufl.shape[1:]), dtype=pl.ufl.dtype))
+    rs = rs._replace(fluid=np.zeros((0, *rs.fluid.shape[1:]), dtype=rs.fluid.dtype))
+    return (win, pl, mo, rs, *rest)
+
+
+def _with_block(model: CoupledModel, args: tuple[Any, ...], start: int, stop: int) -> tuple:
+    """The loop's inputs with kinematics tables over ``BLOCK_TIME`` from step ``start``
+    (at least to ``stop``, see :func:`_covered`) for a model with ``kinematics_blocked``
+    (the longer the block, the less its chirp-z sums cost per sample:
+    docs/theory.md#hydrodynamic-loads)."""
+    win, pl, mo, rs, *rest = args
+    t_start, t_stop = start * model.dt, (stop + 1) * model.dt
     end = min(max(t_stop, t_start + BLOCK_TIME), model.duration + model.dt)
     r0, fluid, h0, ufl = kinematics_block(model, t_start, end)
     pl = pl._replace(ufl=ufl, ufl_row0=float(h0))
