@@ -65,7 +65,9 @@ def _write(result: Result, target: Any) -> None:
             group.attrs[key] = text
         scales = _write_coordinates(group, result)
         for name, data in result.channels.items():
-            ds = group.create_dataset(name, data=data, compression="gzip", compression_opts=1)
+            ds = group.create_dataset(
+                name, data=data, compression="gzip", compression_opts=1, shuffle=True
+            )
             ds.attrs["units"], ds.attrs["long_name"] = describe(name)
             _label(ds, dimensions(name), scales)
         if result.static:
@@ -93,7 +95,9 @@ def write_series(group: h5py.Group, series: dict[str, np.ndarray], theta: Any = 
         if name == "time":
             continue
         data = np.asarray(data)
-        ds = sub.create_dataset(name, data=data, compression="gzip", compression_opts=1)
+        ds = sub.create_dataset(
+            name, data=data, compression="gzip", compression_opts=1, shuffle=True
+        )
         ds.attrs["units"], ds.attrs["long_name"] = describe(name)
         second = None
         if data.ndim == 2 and name.startswith("fatigue_stress_"):

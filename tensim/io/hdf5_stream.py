@@ -4,9 +4,10 @@
 The file has the layout of :mod:`tensim.io.hdf5` (one run group, ``time``, one dataset per
 channel with ``units`` / ``long_name``, ``static/``, the summary and metadata as JSON
 attributes, ``complete``), so :func:`tensim.io.hdf5.read_result` reads it unchanged. The
-datasets grow along time (chunked, gzip level 1); the run's arrays are never held whole:
-samples are kept until they fill whole chunks, which are written once each (appending a
-few rows at a time to a compressed chunk would decompress and recompress it every time).
+datasets grow along time (chunked, byte-shuffled, gzip level 1); the run's arrays are never
+held whole: samples are kept until they fill whole chunks, which are written once each
+(appending a few rows at a time to a compressed chunk would decompress and recompress it
+every time).
 The file is written beside its target and renamed into place by :meth:`StreamWriter.close`
 (atomic, as :func:`tensim.io.hdf5.write_result`); a run that fails or is interrupted is
 closed with ``complete = False`` and keeps the samples written so far.
@@ -83,7 +84,11 @@ class StreamWriter:
 
     def _append(self, name: str, data: np.ndarray, compressed: bool) -> None:
         if name not in self.group:
-            options: dict[str, Any] = {"compression": "gzip", "compression_opts": 1}
+            options: dict[str, Any] = {
+                "compression": "gzip",
+                "compression_opts": 1,
+                "shuffle": True,
+            }
             ds = self.group.create_dataset(
                 name,
                 shape=(0, *data.shape[1:]),
