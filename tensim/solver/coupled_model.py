@@ -178,8 +178,11 @@ def _riser_fluid(
     """(n_load, N+1, 4) fluid u, w [m/s] and du/dt, dw/dt [m/s2] at static riser nodes on
     the load grid ``(row0 + k) load_dt``."""
     points = np.column_stack([x * d[0], x * d[1], z])
-    # single precision (7 digits): ample for kinematics
-    out = plane_kinematics(field_, load_dt * row0, load_dt, n_load, points, d, np.float32)
+    wet = z <= 0.0  # nodes above the mean level are in air (zero), whatever the waves
+    out = np.zeros((n_load, x.size, 4), dtype=np.float32)  # 7 digits: ample for kinematics
+    out[:, wet] = plane_kinematics(
+        field_, load_dt * row0, load_dt, n_load, points[wet], d, np.float32
+    )
     current = case.environment.current
     if current is not None:
         flow = current_velocity(
@@ -190,7 +193,7 @@ def _riser_fluid(
             case.environment.water_depth,
         )
         out[..., 0] += flow[:, 0] * d[0] + flow[:, 1] * d[1]
-    out[:, z > 0.0, :] = 0.0  # nodes in air
+    out[:, ~wet, :] = 0.0
     return out
 
 
