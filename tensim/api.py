@@ -52,16 +52,20 @@ def _solver_for(case: Case) -> Any:
     )
 
 
-def run_case(case: Case, progress: Any = None, sink: Any = None) -> Result:
+def run_case(case: Case, progress: Any = None, sink: Any = None, check: bool = True) -> Result:
     """Run a validated case. Raises :class:`RunError` (with ``partial``) when it fails.
 
     ``progress(simulated, duration, wall)`` [s] is called during a coupled run (between
     chunks); ``sink(time, channels)`` receives a coupled run's samples chunk by chunk
-    (the Result then holds its summary and metadata only)."""
+    (the Result then holds its summary and metadata only). ``check=False`` skips the
+    consistency checks (:func:`tensim.solver.checks.check_case`) of a case already checked,
+    e.g. a sweep point checked by the client before any run."""
     from tensim.model.waves import wave_metadata
-    from tensim.solver.checks import check_case
 
-    check_case(case, case.source)
+    if check:
+        from tensim.solver.checks import check_case
+
+        check_case(case, case.source)
     solver = _solver_for(case)
     started = wallclock.perf_counter()
     if case.kind == "coupled":

@@ -21,6 +21,7 @@ location (weights normalised to sum 1; ``docs/fatigue.md#scatter-diagram``).
 from __future__ import annotations
 
 import csv
+import gc
 import itertools
 import logging
 import math
@@ -28,8 +29,9 @@ import multiprocessing
 import os
 import re
 import threading
-from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+import time
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -159,12 +161,24 @@ def csv_points(case_name: str, path: Path) -> list[Point]:
     return points
 
 
+def _labelled(problems: list[str], source: str, label: str) -> list[str]:
+    """``problems`` of a point checked under ``source`` (its case file), each naming the point
+    by ``label`` instead (``<case> [key=value, ...]: ...``)."""
+    prefix = f"{source}:"
+    return [label + line[len(source) :] if line.startswith(prefix) else line for line in problems]
+
+
 def validate_points(case_path: Path, points: list[Point], overrides: list[str]) -> list[dict]:
     """Validate every point before any run; returns each point's case dictionary.
 
+    The case file (and its ``extends:`` parents) is read once and each point's overrides are
+    applied to a copy: the same dictionary as ``case_dict(case_path, [*overrides, *point])``.
+    Each point is checked under the case file's name, so its caches are those beside the
+    case file (docs/user-guide.md#caches), and its messages name the point.
+
     Raises one :class:`CaseError` listing every invalid point (exit 1, nothing run).
     """
-    from tensim.case.load import case_dict, validate
+    from tensim.case.load import apply_overrides, case_dict, validate
     from tensim.solver.checks import check_case
 
     if not points:
@@ -172,34 +186,42 @@ def validate_points(case_path: Path, points: list[Point], overrides: list[str]) 
     names = [p.name for p in points]
     if len(set(names)) != len(names):
         raise CaseError("sweep: two points have the same values (duplicate points)")
+    started = time.perf_counter()
+    base = case_dict(case_path, overrides)
+    source = str(case_path)
     problems: list[str] = []
     dicts = []
     for point in points:
+        label = f"{case_path} [{', '.join(point.overrides())}]"
         try:
-            data = case_dict(case_path, [*overrides, *point.overrides(), f"name={point.name}"])
-            case = validate(data, f"{case_path} [{', '.join(point.overrides())}]")
-            check_case(case, case.source)
+            data = apply_overrides(base, [*point.overrides(), f"name={point.name}"])
+            case = validate(data, source)
+            check_case(case, source)
             dicts.append(case.model_dump(mode="json"))
         except CaseError as exc:
-            problems.extend(exc.problems)
+            problems.extend(_labelled(exc.problems, source, label))
     if problems:
         raise CaseError(problems)
+    LOG.debug("sweep: %d points validated in %.3f s", len(points), time.perf_counter() - started)
     return dicts
 
 
-def run_point(case_data: dict[str, Any]) -> tuple[dict[str, Any], bytes | None]:
+def run_point(case_data: dict[str, Any], source: str = "") -> tuple[dict[str, Any], bytes | None]:
     """Run one validated point (in a worker). Returns (summary row, HDF5 file bytes or None).
 
-    The file is built here, in the worker, and only written by the client: compression
-    stays off the client's core and no shared filesystem is needed.
+    ``source`` is the case file the point came from (its caches are beside it; a path that
+    does not exist on this worker means the working folder's). The point was checked by the
+    client (:func:`validate_points`), so the run does not check it again. The file is built
+    here, in the worker, and only written by the client: compression stays off the client's
+    core and no shared filesystem is needed.
     """
     from tensim.api import failed_summary, resolved_yaml, run_case
     from tensim.case.load import validate
     from tensim.io.hdf5 import result_bytes
 
-    case = validate(case_data, str(case_data.get("name", "point")))
+    case = validate(case_data, source or str(case_data.get("name", "point")))
     try:
-        result = run_case(case)
+        result = run_case(case, check=False)
     except RunError as error:
         partial = error.partial
         if partial is None:
@@ -252,6 +274,32 @@ def _pin_threads() -> None:
     logging.getLogger("tensim").setLevel(logging.WARNING)
 
 
+def warm_up(case_data: dict[str, Any]) -> None:
+    """Load what the first run of a process loads besides its own kernels: the modules of a
+    run of this kind, numba's CPU target (initialised at the first kernel a process loads,
+    about 0.3 s) and, for a coupled run, ``scipy.optimize`` (the extremes fit, about 0.4 s
+    of import). Called in the client before the pool forks its workers, which inherit it:
+    once per sweep instead of once per worker (less CPU, and shared memory pages)."""
+    from tensim.case.load import validate
+
+    started = time.perf_counter()
+    import tensim.api
+    import tensim.io.hdf5
+
+    if validate(case_data, "warm-up").kind == "coupled":
+        import scipy.optimize  # noqa: F401
+
+        import tensim.solver.coupled
+        import tensim.solver.postprocess  # noqa: F401
+    try:
+        from numba.core.registry import cpu_target
+
+        cpu_target.target_context.refresh()
+    except (ImportError, AttributeError):  # another numba: the first kernel initialises it
+        pass
+    LOG.debug("sweep: worker warm-up in the client %.3f s", time.perf_counter() - started)
+
+
 @dataclass
 class SweepReport:
     """What a sweep did: rows in point order, and counts."""
@@ -262,38 +310,58 @@ class SweepReport:
     failed: int
 
 
-Submit = Callable[[list[dict[str, Any]]], Iterator[tuple[int, tuple[dict[str, Any], Any]]]]
+#: A finished point: (its index in the payloads, (summary row, HDF5 bytes or None)).
+Outcome = tuple[int, tuple[dict[str, Any], Any]]
+#: Runs payloads (case dictionaries of one case file, its path): yields the points that
+#: finished together, as one batch (one summary rewrite per batch).
+Submit = Callable[[list[dict[str, Any]], str], Iterator[list[Outcome]]]
+
+
+def _finished(futures: Iterable[Future]) -> Iterator[list[Future]]:
+    """Batches of ``futures`` as they finish: every future done by the time one is."""
+    pending = set(futures)
+    while pending:
+        done, pending = wait(pending, return_when=FIRST_COMPLETED)
+        yield list(done)
 
 
 def _process_pool(workers: int) -> Submit:
-    def submit(payloads: list[dict[str, Any]]) -> Iterator[tuple[int, tuple[dict, Any]]]:
-        _pin_threads()
-        context = multiprocessing.get_context(start_method())
-        with ProcessPoolExecutor(
-            max_workers=workers, mp_context=context, initializer=_pin_threads
-        ) as pool:
-            futures: dict[Future, int] = {
-                pool.submit(run_point, payload): i for i, payload in enumerate(payloads)
-            }
-            for future in as_completed(futures):
-                i = futures[future]
-                yield i, _outcome(future, payloads[i])
+    def submit(payloads: list[dict[str, Any]], source: str) -> Iterator[list[Outcome]]:
+        os.environ.update(SINGLE_THREAD_ENV)  # inherited by the workers
+        method = start_method()
+        if method == "fork":
+            warm_up(payloads[0])
+            gc.freeze()  # objects of the client: never scanned (so copied) by a worker's gc
+        context = multiprocessing.get_context(method)
+        size = min(workers, len(payloads))
+        try:
+            with ProcessPoolExecutor(size, mp_context=context, initializer=_pin_threads) as pool:
+                started = time.perf_counter()
+                futures = {pool.submit(run_point, p, source): i for i, p in enumerate(payloads)}
+                gc.unfreeze()  # the workers are forked at the first submit
+                LOG.debug(
+                    "sweep: %d %s workers in %.3f s", size, method, time.perf_counter() - started
+                )
+                for batch in _finished(futures):
+                    yield [(futures[f], _outcome(f, payloads[futures[f]])) for f in batch]
+        finally:
+            gc.unfreeze()
 
     return submit
 
 
 def _dask(scheduler: str | None, workers: int) -> Submit:
-    def submit(payloads: list[dict[str, Any]]) -> Iterator[tuple[int, tuple[dict, Any]]]:
+    def submit(payloads: list[dict[str, Any]], source: str) -> Iterator[list[Outcome]]:
         _quiet_distributed()
         from dask.distributed import Client, LocalCluster
         from dask.distributed import as_completed as dask_completed
 
         _quiet_distributed()
-        _pin_threads()
+        os.environ.update(SINGLE_THREAD_ENV)  # inherited by the workers a LocalCluster starts
         cluster = None
         if scheduler is None:
             cluster = LocalCluster(
-                n_workers=workers,
+                n_workers=min(workers, len(payloads)),
                 threads_per_worker=1,
                 processes=True,
                 host="127.0.0.1",
@@ -302,11 +370,10 @@ def _dask(scheduler: str | None, workers: int) -> Submit:
         client = Client(cluster if cluster is not None else scheduler)
         try:
             client.run(_pin_threads)
-            futures = [client.submit(run_point, p, pure=False) for p in payloads]
+            futures = [client.submit(run_point, p, source, pure=False) for p in payloads]
             index = {f.key: i for i, f in enumerate(futures)}
-            for future in dask_completed(futures):
-                i = index[future.key]
-                yield i, _outcome(future, payloads[i])
+            for batch in dask_completed(futures).batches():
+                yield [(index[f.key], _outcome(f, payloads[index[f.key]])) for f in batch]
         finally:
             client.close()
             if cluster is not None:
@@ -341,6 +408,29 @@ def write_fatigue_totals(rows: list[dict[str, Any]], out_dir: Path) -> Path | No
     return write_rows(weighted_totals(rows), out_dir / "fatigue_totals.csv")
 
 
+def _resume(
+    points: list[Point], out_dir: Path, force: bool
+) -> tuple[list[dict[str, Any] | None], list[int]]:
+    """Rows of the points whose complete outputs exist (``ok`` row, complete file), and the
+    indices of the others (all of them with ``force``)."""
+    from tensim.io.hdf5 import is_complete
+
+    previous = {} if force else _existing_rows(out_dir / "summary.csv")
+    rows: list[dict[str, Any] | None] = [None] * len(points)
+    todo = []
+    for i, point in enumerate(points):
+        old = previous.get(point.name)
+        if (
+            old is not None
+            and old.get("status") == "ok"
+            and is_complete(out_dir / f"{point.name}.h5")
+        ):
+            rows[i] = old
+        else:
+            todo.append(i)
+    return rows, todo
+
+
 def run_sweep(
     case_path: Path,
     points: list[Point],
@@ -352,45 +442,38 @@ def run_sweep(
     force: bool = False,
     progress: Callable[[int, int, int], None] | None = None,
 ) -> SweepReport:
-    """Validate all points, run those without complete outputs, write files as they finish."""
-    from tensim.io.hdf5 import is_complete, write_bytes
+    """Validate all points, run those without complete outputs, write files as they finish:
+    each point's HDF5 file, then ``summary.csv`` once per batch of points that finished
+    together (so a row is only ever written after its complete file)."""
+    from tensim.io.hdf5 import write_bytes
     from tensim.io.summary import write_summary
 
     payloads = validate_points(case_path, points, overrides or [])
     out_dir.mkdir(parents=True, exist_ok=True)
-    summary_path = out_dir / "summary.csv"
-    previous = {} if force else _existing_rows(summary_path)
-    rows: list[dict[str, Any] | None] = [None] * len(points)
-    todo = []
-    for i, point in enumerate(points):
-        h5 = out_dir / f"{point.name}.h5"
-        old = previous.get(point.name)
-        if old is not None and old.get("status") == "ok" and is_complete(h5):
-            rows[i] = old
-        else:
-            todo.append(i)
+    rows, todo = _resume(points, out_dir, force)
     skipped = len(points) - len(todo)
     failed = 0
     done = 0
 
     def flush() -> None:
-        write_summary([r for r in rows if r is not None], summary_path)
-        write_fatigue_totals([r for r in rows if r is not None], out_dir)
+        finished = [r for r in rows if r is not None]
+        write_summary(finished, out_dir / "summary.csv")
+        write_fatigue_totals(finished, out_dir)
 
     if todo:
         submit = executor(workers or os.cpu_count() or 1, scheduler, local_cluster)
-        for j, (row, data) in submit([payloads[i] for i in todo]):
-            i = todo[j]
-            point = points[i]
-            row = {**row, **point.values, **point.extra}
-            if data is not None:
-                write_bytes(data, out_dir / f"{point.name}.h5")
-            if row.get("status") == "failed":
-                failed += 1
-                LOG.warning("point %s failed: %s", point.name, row.get("error"))
-            rows[i] = row
-            done += 1
+        source = str(Path(case_path).resolve())
+        for batch in submit([payloads[i] for i in todo], source):
+            for j, (row, data) in sorted(batch, key=lambda item: item[0]):
+                point = points[todo[j]]
+                if data is not None:
+                    write_bytes(data, out_dir / f"{point.name}.h5")
+                rows[todo[j]] = {**row, **point.values, **point.extra}
+                if row.get("status") == "failed":
+                    failed += 1
+                    LOG.warning("point %s failed: %s", point.name, row.get("error"))
             flush()
+            done += len(batch)
             if progress is not None:
                 progress(done + skipped, failed, len(points))
     else:
