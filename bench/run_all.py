@@ -135,33 +135,27 @@ def bench_regular1_process() -> str:
     )
 
 
-def bench_sweep_scaling() -> str:
-    """6 regular1 points with 1 and 2 workers, after a sweep that fills the model caches of
-    those points (both timed sweeps then start alike: JIT and model caches warm)."""
-    values = "8:13:1"
-    timings = {}
-    for workers in (2, 1, 2):  # the first is the warm-up, overwritten
-        with tempfile.TemporaryDirectory() as out:
-            command = [
-                sys.executable,
-                "-m",
-                "tensim.cli",
-                "sweep",
-                str(CASES / "regular1.yaml"),
-                "--param",
-                "waves.period",
-                "--values",
-                values,
-                "--workers",
-                str(workers),
-                "--out",
-                out,
-                "--quiet",
-            ]
-            started = time.perf_counter()
-            subprocess.run(command, check=True, stdin=subprocess.DEVNULL)
-            timings[workers] = time.perf_counter() - started
-    rate = {w: 6 / t * 60 for w, t in timings.items()}
+def _sweep_seconds(workers: int, values: str = "8:13:1") -> float:
+    """Wall time [s] of one ``tensim sweep`` of regular1 over ``waves.period`` (fresh output)."""
+    with tempfile.TemporaryDirectory() as out:
+        command = [sys.executable, "-m", "tensim.cli", "sweep", str(CASES / "regular1.yaml"),
+                   "--param", "waves.period", "--values", values, "--workers", str(workers),
+                   "--out", out, "--quiet"]  # fmt: skip
+        started = time.perf_counter()
+        subprocess.run(command, check=True, stdin=subprocess.DEVNULL)
+        return time.perf_counter() - started
+
+
+def bench_sweep_scaling(repeats: int = 3) -> str:
+    """6 regular1 points with 1 and 2 workers, ``repeats`` pairs one after the other (the
+    load of a shared machine changes by the minute), after a sweep that fills the JIT and
+    model caches (the points' caches are beside the case, shared with ``tensim run``); and
+    this machine's ceiling measured in the same run: the same 6 points as separate
+    ``tensim run`` processes two at a time against one at a time, and a pure-Python loop."""
+    _sweep_seconds(2)  # warm: JIT cache, model caches of the six points
+    pairs = [(_sweep_seconds(1), _sweep_seconds(2)) for _ in range(repeats)]
+    ratios = ", ".join(f"{one / two:.2f}x" for one, two in pairs)
+    best_one, best_two = min(one for one, _ in pairs), min(two for _, two in pairs)
     runs = [
         [sys.executable, "-m", "tensim.cli", "run", str(CASES / "regular1.yaml"), "--quiet",
          "--set", f"waves.period={period}"]
@@ -169,10 +163,10 @@ def bench_sweep_scaling() -> str:
     ]  # fmt: skip
     arithmetic = [[sys.executable, "-c", "s = 0\nfor i in range(40_000_000): s += i"]] * 6
     return (
-        f"sweep of 6 regular1 points (1000 s each): {rate[1]:.1f} points/min with 1 worker, "
-        f"{rate[2]:.1f} with 2: speed-up {timings[1] / timings[2]:.2f}x (target >= 1.7x); "
-        f"this machine's ceiling, measured now: the same 6 runs as separate `tensim run` "
-        f"processes {_process_speedup(runs):.2f}x, a pure-Python loop "
+        f"sweep of 6 regular1 points (1000 s each): best {6 / best_one * 60:.1f} points/min "
+        f"with 1 worker, {6 / best_two * 60:.1f} with 2; speed-up of each pair {ratios} "
+        f"(target >= 1.7x); this machine's ceiling, measured now: the same 6 points as "
+        f"separate `tensim run` processes {_process_speedup(runs):.2f}x, a pure-Python loop "
         f"{_process_speedup(arithmetic):.2f}x"
     )
 
@@ -191,7 +185,8 @@ def _process_speedup(commands: list[list[str]]) -> float:
                     if "run" in command:
                         command = [*command, "--out", str(Path(out) / str(len(pending)))]
                     running.append(subprocess.Popen(command, stdin=subprocess.DEVNULL))
-                running[0].wait()
+                while all(p.poll() is None for p in running):  # until any one ends
+                    time.sleep(0.01)
                 running = [p for p in running if p.poll() is None]
             return time.perf_counter() - started
 

@@ -1,11 +1,13 @@
 """Parametric and sea-state sweeps (docs/user-guide.md#sweeps): local process pool or Dask.
 
 A sweep is a list of *points*, each a set of ``key.path=value`` overrides of one case.
-Every point is validated before any run; the same function :func:`run_point` runs in a
-local process pool or on Dask workers, returns its result to the client, and the client
-writes every file (one HDF5 per point, one ``summary.csv`` rewritten atomically after each
-point). Re-running skips points whose complete outputs exist; a point that fails at run
-time is recorded as ``failed`` and the others go on.
+Every point is validated before any run (the case file read once, each point checked under
+it: its caches are the case file's); the same function :func:`run_point` runs in a local
+process pool or on Dask workers, returns its result to the client, and the client writes
+every file (one HDF5 per point, then ``summary.csv`` rewritten atomically after each batch
+of points that finished together). Re-running skips points whose complete outputs exist; a
+point that fails at run time is recorded as ``failed`` and the others go on. A forked pool's
+workers inherit a warm-up done once in the client (:func:`warm_up`).
 
 Faults (``docs/reliability.md#sweep-faults``): on Dask, a worker that dies in the middle of
 a point loses nothing the client has written; the scheduler reschedules the point on
