@@ -14,8 +14,9 @@ Spectral moments ``m_n = int f^n S(f) df``; ``Tz = sqrt(m0/m2)``, ``T1 = m0/m1``
 :meth:`WaveSpectrum.moment` with ``truncated=True`` gives the moments of that band.
 
 For PM the untruncated moments are analytic (``m_n = Hs^2 fp^n Gamma(1 - n/4) (5/4)^(n/4)
-/ 16``), so ``Tz = Tp / (5 pi / 4)^(1/4)`` and ``T1 = Tp / ((5/4)^(1/4) Gamma(3/4))``; the
-code uses the quadrature for both kinds and the tests compare it with these closed forms.
+/ 16``), so ``Tz = Tp / (5 pi / 4)^(1/4)`` and ``T1 = Tp / ((5/4)^(1/4) Gamma(3/4))``; over a band
+they are incomplete gamma functions, which the code uses for PM (no quadrature, and no
+``scipy.integrate`` to import in a PM run); JONSWAP takes adaptive quadrature.
 """
 
 from __future__ import annotations
@@ -58,7 +59,10 @@ def _shape(x: np.ndarray | float, gamma: float) -> np.ndarray:
 
 
 def _shape_integral(order: int, gamma: float, lower: float, upper: float) -> float:
-    """``int_lower^upper x^order s(x) dx`` by adaptive quadrature split at the peak x = 1."""
+    """``int_lower^upper x^order s(x) dx``: closed form for PM (:func:`_pm_shape_integral`),
+    else adaptive quadrature split at the peak x = 1."""
+    if gamma == 1.0 and order < 4:
+        return _pm_shape_integral(order, lower, upper)
 
     def integrand(x: float) -> float:
         return float(x**order * _shape(x, gamma))
@@ -71,6 +75,25 @@ def _shape_integral(order: int, gamma: float, lower: float, upper: float) -> flo
         value, _ = integrate.quad(integrand, a, b, epsabs=0.0, epsrel=_QUAD_TOL, limit=200)
         total += value
     return total
+
+
+def _pm_shape_integral(order: int, lower: float, upper: float) -> float:
+    """``int_lower^upper x^n s(x) dx`` of the PM shape ``s = 5/16 x^-5 exp(-5/4 x^-4)`` for
+    ``n < 4`` in closed form.
+
+    With ``y = 5/4 x^-4`` it is ``5/64 (5/4)^((n-4)/4) int y^(a-1) e^-y dy``, ``a = 1 - n/4``,
+    over ``y`` from ``5/4 upper^-4`` to ``5/4 lower^-4``: the regularised incomplete gamma
+    function ``P(a, y)`` times ``Gamma(a)``.
+    """
+    from scipy.special import gamma as gamma_function
+    from scipy.special import gammainc
+
+    a = 1.0 - order / 4.0
+    y_high = math.inf if lower <= 0.0 else 1.25 * lower**-4
+    y_low = 0.0 if math.isinf(upper) else 1.25 * upper**-4
+    p_high = 1.0 if math.isinf(y_high) else float(gammainc(a, y_high))
+    span = p_high - float(gammainc(a, y_low))
+    return 5.0 / 64.0 * 1.25 ** ((order - 4) / 4.0) * float(gamma_function(a)) * span
 
 
 @lru_cache(maxsize=256)

@@ -98,3 +98,22 @@ def test_bad_spectrum_parameters_are_refused() -> None:
         WaveSpectrum("jonswap", 2.0, 10.0, gamma=0.5)
     with pytest.raises(ValueError, match=r"PM spectrum has gamma = 1 \(got 3.3\)"):
         make_spectrum("pm", 2.0, tp=10.0, gamma=3.3)
+
+
+@pytest.mark.parametrize("order", [0, 1, 2, 3])
+@pytest.mark.parametrize("band", [(0.0, math.inf), (0.2, 5.0), (0.6, 1.3), (1.1, math.inf)])
+def test_pm_band_integrals_match_adaptive_quadrature(order, band):
+    """The PM closed form (incomplete gamma) against scipy's adaptive quadrature of the shape."""
+    from scipy.integrate import quad
+
+    from tensim.physics.spectra import _pm_shape_integral, _shape
+
+    lower, upper = band
+    edges = [lower, *[e for e in (0.5, 1.0, 1.5, 3.0) if lower < e < upper], upper]
+    expected = sum(
+        quad(lambda x: x**order * float(_shape(x, 1.0)), a, b, epsabs=0.0, epsrel=1e-13, limit=200)[
+            0
+        ]
+        for a, b in zip(edges[:-1], edges[1:], strict=True)
+    )
+    assert _pm_shape_integral(order, lower, upper) == pytest.approx(expected, rel=1e-10)
