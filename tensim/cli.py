@@ -371,6 +371,7 @@ def sweep(
     def action() -> int:
         from tensim import sweep as sweeping
 
+        sweeping.quick_exit()
         base = _load(case, overrides)
         params = list(param or [])
         specs = list(values or [])

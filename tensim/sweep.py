@@ -22,6 +22,7 @@ location (weights normalised to sum 1; ``docs/fatigue.md#scatter-diagram``).
 
 from __future__ import annotations
 
+import atexit
 import csv
 import gc
 import itertools
@@ -302,6 +303,15 @@ def warm_up(case_data: dict[str, Any]) -> None:
     LOG.debug("sweep: worker warm-up in the client %.3f s", time.perf_counter() - started)
 
 
+def quick_exit() -> None:
+    """Let this process end without its final garbage collections: at exit, the objects
+    left (modules, numba's compiler, scipy) are frozen out of the collector, whose last passes
+    over them take about 0.3 s after a sweep's warm-up, on the sweep's critical path. Memory
+    goes back to the system as at any exit; finalizers not run at exit are not promised by
+    Python anyway. For the command line, which ends its process after the sweep."""
+    atexit.register(gc.freeze)
+
+
 @dataclass
 class SweepReport:
     """What a sweep did: rows in point order, and counts."""
@@ -333,21 +343,14 @@ def _process_pool(workers: int) -> Submit:
         method = start_method()
         if method == "fork":
             warm_up(payloads[0])
-            gc.freeze()  # objects of the client: never scanned (so copied) by a worker's gc
         context = multiprocessing.get_context(method)
         size = min(workers, len(payloads))
-        try:
-            with ProcessPoolExecutor(size, mp_context=context, initializer=_pin_threads) as pool:
-                started = time.perf_counter()
-                futures = {pool.submit(run_point, p, source): i for i, p in enumerate(payloads)}
-                gc.unfreeze()  # the workers are forked at the first submit
-                LOG.debug(
-                    "sweep: %d %s workers in %.3f s", size, method, time.perf_counter() - started
-                )
-                for batch in _finished(futures):
-                    yield [(futures[f], _outcome(f, payloads[futures[f]])) for f in batch]
-        finally:
-            gc.unfreeze()
+        with ProcessPoolExecutor(size, mp_context=context, initializer=_pin_threads) as pool:
+            started = time.perf_counter()
+            futures = {pool.submit(run_point, p, source): i for i, p in enumerate(payloads)}
+            LOG.debug("sweep: %d %s workers in %.3f s", size, method, time.perf_counter() - started)
+            for batch in _finished(futures):
+                yield [(futures[f], _outcome(f, payloads[futures[f]])) for f in batch]
 
     return submit
 

@@ -153,3 +153,18 @@ def test_summary_is_rewritten_once_per_batch(tmp_path, cases_dir, monkeypatch):
     assert progress == [(2, 0, 3), (3, 0, 3)]
     assert [row["case"] for row in read_summary(tmp_path / "summary.csv")] == names
     assert report.ran == 3 and report.failed == 0
+
+
+def test_quick_exit_freezes_the_collector_at_exit():
+    """The command line's sweep process skips its final collections (quick_exit)."""
+    script = (
+        "import atexit, gc\n"
+        "atexit.register(lambda: print(gc.get_freeze_count() > 0))\n"  # runs after the freeze
+        "from tensim import sweep\n"
+        "sweep.quick_exit()\n"
+        "print(gc.get_freeze_count() > 0)\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, check=True, timeout=120
+    )
+    assert done.stdout.split() == ["False", "True"]
