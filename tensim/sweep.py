@@ -23,6 +23,7 @@ location (weights normalised to sum 1; ``docs/fatigue.md#scatter-diagram``).
 from __future__ import annotations
 
 import atexit
+import contextlib
 import csv
 import gc
 import itertools
@@ -277,6 +278,21 @@ def _pin_threads() -> None:
     logging.getLogger("tensim").setLevel(logging.WARNING)
 
 
+class _ShutdownHeartbeat(logging.Filter):
+    """Drops a worker's "failed to communicate with scheduler during heartbeat" record: at a
+    local cluster's shutdown, a heartbeat in flight while the scheduler closes fails, and
+    distributed logs it as an ERROR with a traceback although nothing was lost (a known race
+    in distributed's shutdown). Installed only after every result is in."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return not str(record.msg).startswith("Failed to communicate with scheduler")
+
+
+def _mute_shutdown_heartbeat() -> None:
+    """Worker-side: install :class:`_ShutdownHeartbeat` on distributed's worker logger."""
+    logging.getLogger("distributed.worker").addFilter(_ShutdownHeartbeat())
+
+
 def warm_up(case_data: dict[str, Any]) -> None:
     """Load what the first run of a process loads besides its own kernels: the modules of a
     run of this kind, numba's CPU target (initialised at the first kernel a process loads,
@@ -380,6 +396,9 @@ def _dask(scheduler: str | None, workers: int) -> Submit:
             for batch in dask_completed(futures).batches():
                 yield [(index[f.key], _outcome(f, payloads[index[f.key]])) for f in batch]
         finally:
+            if cluster is not None:  # our own workers: their shutdown race is not news
+                with contextlib.suppress(Exception):
+                    client.run(_mute_shutdown_heartbeat)
             client.close()
             if cluster is not None:
                 cluster.close()

@@ -156,3 +156,19 @@ def test_killed_client_resumes_quietly(tmp_path, cases_dir):
     _no_torn_files(out, rows)
     for path, stamp in stamps.items():  # finished points were not re-run
         assert path.stat().st_mtime_ns == stamp
+
+
+def test_shutdown_heartbeat_filter_drops_only_that_record():
+    """The filter installed in a local cluster's workers at shutdown drops distributed's
+    heartbeat-failure record and lets every other record through, errors included."""
+    import logging
+
+    from tensim.sweep import _ShutdownHeartbeat
+
+    def record(msg: str, level: int = logging.ERROR) -> logging.LogRecord:
+        return logging.LogRecord("distributed.worker", level, __file__, 1, msg, None, None)
+
+    keep = _ShutdownHeartbeat().filter
+    assert not keep(record("Failed to communicate with scheduler during heartbeat."))
+    assert keep(record("Unexpected exception during heartbeat. Closing worker."))
+    assert keep(record("Compute Failed"))
