@@ -27,6 +27,9 @@ import numpy as np
 
 THREE_HOURS = 3.0 * 3600.0  # [s]
 METHODS = ("weibull3", "weibull2", "rayleigh", "gpd")
+#: The record's own extreme, no fit: for deterministic records (regular waves, a
+#: prescribed stroke), whose peaks are not a sample of a stationary random process.
+SAMPLE_MAX = "sample_max"
 #: Fewer peaks, or a peak spread below this fraction of their mean (regular waves): no fit,
 #: the MPM is the largest peak of the record (method ``sample_max``).
 MIN_PEAKS = 20
@@ -191,11 +194,15 @@ def _gpd(x: np.ndarray, quantile: float) -> tuple[dict[str, float], np.ndarray]:
 
 
 def fit_peaks(peaks: np.ndarray, method: str = "weibull3") -> PeakFit:
-    """Fit a distribution to peak heights; ``sample_max`` when they cannot be fitted."""
-    if method not in METHODS:
-        raise ValueError(f"extreme method must be one of {', '.join(METHODS)} (got {method!r})")
+    """Fit a distribution to peak heights; ``sample_max`` when asked or when they cannot be
+    fitted."""
+    if method not in (*METHODS, SAMPLE_MAX):
+        raise ValueError(
+            f"extreme method must be one of {', '.join((*METHODS, SAMPLE_MAX))} (got {method!r})"
+        )
     x = np.asarray(peaks, dtype=float)
-    if x.size < MIN_PEAKS or np.std(x) < MIN_SPREAD * abs(float(np.mean(x))):
+    too_few = x.size < MIN_PEAKS or np.std(x) < MIN_SPREAD * abs(float(np.mean(x)))
+    if method == SAMPLE_MAX or too_few:
         largest = float(np.max(x)) if x.size else math.nan
         return PeakFit("sample_max", {"largest": largest}, int(x.size), math.nan)
     sample = x

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from tensim.case.fatigue_schema import FatigueSection, UserSNCurve
 from tensim.case.schema import Case
-from tensim.post.extremes import extremes_summary
+from tensim.case.waves_schema import IRREGULAR_KINDS
+from tensim.post.extremes import SAMPLE_MAX, extremes_summary
 from tensim.post.fatigue import (
     FatigueLocation,
     FatigueParameters,
@@ -61,7 +62,9 @@ def fatigue_parameters(case: Case) -> FatigueParameters | None:
 
 def postprocess(result: Result, case: Case) -> Result:
     """Add fatigue (when the case has a ``fatigue`` section and the series has probes) and
-    extremes (when the series has ``tension``) to ``result``, in place."""
+    extremes (when the series has ``tension``) to ``result``, in place. Extremes are fitted
+    to the peaks in an irregular sea only; a deterministic record (regular waves, a
+    prescribed stroke, no waves) reports its own extremes (``docs/fatigue.md#extremes``)."""
     series = result.series
     if not series or "time" not in series:
         return result
@@ -70,5 +73,7 @@ def postprocess(result: Result, case: Case) -> Result:
         apply_fatigue(result, params)
     if "tension" in series:
         extremes = case.extremes
-        result.summary.update(extremes_summary(series, extremes.duration, extremes.method))
+        random_sea = case.waves is not None and case.waves.kind in IRREGULAR_KINDS
+        method = extremes.method if random_sea else SAMPLE_MAX
+        result.summary.update(extremes_summary(series, extremes.duration, method))
     return result

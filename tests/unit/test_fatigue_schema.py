@@ -102,3 +102,35 @@ def test_bad_fatigue_input_one_line(cases_dir, overrides, message):
 def test_fatigue_needs_a_riser(cases_dir):
     with pytest.raises(CaseError, match="fatigue: needs a 'riser' section"):
         load_case(cases_dir / "tensioner_cyclic.yaml", [TOP])
+
+
+@pytest.mark.parametrize(
+    ("case_file", "overrides", "expected"),
+    [
+        ("regular1.yaml", [], "sample_max"),  # regular waves: deterministic
+        ("irregular.yaml", [], "weibull3"),  # PM sea: peaks fitted (the case default)
+        ("irregular.yaml", ["extremes.method=rayleigh"], "rayleigh"),
+    ],
+)
+def test_extremes_fitted_in_random_seas_only(cases_dir, case_file, overrides, expected):
+    """A regular-wave record's extremes are its own (no distribution extrapolated from
+    periodic peaks); an irregular sea's are fitted by the case's method. The record is a
+    narrow-band random signal, the same for both, so only the method differs."""
+    from tensim.result import Result
+    from tensim.solver.postprocess import postprocess
+
+    case = load_case(cases_dir / case_file, overrides)
+    rng = np.random.default_rng(3)
+    t = np.arange(0.0, 4000.0, 0.1)
+    f = rng.uniform(0.09, 0.11, 60)
+    x = sum(
+        np.cos(2 * np.pi * fi * t + p) for fi, p in zip(f, rng.uniform(0, 6.3, 60), strict=True)
+    )
+    tension = 6.0e6 + 1.0e4 * x
+    result = Result(name="r", time=t[::10], series={"time": t, "tension": tension})
+    s = postprocess(result, case).summary
+    assert s["extreme_method"] == expected
+    if expected == "sample_max":
+        assert s["tension_mpm"] == tension.max() and s["tension_mpm_min"] == tension.min()
+    else:  # a 3-hour MPM from a 4000 s record lies beyond the record's maximum
+        assert s["tension_mpm"] > tension.max()
