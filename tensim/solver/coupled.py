@@ -412,13 +412,20 @@ def _summary(
         summary[name] = st[name]
     summary["work_friction"] = st["friction_work"]
     summary["energy_window"] = energy_time
+    summary["transient_drift"] = _transient_drift(model, st)
+    return summary
+
+
+def _transient_drift(model: CoupledModel, st: dict[str, float]) -> float:
+    """Relative change of the tension range between the two halves of the statistics window
+    [-] (NaN when the run ended before one of them); a warning above
+    ``TRANSIENT_TOLERANCE`` in regular waves (not yet steady)."""
     first = st["first_half_max"] - st["first_half_min"]
     second = st["second_half_max"] - st["second_half_min"]
     if math.isfinite(first) and math.isfinite(second):
         drift = abs(second - first) / max(abs(first), abs(second), 1e-300)
     else:  # the run ended before one of the halves
         drift = math.nan
-    summary["transient_drift"] = drift
     waves = model.case.waves
     regular = waves is not None and waves.kind in ("airy", "stokes2")
     if regular and math.isfinite(drift) and drift > TRANSIENT_TOLERANCE:
@@ -430,7 +437,7 @@ def _summary(
             100 * drift,
             100 * TRANSIENT_TOLERANCE,
         )
-    return summary
+    return drift
 
 
 def _series(model: CoupledModel, buffers: dict[str, np.ndarray], steps: int) -> dict[str, Any]:

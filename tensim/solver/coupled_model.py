@@ -387,6 +387,28 @@ def _static_state(
     return offset, x, z, tension, stroke, reference
 
 
+def _coupled_platform(case: Case, n_load: int, vertical_load: float) -> tuple[PlatformModel, bool]:
+    """The platform model on the load grid (``LOAD_DT``) and whether the kinematics tables
+    of ``n_load`` samples exceed ``KINEMATICS_TABLE_LIMIT`` (then computed in blocks).
+    ``vertical_load`` [N]: the riser's and the mooring's static pull-down."""
+    assert case.riser is not None
+    # the platform model samples its loads at half its dt: 2 LOAD_DT puts them on the load grid
+    load_case = case.model_copy(
+        update={"solver": case.solver.model_copy(update={"dt": 2.0 * LOAD_DT})}
+    )
+    strips = _drag_strip_count(case)
+    blocked = n_load * (4 * 4 * (case.riser.n_elements + 1) + 2 * 3 * 4 * strips) > (
+        KINEMATICS_TABLE_LIMIT
+    )
+    platform = build_platform_model(
+        load_case, external_vertical_load=vertical_load, fluid_velocity=not blocked
+    )
+    # hull-drag fluid velocities in single precision: a 3-hour record at 140 strips is
+    # 360 MB in double (memory target of docs/validation.md#performance)
+    platform = replace(platform, fluid_velocity=platform.fluid_velocity.astype(np.float32))
+    return platform, blocked
+
+
 def build_coupled_model(case: Case) -> CoupledModel:
     """All arrays of a coupled run, at static equilibrium (module docstring)."""
     assert case.platform is not None and case.tensioner is not None and case.riser is not None
@@ -402,23 +424,8 @@ def build_coupled_model(case: Case) -> CoupledModel:
         tensioner.hydraulic_force(tensioner.operating_stroke)
     )
     mooring_down = -float(mooring.static_force()[2]) if mooring is not None else 0.0
-    # the platform model samples its loads at half its dt: 2 LOAD_DT puts them on the load grid
-    load_case = case.model_copy(
-        update={"solver": case.solver.model_copy(update={"dt": 2.0 * LOAD_DT})}
-    )
     n_load = int(math.ceil(case.solver.duration / LOAD_DT)) + 2
-    strips = _drag_strip_count(case)
-    blocked = n_load * (4 * 4 * (case.riser.n_elements + 1) + 2 * 3 * 4 * strips) > (
-        KINEMATICS_TABLE_LIMIT
-    )
-    platform = build_platform_model(
-        load_case,
-        external_vertical_load=intact_tension + mooring_down,
-        fluid_velocity=not blocked,
-    )
-    # hull-drag fluid velocities in single precision: a 3-hour record at 140 strips is
-    # 360 MB in double (memory target of docs/validation.md#performance)
-    platform = replace(platform, fluid_velocity=platform.fluid_velocity.astype(np.float32))
+    platform, blocked = _coupled_platform(case, n_load, intact_tension + mooring_down)
     constant = np.zeros(6)
     constant[2] = platform.buoyancy - platform.mass * platform.database.g
 
