@@ -296,20 +296,23 @@ def _mute_shutdown_heartbeat() -> None:
 def warm_up(case_data: dict[str, Any]) -> None:
     """Load what the first run of a process loads besides its own kernels: the modules of a
     run of this kind, numba's CPU target (initialised at the first kernel a process loads,
-    about 0.3 s) and, for a coupled run, ``scipy.optimize`` (the extremes fit, about 0.4 s
-    of import). Called in the client before the pool forks its workers, which inherit it:
-    once per sweep instead of once per worker (less CPU, and shared memory pages)."""
+    about 0.3 s) and, for a coupled run in an irregular sea, ``scipy.optimize`` (the
+    extremes fit, about 0.4 s of import; regular waves fit nothing). Called in the client
+    before the pool forks its workers, which inherit it: once per sweep instead of once per
+    worker (less CPU, and shared memory pages)."""
     from tensim.case.load import validate
+    from tensim.case.waves_schema import IRREGULAR_KINDS
 
     started = time.perf_counter()
     import tensim.api
     import tensim.io.hdf5
 
-    if validate(case_data, "warm-up").kind == "coupled":
-        import scipy.optimize  # noqa: F401
-
+    case = validate(case_data, "warm-up")
+    if case.kind == "coupled":
         import tensim.solver.coupled
         import tensim.solver.postprocess  # noqa: F401
+    if case.kind == "coupled" and case.waves is not None and case.waves.kind in IRREGULAR_KINDS:
+        import scipy.optimize  # noqa: F401
     try:
         from numba.core.registry import cpu_target
 
