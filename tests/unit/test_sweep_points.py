@@ -90,14 +90,19 @@ def test_a_worker_runs_the_point_under_its_case_file_without_a_second_check(case
     assert data is not None and data[:8] == b"\x89HDF\r\n\x1a\n"  # an HDF5 file
 
 
-def test_warm_up_leaves_the_client_forkable(cases_dir):
-    """Warmed in the client, the workers are still forked (they inherit the warm-up)."""
+@pytest.mark.parametrize(
+    ("case_file", "param", "fits"),
+    [("regular1.yaml", "waves.period", False), ("irregular.yaml", "waves.seed", True)],
+)
+def test_warm_up_leaves_the_client_forkable(cases_dir, case_file, param, fits):
+    """Warmed in the client, the workers are still forked (they inherit the warm-up); the
+    extremes fit's scipy.optimize is imported for an irregular sea only."""
     script = (
         "import threading\n"
         "from pathlib import Path\n"
         "from tensim import sweep\n"
-        f"case = Path({str(cases_dir / 'regular1.yaml')!r})\n"
-        "points = sweep.grid_points('r', [('waves.period', '9')])\n"
+        f"case = Path({str(cases_dir / case_file)!r})\n"
+        f"points = sweep.grid_points('r', [({param!r}, '9')])\n"
         f"(payload,) = sweep.validate_points(case, points, {SHORT!r})\n"
         "sweep.warm_up(payload)\n"
         "import sys\n"
@@ -107,7 +112,7 @@ def test_warm_up_leaves_the_client_forkable(cases_dir):
         [sys.executable, "-c", script], capture_output=True, text=True, check=True, timeout=300
     )
     method = "fork" if sys.platform.startswith("linux") else sweep.start_method()
-    assert done.stdout.split() == [method, "1", "True"]
+    assert done.stdout.split() == [method, "1", str(fits)]
 
 
 def test_points_finished_together_come_as_one_batch():
