@@ -211,12 +211,14 @@ def phase_release_time(
 ) -> float:
     """First time >= ``t_fit`` [s] at which the first harmonic of ``heave`` (fitted by least
     squares over the last ``n`` periods before ``t_fit``) has phase ``phase_deg``
-    (0 deg: mean position moving up, ``A sin(w t + phi)``)."""
+    (0 deg: mean position moving up, ``A sin(w t + phi)``). The fit carries a mean and a
+    linear drift, ``c0 + c1 (t - t_fit) + a cos(w t) + b sin(w t)``, so that a slow trend in
+    the window (a tension set-down sinks the platform) does not bias the phase."""
     omega = 2.0 * math.pi / period
     keep = (time > t_fit - n * period - 1e-9) & (time <= t_fit + 1e-9)
     t = time[keep]
-    basis = np.column_stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)])
-    (_, a, b), *_ = np.linalg.lstsq(basis, heave[keep], rcond=None)
+    basis = np.column_stack([np.ones_like(t), t - t_fit, np.cos(omega * t), np.sin(omega * t)])
+    (_, _, a, b), *_ = np.linalg.lstsq(basis, heave[keep], rcond=None)
     phi = math.atan2(a, b)
     now = (omega * t_fit + phi) % (2.0 * math.pi)
     target = math.radians(phase_deg) % (2.0 * math.pi)
