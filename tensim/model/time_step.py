@@ -5,10 +5,10 @@ never from ``output.dt``:
 
 - ``symplectic_euler`` (reference): 90 % of the explicit limit ``2 / omega_max`` of the
   riser's highest axial mode (the axial dashpots are implicit);
-- ``imex`` (default): the axial part is implicit and unconditionally stable, so the step is
-  the accuracy step ``IMEX_ACCURACY_STEP`` (period error of the first axial mode
-  ``(omega H)^2 / 12``: 0.04 % at 20 ms), unless an explicit part is stiffer: 90 % of the
-  damped limit of the highest bending mode, and of the end stop on the tension ring.
+- ``imex`` (default): the axial part and the bending springs' tangent are implicit and
+  unconditionally stable, so the step is the accuracy step ``IMEX_ACCURACY_STEP`` (period
+  error of the first axial mode ``(omega H)^2 / 12``: 0.04 % at 20 ms) whatever the mesh,
+  unless the explicit end stop on the tension ring is stiffer (90 % of its limit).
 
 An automatic step is rounded down to ``SAMPLE_GRID / k`` (k whole), so that the usual
 output intervals (multiples of 0.1 s) fall on steps. Prescribed-stroke and platform-only
@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 
 from tensim.case.schema import Case
 from tensim.errors import CaseError
@@ -45,18 +44,10 @@ def on_grid(limit: float) -> float:
 
 
 def imex_limits(riser: RiserModel, tensioner: Tensioner) -> dict[str, float]:
-    """Explicit limits [s] of the IMEX step: bending (damped) and the ring's end stop."""
-    omega, zeta = element_omega_bound(
-        riser.rest_length,
-        riser.bend_stiffness,
-        riser.bend_damping,
-        riser.node_mass,
-        riser.added_mass,
-    )
-    bending = 2.0 / omega * (math.sqrt(1.0 + zeta * zeta) - zeta) if omega > 0 else math.inf
+    """Explicit limits [s] of the IMEX step: the ring's end stop (``2 / omega``, 90 %)."""
     ring_mass = float(riser.node_mass[-1])
     end_stop = 2.0 / math.sqrt(tensioner.n_active * tensioner.end_stop_stiffness / ring_mass)
-    return {"bending": SAFETY * bending, "end stop": SAFETY * end_stop}
+    return {"end stop": SAFETY * end_stop}
 
 
 def coupled_time_step(case: Case, riser: RiserModel, tensioner: Tensioner) -> float:
@@ -72,9 +63,8 @@ def coupled_time_step(case: Case, riser: RiserModel, tensioner: Tensioner) -> fl
     else:
         limits = imex_limits(riser, tensioner)
         rule = (
-            f"{SAFETY:.0%} of the explicit limits of the imex step (bending "
-            f"{limits['bending']:.4g} s for {riser.n_elements} elements, shortest "
-            f"{riser.rest_length.min():.2f} m; end stop {limits['end stop']:.4g} s)"
+            f"{SAFETY:.0%} of the explicit limit of the imex step (end stop on the tension "
+            f"ring {limits['end stop']:.4g} s; axial and bending implicit)"
         )
     limit = min(limits.values())
     if solver.dt == "auto":
@@ -94,41 +84,3 @@ def fixed_time_step(case: Case) -> float:
     if case.solver.dt != "auto":
         return float(case.solver.dt)
     return PRESCRIBED_STEP if case.kind == "prescribed_stroke" else PLATFORM_STEP
-
-
-def element_omega_bound(
-    rest_length: np.ndarray,
-    bend_stiffness: np.ndarray,
-    bend_damping: np.ndarray,
-    node_mass: np.ndarray,
-    added_mass: np.ndarray,
-) -> tuple[float, float]:
-    """Upper bound on the highest lateral (bending) frequency [rad/s] and its damping ratio.
-
-    Gershgorin bound of ``M^-1 K_b`` for the rotational springs ``k_i`` on the turning angles
-    (``d theta_i / d x`` has entries ``1/l_{i-1}``, ``-(1/l_{i-1} + 1/l_i)``, ``1/l_i`` on
-    nodes i-1, i, i+1 for a near-vertical riser), lateral mass ``m + m_a`` at each node.
-    The damping ratio is that of the bending dashpots at that frequency.
-    """
-    n = rest_length.size
-    rows = np.zeros(n + 1)
-    rows_c = np.zeros(n + 1)
-    for i in range(n + 1):
-        grad = np.zeros(n + 1)
-        if i > 0:
-            grad[i - 1] += 1.0 / rest_length[i - 1]
-            grad[i] -= 1.0 / rest_length[i - 1]
-        if i < n:
-            grad[i] -= 1.0 / rest_length[i]
-            if i + 1 <= n:
-                grad[i + 1] += 1.0 / rest_length[i]
-        total = np.abs(grad).sum()
-        rows += bend_stiffness[i] * np.abs(grad) * total
-        rows_c += bend_damping[i] * np.abs(grad) * total
-    lateral = node_mass + added_mass
-    interior = slice(1, n)
-    omega2 = rows[interior] / lateral[interior]
-    i = int(np.argmax(omega2))
-    omega = math.sqrt(float(omega2[i]))
-    zeta = 0.5 * float(rows_c[interior][i] / lateral[interior][i]) / omega if omega > 0 else 0.0
-    return omega, zeta

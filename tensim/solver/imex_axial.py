@@ -1,4 +1,5 @@
-"""The implicit half of the IMEX coupled step: riser axial springs and dashpots, trapezoidal.
+"""The implicit half of the IMEX coupled step: riser axial springs and dashpots and the
+bending springs' tangent, trapezoidal.
 
 See ``docs/theory.md#coupled-integrator``. Over a step ``H`` the riser's axial element
 forces (springs on the actual node distance, stiffness-proportional dashpots) are averaged
@@ -11,19 +12,28 @@ between the start and the end of the step (trapezoidal rule), linearised about t
 j, ``k_j = EA_j / l0_j``), ``C = sum_j c_j t t^T``, ``M`` the node masses with the normal added
 mass. ``dr0`` / ``dv0`` are the known parts: ``H v_n`` for free degrees of freedom, the
 prescribed displacement and velocity change for the top node's horizontal motion (moved
-with the platform). The matrix is block-tridiagonal (2x2 blocks, nodes 1..N; node 0 is
-fixed, node N has its vertical degree of freedom only) and is factorised every step with
-the block Thomas algorithm. A second back substitution gives ``S^-1 e`` for the unit load
-``e`` on the tension ring, so the ring's vertical velocity responds to the tensioner's
-friction ``F`` as ``u = u_free + H w F`` with the Delassus scalar ``w = e^T S^-1 e``: the
-stick/slip step is the one-degree-of-freedom Moreau step with the effective mass ``1 / w``.
-For a linear system the scheme is the trapezoidal rule: unconditionally stable, no
-numerical damping, period error ``(omega H)^2 / 12``.
+with the platform). The bending springs add their tangent ``(H/2) C_b + (H^2/4) K_b``
+(:mod:`tensim.solver.imex_bending`). The matrix is symmetric and banded on the interleaved
+degrees of freedom (half-bandwidth 5; node 0 fixed, node N with its vertical degree of
+freedom only) and is factorised every step (:mod:`tensim.solver.band_ldl`). A second
+right side gives ``S^-1 e`` for the unit load ``e`` on the tension ring, so the ring's
+vertical velocity responds to the tensioner's friction ``F`` as ``u = u_free + H w F`` with
+the Delassus scalar ``w = e^T S^-1 e``: the stick/slip step is the one-degree-of-freedom
+Moreau step with the effective mass ``1 / w``. For a linear system the scheme is the
+trapezoidal rule: unconditionally stable, no numerical damping, period error
+``(omega H)^2 / 12``.
 """
 
 from __future__ import annotations
 
 from numba import njit
+
+from tensim.solver.band_ldl import BAND, factor, fix_dof, solve_two
+from tensim.solver.imex_bending import add_bending_tangent
+
+#: Columns of the work array after the band: the right side (then ``dv``) and the unit ring
+#: load (then ``S^-1 e``).
+RHS, UNIT = BAND + 1, BAND + 2
 
 
 @njit(cache=True, error_model="numpy")
@@ -44,7 +54,7 @@ def _element_blocks(tx, tz, length, tension, k, c, h):
 
 
 @njit(cache=True, error_model="numpy")
-def implicit_axial_solve(
+def implicit_riser_solve(
     h,
     vx,
     vz,
@@ -65,31 +75,53 @@ def implicit_axial_solve(
     unit_x,
     unit_z,
     work,
-    free_bottom=False,
+    free_bottom,
+    bend_x,
+    bend_z,
+    bend_stiffness,
+    bend_damping,
 ):
     """Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
 
     ``rhs_x``, ``rhs_z`` (N+1,) hold ``H (F_slow + F_ax(n))`` [N s] on entry (the ring's
-    vertical entry includes ``H`` times the tensioner's hydraulic force); the known-motion
-    terms are added here. Element arrays (N,) come from
+    vertical entry includes ``H`` times the tensioner's hydraulic force; the slow loads hold
+    the bending moments at the predicted mid-step positions ``bend_x``, ``bend_z`` [m]); the
+    known-motion terms are added here. Element arrays (N,) come from
     :func:`tensim.physics.riser.axial_forces_into` at the start of the step;
     ``stiffness`` = EA/l0 [N/m], ``damping`` [N s/m]. ``top_dx`` [m] / ``top_dvx`` [m/s]:
-    the prescribed horizontal displacement and velocity change of the top node. Writes
-    ``dv`` for the step without friction into ``dvx``, ``dvz`` and ``S^-1 e`` into
-    ``unit_x``, ``unit_z`` (node 0 and the top node's horizontal entries 0); returns the
-    Delassus scalar ``w`` [1/kg]. ``work`` is (N+1, 15) scratch (columns 12-14: the
-    elements' ``S`` blocks). ``free_bottom``: node 0's vertical degree of freedom is free
-    (a released LMRP, docs/theory.md#release-time-step; its horizontal one stays fixed), and
-    then ``dvz[0]``, ``unit_z[0]`` are its entries.
+    the prescribed horizontal displacement and velocity change of the top node.
+    ``bend_stiffness`` [N m/rad], ``bend_damping`` [N m s/rad] (N+1,): the rotational springs
+    and dashpots, implicit through their tangent (:mod:`tensim.solver.imex_bending`; zeros:
+    the axial part alone). Writes ``dv`` for the step without friction into ``dvx``, ``dvz``
+    and ``S^-1 e`` into ``unit_x``, ``unit_z`` (node 0 and the top node's horizontal entries
+    0); returns the Delassus scalar ``w`` [1/kg]. ``work`` is (2(N+1), BAND + 3) scratch.
+    ``free_bottom``: node 0's vertical degree of freedom is free (a released LMRP,
+    docs/theory.md#release-time-step; its horizontal one stays fixed), and then ``dvz[0]``,
+    ``unit_z[0]`` are its entries.
     """
     n = vx.size - 1
+    ndof = 2 * (n + 1)
+    for r in range(ndof):
+        for k in range(BAND + 3):
+            work[r, k] = 0.0
     _add_known_motion(
         h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
         rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
     )  # fmt: skip
-    first = 0 if free_bottom else 1
-    _eliminate_forward(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work, first)
-    _substitute_back(work, first, dvx, dvz, unit_x, unit_z)
+    _add_masses(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work)
+    add_bending_tangent(
+        h, bend_x, bend_z, vx[n], top_dx, top_dvx, bend_stiffness, bend_damping, work, RHS
+    )
+    work[ndof - 1, UNIT] = 1.0
+    for r in (0, 1, 2 * n):  # prescribed: x_0, z_0 (unless released), x_N
+        if r != 1 or not free_bottom:
+            fix_dof(work, ndof, r)
+            work[r, RHS] = 0.0
+    factor(work, ndof)
+    solve_two(work, ndof, RHS, UNIT)
+    for i in range(n + 1):
+        dvx[i], dvz[i] = work[2 * i, RHS], work[2 * i + 1, RHS]
+        unit_x[i], unit_z[i] = work[2 * i, UNIT], work[2 * i + 1, UNIT]
     dvx[0], unit_x[0] = 0.0, 0.0
     if not free_bottom:
         dvz[0], unit_z[0] = 0.0, 0.0
@@ -102,8 +134,8 @@ def _add_known_motion(
     h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
     rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
 ):  # fmt: skip
-    """The known-motion terms of each element added to ``rhs`` (:func:`implicit_axial_solve`),
-    and the elements' ``S`` blocks stored in ``work`` columns 12-14."""
+    """The known-motion terms of each element added to ``rhs`` (:func:`implicit_riser_solve`),
+    and the elements' ``S`` blocks added into the banded matrix ``work``."""
     n = vx.size - 1
     # known-motion terms: dr0 = H v (free) / top_dx (top, horizontal); dv0 = top_dvx (top)
     for j in range(n):
@@ -111,7 +143,7 @@ def _add_known_motion(
             tangent_x[j], tangent_z[j], length[j], tension[j], stiffness[j], damping[j], h
         )
         ax, axz, az, dx_, dxz = s[3], s[4], s[5], s[6], s[7]
-        work[j, 12], work[j, 13], work[j, 14] = s[0], s[1], s[2]  # S block, for the solve
+        _add_element_block(work, j, s[0], s[1], s[2])
         r0x_a = 0.0 if j == 0 else h * vx[j]
         r0z_a = h * vz[j] if (j > 0 or free_bottom) else 0.0
         r0x_b = top_dx if j + 1 == n else h * vx[j + 1]
@@ -127,84 +159,36 @@ def _add_known_motion(
 
 
 @njit(cache=True, error_model="numpy")
-def _eliminate_forward(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work, first):
-    """Forward elimination of the block Thomas algorithm over nodes ``first..N`` (2x2 blocks:
-    node masses with the normal added mass, and the elements' ``S`` blocks in ``work``)."""
-    n = node_mass.size - 1
-    # block Thomas over nodes 1..n; work columns: 0-3 inverse of the reduced diagonal,
-    # 4-7 upper block S_{i,i+1}, 8-9 reduced right side, 12-14 element j's S block
-    for i in range(first, n + 1):
-        if i > 0:
-            sb_xx, sb_xz, sb_zz = work[i - 1, 12], work[i - 1, 13], work[i - 1, 14]
-            tx = tangent_x[i - 1]
-            tz = tangent_z[i - 1]
-        else:  # the free bottom node: no element below
-            sb_xx, sb_xz, sb_zz = 0.0, 0.0, 0.0
-            tx, tz = 0.0, 0.0
-        if i < n:
-            tx += tangent_x[i]
-            tz += tangent_z[i]
-            sa_xx, sa_xz, sa_zz = work[i, 12], work[i, 13], work[i, 14]
-        else:
-            sa_xx, sa_xz, sa_zz = 0.0, 0.0, 0.0
-        norm2 = tx * tx + tz * tz
-        m, ma = node_mass[i], added_mass[i]
-        d00 = m + ma * (1.0 - tx * tx / norm2) + sb_xx + sa_xx
-        d01 = -ma * tx * tz / norm2 + sb_xz + sa_xz
-        d11 = m + ma * (1.0 - tz * tz / norm2) + sb_zz + sa_zz
-        d10 = d01
-        b0, b1 = rhs_x[i], rhs_z[i]
-        # lower block L_i = S_{i,i-1} = -S_below; at the top node its horizontal row is 0
-        l00, l01, l10, l11 = -sb_xx, -sb_xz, -sb_xz, -sb_zz
-        if i == n or i == 0:  # horizontal motion prescribed: trivial first row and column
-            d00, d01, d10 = 1.0, 0.0, 0.0
-            l00, l01 = 0.0, 0.0
-            b0 = 0.0
-        if i > first:
-            p = i - 1
-            i00, i01, i10, i11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
-            u00, u01, u10, u11 = work[p, 4], work[p, 5], work[p, 6], work[p, 7]
-            # G = L D'^-1
-            g00 = l00 * i00 + l01 * i10
-            g01 = l00 * i01 + l01 * i11
-            g10 = l10 * i00 + l11 * i10
-            g11 = l10 * i01 + l11 * i11
-            d00 -= g00 * u00 + g01 * u10
-            d01 -= g00 * u01 + g01 * u11
-            d10 -= g10 * u00 + g11 * u10
-            d11 -= g10 * u01 + g11 * u11
-            b0 -= g00 * work[p, 8] + g01 * work[p, 9]
-            b1 -= g10 * work[p, 8] + g11 * work[p, 9]
-        det = d00 * d11 - d01 * d10
-        work[i, 0], work[i, 1] = d11 / det, -d01 / det
-        work[i, 2], work[i, 3] = -d10 / det, d00 / det
-        # upper block U_i = S_{i,i+1} = -S_above; towards the top node its first column is 0
-        work[i, 4], work[i, 5] = -sa_xx, -sa_xz
-        work[i, 6], work[i, 7] = -sa_xz, -sa_zz
-        if i == n - 1:
-            work[i, 4], work[i, 6] = 0.0, 0.0
-        if i == 0:  # the bottom node's horizontal row is trivial
-            work[i, 4], work[i, 5] = 0.0, 0.0
-        work[i, 8], work[i, 9] = b0, b1
+def _add_element_block(work, j, s_xx, s_xz, s_zz):
+    """Element j's ``[[S, -S], [-S, S]]`` on nodes j, j+1 into the banded matrix."""
+    a, b = 2 * j, 2 * j + 2
+    for r in (a, b):
+        work[r, 0] += s_xx
+        work[r, 1] += s_xz
+        work[r + 1, 0] += s_zz
+    work[a, 2] -= s_xx
+    work[a, 3] -= s_xz
+    work[a + 1, 1] -= s_xz
+    work[a + 1, 2] -= s_zz
 
 
 @njit(cache=True, error_model="numpy")
-def _substitute_back(work, first, dvx, dvz, unit_x, unit_z):
-    """Back substitution of the block Thomas algorithm, for the right side (``dv``) and for a
-    unit vertical load on the top node (``S^-1 e``)."""
-    n = dvx.size - 1
-    # back substitution for the right side and for the unit ring load
-    next_x, next_z, next_ux, next_uz = 0.0, 0.0, 0.0, 0.0
-    for i in range(n, first - 1, -1):
-        r0, r1 = work[i, 8], work[i, 9]
-        e0, e1 = 0.0, 1.0 if i == n else 0.0
+def _add_masses(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work):
+    """Node masses with the normal added mass (normal to the mean of the adjacent elements'
+    tangents) into the banded matrix, and the right sides into its ``RHS`` column."""
+    n = node_mass.size - 1
+    for i in range(n + 1):
+        tx, tz = 0.0, 0.0
+        if i > 0:
+            tx += tangent_x[i - 1]
+            tz += tangent_z[i - 1]
         if i < n:
-            r0 -= work[i, 4] * next_x + work[i, 5] * next_z
-            r1 -= work[i, 6] * next_x + work[i, 7] * next_z
-            e0 -= work[i, 4] * next_ux + work[i, 5] * next_uz
-            e1 -= work[i, 6] * next_ux + work[i, 7] * next_uz
-        next_x = work[i, 0] * r0 + work[i, 1] * r1
-        next_z = work[i, 2] * r0 + work[i, 3] * r1
-        next_ux = work[i, 0] * e0 + work[i, 1] * e1
-        next_uz = work[i, 2] * e0 + work[i, 3] * e1
-        dvx[i], dvz[i], unit_x[i], unit_z[i] = next_x, next_z, next_ux, next_uz
+            tx += tangent_x[i]
+            tz += tangent_z[i]
+        norm2 = tx * tx + tz * tz
+        m, ma = node_mass[i], added_mass[i]
+        work[2 * i, 0] += m + ma * (1.0 - tx * tx / norm2)
+        work[2 * i, 1] += -ma * tx * tz / norm2
+        work[2 * i + 1, 0] += m + ma * (1.0 - tz * tz / norm2)
+        work[2 * i, RHS] += rhs_x[i]
+        work[2 * i + 1, RHS] += rhs_z[i]

@@ -20,6 +20,7 @@ from tensim.physics.riser_stress import (
     wall_tension_from_effective,
 )
 from tensim.solver import coupled_kernel as reference
+from tensim.solver.band_ldl import BAND
 from tensim.solver import imex_kernel as kernel
 from tensim.solver.coupled_model import CoupledModel, cylinder_arguments
 from tensim.solver.cylinders import hydraulic
@@ -181,7 +182,7 @@ class Work(NamedTuple):
     dvz: np.ndarray
     unit_x: np.ndarray
     unit_z: np.ndarray
-    thomas: np.ndarray
+    band: np.ndarray  # (2(N+1), BAND + 3) the implicit solve's banded system
     kin: np.ndarray
     fexc: np.ndarray
     uhull: np.ndarray
@@ -451,7 +452,7 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         *(node() for _ in range(16)),
         *(element() for _ in range(4)),
         *(node() for _ in range(6)),
-        np.zeros((nn, 15)),
+        np.zeros((2 * nn, BAND + 3)),
         np.zeros((nn, 4)),
         np.zeros(6),
         np.zeros((strips, 3)),

@@ -1,8 +1,10 @@
-"""The implicit axial solve of the imex step against a dense linear solve of the same system.
+"""The implicit solve of the imex step against a dense linear solve of the same system.
 
-Reference: the trapezoidal step of the linearised axial system assembled densely with numpy
-from the element stiffness ``k t t^T + (T/l)(I - t t^T)`` and damping ``c t t^T`` matrices
-(written here, independently of the block-tridiagonal elimination under test).
+Reference: the trapezoidal step of the linearised system assembled densely with numpy from
+the element stiffness ``k t t^T + (T/l)(I - t t^T)`` and damping ``c t t^T`` matrices and the
+bending springs' tangent ``sum k_i g g^T`` with ``g = d theta_i / d r`` by central finite
+differences of the turning angles (written here, independently of the banded assembly and
+factorisation under test).
 """
 
 from __future__ import annotations
@@ -10,8 +12,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tensim.physics.riser import axial_forces_into
-from tensim.solver.imex_axial import implicit_axial_solve
+from tensim.physics.riser import axial_forces_into, turning_angles
+from tensim.solver.band_ldl import BAND
+from tensim.solver.imex_axial import implicit_riser_solve
 
 
 def _chain(n=6, seed=3):
@@ -28,7 +31,25 @@ def _chain(n=6, seed=3):
     return x, z, vx, vz, rest, ea, damping, mass, added
 
 
-def _dense_reference(h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx):
+def _bending_gradients(x, z):
+    """``d theta_i / d r`` (N+1, 2(N+1)) by central differences of the turning angles."""
+    n1 = x.size
+    zero = np.zeros(n1)
+    grad = np.zeros((n1, 2 * n1))
+    step = 1e-6
+    for k in range(2 * n1):
+        shifted = []
+        for sign in (1.0, -1.0):
+            xs, zs = x.copy(), z.copy()
+            (xs if k % 2 == 0 else zs)[k // 2] += sign * step
+            shifted.append(turning_angles(xs, zs, zero, zero, np.pi / 2, np.pi / 2)[0])
+        grad[:, k] = (shifted[0] - shifted[1]) / (2 * step)
+    return grad
+
+
+def _dense_reference(
+    h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb
+):
     n = rest.size
     dof = 2 * (n + 1)
     K = np.zeros((dof, dof))
@@ -55,6 +76,9 @@ def _dense_reference(h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z
         M[2 * i : 2 * i + 2, 2 * i : 2 * i + 2] = mass[i] * np.eye(2) + added[i] * (
             np.eye(2) - np.outer(tn, tn)
         )
+    grad = _bending_gradients(x, z)
+    Kb = grad.T @ np.diag(kb) @ grad
+    Cb = grad.T @ np.diag(cb) @ grad
     v = np.zeros(dof)
     v[0::2], v[1::2] = vx, vz
     dr0 = h * v
@@ -63,8 +87,10 @@ def _dense_reference(h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z
     dr0[top_x], dv0[top_x] = top_dx, top_dvx
     dr0[0:2] = 0.0
     free = [k for k in range(2, dof) if k != top_x]
-    S = M + 0.5 * h * C + 0.25 * h * h * K
+    S = M + 0.5 * h * (C + Cb) + 0.25 * h * h * (K + Kb)
     rhs = h * f - 0.5 * h * (K @ dr0 + C @ dv0)
+    # bending at the predicted mid-step state: the top node's known mid-step shift
+    rhs -= h * (Kb[:, top_x] * 0.5 * (top_dx - h * vx[-1]) + Cb[:, top_x] * 0.5 * top_dvx)
     dv = np.zeros(dof)
     dv[free] = np.linalg.solve(S[np.ix_(free, free)], rhs[free])
     e = np.zeros(dof)
@@ -74,8 +100,9 @@ def _dense_reference(h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z
     return dv, unit
 
 
+@pytest.mark.parametrize("bending", [0.0, 1.0])
 @pytest.mark.parametrize("h", [0.001, 0.02])
-def test_block_solve_equals_dense_trapezoidal_step(h):
+def test_banded_solve_equals_dense_trapezoidal_step(h, bending):
     x, z, vx, vz, rest, ea, c, mass, added = _chain()
     n = rest.size
     fx, fz = np.zeros(n + 1), np.zeros(n + 1)
@@ -85,12 +112,14 @@ def test_block_solve_equals_dense_trapezoidal_step(h):
     slow_x, slow_z = rng.normal(0, 1e4, n + 1), rng.normal(0, 1e4, n + 1)
     force_x, force_z = fx + slow_x, fz + slow_z
     top_dx, top_dvx = 0.01, 0.05
+    kb = bending * np.random.default_rng(11).uniform(1e6, 3e7, n + 1)  # [N m/rad]
+    cb = 0.01 * kb
     dv_ref, unit_ref = _dense_reference(
-        h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx
+        h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb
     )
     rhs_x, rhs_z = h * force_x, h * force_z
     dvx, dvz, ux, uz = (np.zeros(n + 1) for _ in range(4))
-    w = implicit_axial_solve(
+    w = implicit_riser_solve(
         h,
         vx,
         vz,
@@ -110,11 +139,16 @@ def test_block_solve_equals_dense_trapezoidal_step(h):
         dvz,
         ux,
         uz,
-        np.zeros((n + 1, 15)),
+        np.zeros((2 * (n + 1), BAND + 3)),
+        False,
+        x,
+        z,
+        kb,
+        cb,
     )
     scale = np.abs(dv_ref).max()
-    assert np.abs(dvx - dv_ref[0::2]).max() < 1e-10 * scale
-    assert np.abs(dvz - dv_ref[1::2]).max() < 1e-10 * scale
-    assert w == pytest.approx(unit_ref[-1], rel=1e-10)
-    assert np.abs(uz - unit_ref[1::2]).max() < 1e-10 * abs(w)
-    assert np.abs(ux - unit_ref[0::2]).max() < 1e-10 * abs(w)
+    assert np.abs(dvx - dv_ref[0::2]).max() < 1e-8 * scale
+    assert np.abs(dvz - dv_ref[1::2]).max() < 1e-8 * scale
+    assert w == pytest.approx(unit_ref[-1], rel=1e-8)
+    assert np.abs(uz - unit_ref[1::2]).max() < 1e-8 * abs(w)
+    assert np.abs(ux - unit_ref[0::2]).max() < 1e-8 * abs(w)
