@@ -138,7 +138,8 @@ def _parts():
             implicit_axial_solve(
                 h, st.vx, st.vz, wk.tangent_x, wk.tangent_z, wk.length, wk.tension,
                 rs.axial_spring, rs.axial_damping, rs.node_mass, rs.added_mass, wk.rhs_x,
-                wk.rhs_z, 0.0, 0.0, wk.dvx, wk.dvz, wk.unit_x, wk.unit_z, wk.thomas,
+                wk.rhs_z, 0.0, 0.0, wk.dvx, wk.dvz, wk.unit_x, wk.unit_z, wk.thomas, False,
+                rs.bend_band, rs.bend_damping_band,
             )  # fmt: skip
 
     @njit
@@ -196,7 +197,7 @@ def _part_times(p, step, win, pl, mo, rs, ten, st, wk, out, h) -> list[tuple[str
     f = np.zeros(6)
     rows = [
         ("axial forces (state at t_n)", _time(p["axial"], rs, st, wk)),
-        ("axial implicit solve (block Thomas, 2 rhs)", _time(p["axial_solve"], rs, st, wk, h)),
+        ("implicit solve (axial + bending, block-pentadiagonal, 2 rhs)", _time(p["axial_solve"], rs, st, wk, h)),
         ("bending springs + dashpots", _time(p["bending"], rs, st, wk)),
         ("wave kinematics interpolation", _time(p["kinematics"], rs, wk, t)),
         ("Morison loads", _time(p["morison"], rs, st, wk)),

@@ -1,5 +1,5 @@
-"""The implicit half of the IMEX coupled step: riser axial springs and dashpots and the
-bending springs' tangent, trapezoidal.
+"""The implicit half of the IMEX coupled step: riser axial springs and dashpots, trapezoidal
+(and the bending springs' implicit factor, :mod:`tensim.solver.imex_bending`).
 
 See ``docs/theory.md#coupled-integrator``. Over a step ``H`` the riser's axial element
 forces (springs on the actual node distance, stiffness-proportional dashpots) are averaged
@@ -12,28 +12,23 @@ between the start and the end of the step (trapezoidal rule), linearised about t
 j, ``k_j = EA_j / l0_j``), ``C = sum_j c_j t t^T``, ``M`` the node masses with the normal added
 mass. ``dr0`` / ``dv0`` are the known parts: ``H v_n`` for free degrees of freedom, the
 prescribed displacement and velocity change for the top node's horizontal motion (moved
-with the platform). The bending springs add their tangent ``(H/2) C_b + (H^2/4) K_b``
-(:mod:`tensim.solver.imex_bending`). The matrix is symmetric and banded on the interleaved
-degrees of freedom (half-bandwidth 5; node 0 fixed, node N with its vertical degree of
-freedom only) and is factorised every step (:mod:`tensim.solver.band_ldl`). A second
-right side gives ``S^-1 e`` for the unit load ``e`` on the tension ring, so the ring's
-vertical velocity responds to the tensioner's friction ``F`` as ``u = u_free + H w F`` with
-the Delassus scalar ``w = e^T S^-1 e``: the stick/slip step is the one-degree-of-freedom
-Moreau step with the effective mass ``1 / w``. For a linear system the scheme is the
-trapezoidal rule: unconditionally stable, no numerical damping, period error
-``(omega H)^2 / 12``.
+with the platform). The bending springs' implicit part is a factor of the step matrix that
+filters the lateral right sides first (:mod:`tensim.solver.imex_bending`). The matrix is
+block-tridiagonal (2x2 blocks, nodes 1..N; node 0 is
+fixed, node N has its vertical degree of freedom only) and is factorised every step with
+the block Thomas algorithm. A second back substitution gives ``S^-1 e`` for the unit load
+``e`` on the tension ring, so the ring's vertical velocity responds to the tensioner's
+friction ``F`` as ``u = u_free + H w F`` with the Delassus scalar ``w = e^T S^-1 e``: the
+stick/slip step is the one-degree-of-freedom Moreau step with the effective mass ``1 / w``.
+For a linear system the scheme is the trapezoidal rule: unconditionally stable, no
+numerical damping, period error ``(omega H)^2 / 12``.
 """
 
 from __future__ import annotations
 
 from numba import njit
 
-from tensim.solver.band_ldl import BAND, factor, fix_dof, solve_two
-from tensim.solver.imex_bending import add_bending_tangent
-
-#: Columns of the work array after the band: the right side (then ``dv``) and the unit ring
-#: load (then ``S^-1 e``).
-RHS, UNIT = BAND + 1, BAND + 2
+from tensim.solver.imex_bending import add_known_top_motion
 
 
 @njit(cache=True, error_model="numpy")
@@ -54,7 +49,7 @@ def _element_blocks(tx, tz, length, tension, k, c, h):
 
 
 @njit(cache=True, error_model="numpy")
-def implicit_riser_solve(
+def implicit_axial_solve(
     h,
     vx,
     vz,
@@ -76,52 +71,38 @@ def implicit_riser_solve(
     unit_z,
     work,
     free_bottom,
-    bend_x,
-    bend_z,
     bend_stiffness,
     bend_damping,
 ):
     """Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
 
     ``rhs_x``, ``rhs_z`` (N+1,) hold ``H (F_slow + F_ax(n))`` [N s] on entry (the ring's
-    vertical entry includes ``H`` times the tensioner's hydraulic force; the slow loads hold
-    the bending moments at the predicted mid-step positions ``bend_x``, ``bend_z`` [m]); the
-    known-motion terms are added here. Element arrays (N,) come from
+    vertical entry includes ``H`` times the tensioner's hydraulic force); the known-motion
+    terms are added here. Element arrays (N,) come from
     :func:`tensim.physics.riser.axial_forces_into` at the start of the step;
     ``stiffness`` = EA/l0 [N/m], ``damping`` [N s/m]. ``top_dx`` [m] / ``top_dvx`` [m/s]:
-    the prescribed horizontal displacement and velocity change of the top node.
-    ``bend_stiffness`` [N m/rad], ``bend_damping`` [N m s/rad] (N+1,): the rotational springs
-    and dashpots, implicit through their tangent (:mod:`tensim.solver.imex_bending`; zeros:
-    the axial part alone). Writes ``dv`` for the step without friction into ``dvx``, ``dvz``
-    and ``S^-1 e`` into ``unit_x``, ``unit_z`` (node 0 and the top node's horizontal entries
-    0); returns the Delassus scalar ``w`` [1/kg]. ``work`` is (2(N+1), BAND + 3) scratch.
-    ``free_bottom``: node 0's vertical degree of freedom is free (a released LMRP,
-    docs/theory.md#release-time-step; its horizontal one stays fixed), and then ``dvz[0]``,
-    ``unit_z[0]`` are its entries.
+    the prescribed horizontal displacement and velocity change of the top node. Writes
+    ``dv`` for the step without friction into ``dvx``, ``dvz`` and ``S^-1 e`` into
+    ``unit_x``, ``unit_z`` (node 0 and the top node's horizontal entries 0); returns the
+    Delassus scalar ``w`` [1/kg]. ``work`` is (N+1, 15) scratch (columns 12-14: the
+    elements' ``S`` blocks). ``free_bottom``: node 0's vertical degree of freedom is free
+    (a released LMRP, docs/theory.md#release-time-step; its horizontal one stays fixed), and
+    then ``dvz[0]``, ``unit_z[0]`` are its entries. ``bend_stiffness``, ``bend_damping``
+    (N+1, 3): the bands of the bending springs' lateral operators ``K_b`` [N/m] and ``C_b``
+    [N s/m] (:mod:`tensim.solver.imex_bending`; zeros: the axial step alone).
     """
     n = vx.size - 1
-    ndof = 2 * (n + 1)
-    for r in range(ndof):
-        for k in range(BAND + 3):
-            work[r, k] = 0.0
     _add_known_motion(
         h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
         rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
     )  # fmt: skip
-    _add_masses(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work)
-    add_bending_tangent(
-        h, bend_x, bend_z, vx[n], top_dx, top_dvx, bend_stiffness, bend_damping, work, RHS
-    )
-    work[ndof - 1, UNIT] = 1.0
-    for r in (0, 1, 2 * n):  # prescribed: x_0, z_0 (unless released), x_N
-        if r != 1 or not free_bottom:
-            fix_dof(work, ndof, r)
-            work[r, RHS] = 0.0
-    factor(work, ndof)
-    solve_two(work, ndof, RHS, UNIT)
-    for i in range(n + 1):
-        dvx[i], dvz[i] = work[2 * i, RHS], work[2 * i + 1, RHS]
-        unit_x[i], unit_z[i] = work[2 * i, UNIT], work[2 * i + 1, UNIT]
+    add_known_top_motion(h, bend_stiffness, bend_damping, vx[n], top_dx, top_dvx, rhs_x)
+    first = 0 if free_bottom else 1
+    _eliminate_forward(
+        h, tangent_x, tangent_z, node_mass, added_mass, bend_stiffness, bend_damping,
+        rhs_x, rhs_z, work, first,
+    )  # fmt: skip
+    _substitute_back(work, first, dvx, dvz, unit_x, unit_z)
     dvx[0], unit_x[0] = 0.0, 0.0
     if not free_bottom:
         dvz[0], unit_z[0] = 0.0, 0.0
@@ -134,8 +115,8 @@ def _add_known_motion(
     h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
     rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
 ):  # fmt: skip
-    """The known-motion terms of each element added to ``rhs`` (:func:`implicit_riser_solve`),
-    and the elements' ``S`` blocks added into the banded matrix ``work``."""
+    """The known-motion terms of each element added to ``rhs`` (:func:`implicit_axial_solve`),
+    and the elements' ``S`` blocks stored in ``work`` columns 12-14."""
     n = vx.size - 1
     # known-motion terms: dr0 = H v (free) / top_dx (top, horizontal); dv0 = top_dvx (top)
     for j in range(n):
@@ -143,7 +124,7 @@ def _add_known_motion(
             tangent_x[j], tangent_z[j], length[j], tension[j], stiffness[j], damping[j], h
         )
         ax, axz, az, dx_, dxz = s[3], s[4], s[5], s[6], s[7]
-        _add_element_block(work, j, s[0], s[1], s[2])
+        work[j, 12], work[j, 13], work[j, 14] = s[0], s[1], s[2]  # S block, for the solve
         r0x_a = 0.0 if j == 0 else h * vx[j]
         r0z_a = h * vz[j] if (j > 0 or free_bottom) else 0.0
         r0x_b = top_dx if j + 1 == n else h * vx[j + 1]
@@ -159,36 +140,115 @@ def _add_known_motion(
 
 
 @njit(cache=True, error_model="numpy")
-def _add_element_block(work, j, s_xx, s_xz, s_zz):
-    """Element j's ``[[S, -S], [-S, S]]`` on nodes j, j+1 into the banded matrix."""
-    a, b = 2 * j, 2 * j + 2
-    for r in (a, b):
-        work[r, 0] += s_xx
-        work[r, 1] += s_xz
-        work[r + 1, 0] += s_zz
-    work[a, 2] -= s_xx
-    work[a, 3] -= s_xz
-    work[a + 1, 1] -= s_xz
-    work[a + 1, 2] -= s_zz
+def _node_blocks(i, n, tangent_x, tangent_z, node_mass, added_mass, work):
+    """Node i's diagonal block (d00, d01, d11) without bending, and the S blocks of the
+    elements below and above it (xx, xz, zz each; zeros past the ends)."""
+    if i > 0:
+        sb_xx, sb_xz, sb_zz = work[i - 1, 12], work[i - 1, 13], work[i - 1, 14]
+        tx, tz = tangent_x[i - 1], tangent_z[i - 1]
+    else:  # the free bottom node: no element below
+        sb_xx, sb_xz, sb_zz = 0.0, 0.0, 0.0
+        tx, tz = 0.0, 0.0
+    if i < n:
+        tx += tangent_x[i]
+        tz += tangent_z[i]
+        sa_xx, sa_xz, sa_zz = work[i, 12], work[i, 13], work[i, 14]
+    else:
+        sa_xx, sa_xz, sa_zz = 0.0, 0.0, 0.0
+    norm2 = tx * tx + tz * tz
+    m, ma = node_mass[i], added_mass[i]
+    d00 = m + ma * (1.0 - tx * tx / norm2) + sb_xx + sa_xx
+    d01 = -ma * tx * tz / norm2 + sb_xz + sa_xz
+    d11 = m + ma * (1.0 - tz * tz / norm2) + sb_zz + sa_zz
+    return d00, d01, d11, sb_xx, sb_xz, sb_zz, sa_xx, sa_xz, sa_zz
 
 
 @njit(cache=True, error_model="numpy")
-def _add_masses(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work):
-    """Node masses with the normal added mass (normal to the mean of the adjacent elements'
-    tangents) into the banded matrix, and the right sides into its ``RHS`` column."""
+def _eliminate_forward(
+    h, tangent_x, tangent_z, node_mass, added_mass, bend_k, bend_c, rhs_x, rhs_z, work, first
+):  # fmt: skip
+    """Forward elimination over nodes ``first..N`` of the block-pentadiagonal system (2x2
+    blocks: masses with the normal added mass, the elements' ``S`` blocks in ``work``, and the
+    bending part ``A_b`` on the lateral entries, which couples node i to i+1 and i+2).
+
+    Each node's row is reduced to ``y_i + P_i y_{i+1} + Q_i y_{i+2} = c_i`` (``Q_i`` has its
+    first column only, ``q_i``): ``work`` columns 0-3 ``P``, 4-5 ``q``, 6-7 ``c`` for the right
+    side, 8-9 for the unit ring load; 12-14 hold the elements' ``S`` blocks on entry.
+    """
     n = node_mass.size - 1
-    for i in range(n + 1):
-        tx, tz = 0.0, 0.0
+    a, b = 0.5 * h, 0.25 * h * h
+    for i in range(first, n + 1):
+        d00, d01, d11, sb_xx, sb_xz, sb_zz, sa_xx, sa_xz, sa_zz = _node_blocks(
+            i, n, tangent_x, tangent_z, node_mass, added_mass, work
+        )
+        d00 += a * bend_c[i, 0] + b * bend_k[i, 0]
+        d10 = d01
+        # lower blocks S_{i,i-1} (2x2) and S_{i,i-2} (lateral only), upper S_{i,i+1}, S_{i,i+2}
+        l00, l01, l10, l11 = -sb_xx, -sb_xz, -sb_xz, -sb_zz
         if i > 0:
-            tx += tangent_x[i - 1]
-            tz += tangent_z[i - 1]
-        if i < n:
-            tx += tangent_x[i]
-            tz += tangent_z[i]
-        norm2 = tx * tx + tz * tz
-        m, ma = node_mass[i], added_mass[i]
-        work[2 * i, 0] += m + ma * (1.0 - tx * tx / norm2)
-        work[2 * i, 1] += -ma * tx * tz / norm2
-        work[2 * i + 1, 0] += m + ma * (1.0 - tz * tz / norm2)
-        work[2 * i, RHS] += rhs_x[i]
-        work[2 * i + 1, RHS] += rhs_z[i]
+            l00 += a * bend_c[i - 1, 1] + b * bend_k[i - 1, 1]
+        w_low = a * bend_c[i - 2, 2] + b * bend_k[i - 2, 2] if i >= 2 else 0.0
+        u00, u01, u10, u11 = -sa_xx, -sa_xz, -sa_xz, -sa_zz
+        u00 += a * bend_c[i, 1] + b * bend_k[i, 1] if i < n else 0.0
+        w_up = a * bend_c[i, 2] + b * bend_k[i, 2] if i + 2 <= n else 0.0
+        b0, b1 = rhs_x[i], rhs_z[i]
+        e0, e1 = 0.0, 1.0 if i == n else 0.0
+        if i == n or i == 0:  # horizontal motion prescribed: trivial row and column
+            d00, d01, d10 = 1.0, 0.0, 0.0
+            l00, l01, w_low, b0 = 0.0, 0.0, 0.0, 0.0
+            u00, u01 = 0.0, 0.0
+            w_up = 0.0
+        if i == n - 1:  # the top node's horizontal column
+            u00, u10 = 0.0, 0.0
+        if i == n - 2:
+            w_up = 0.0
+        if i - 2 >= first:  # substitute y_{i-2} = c - P y_{i-1} - Q y_i
+            p = i - 2
+            l00 -= w_low * work[p, 0]
+            l01 -= w_low * work[p, 1]
+            d00 -= w_low * work[p, 4]
+            b0 -= w_low * work[p, 6]
+            e0 -= w_low * work[p, 8]
+        if i - 1 >= first:  # substitute y_{i-1} = c - P y_i - Q y_{i+1}
+            p = i - 1
+            p00, p01, p10, p11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
+            q0, q1 = work[p, 4], work[p, 5]
+            d00 -= l00 * p00 + l01 * p10
+            d01 -= l00 * p01 + l01 * p11
+            d10 -= l10 * p00 + l11 * p10
+            d11 -= l10 * p01 + l11 * p11
+            u00 -= l00 * q0 + l01 * q1
+            u10 -= l10 * q0 + l11 * q1
+            c0, c1, f0, f1 = work[p, 6], work[p, 7], work[p, 8], work[p, 9]
+            b0 -= l00 * c0 + l01 * c1
+            b1 -= l10 * c0 + l11 * c1
+            e0 -= l00 * f0 + l01 * f1
+            e1 -= l10 * f0 + l11 * f1
+        det = d00 * d11 - d01 * d10
+        i00, i01, i10, i11 = d11 / det, -d01 / det, -d10 / det, d00 / det
+        work[i, 0] = i00 * u00 + i01 * u10
+        work[i, 1] = i00 * u01 + i01 * u11
+        work[i, 2] = i10 * u00 + i11 * u10
+        work[i, 3] = i10 * u01 + i11 * u11
+        work[i, 4], work[i, 5] = i00 * w_up, i10 * w_up
+        work[i, 6], work[i, 7] = i00 * b0 + i01 * b1, i10 * b0 + i11 * b1
+        work[i, 8], work[i, 9] = i00 * e0 + i01 * e1, i10 * e0 + i11 * e1
+
+
+@njit(cache=True, error_model="numpy")
+def _substitute_back(work, first, dvx, dvz, unit_x, unit_z):
+    """Back substitution ``y_i = c_i - P_i y_{i+1} - Q_i y_{i+2}`` for the right side
+    (``dv``) and for a unit vertical load on the top node (``S^-1 e``)."""
+    n = dvx.size - 1
+    x1, z1, ux1, uz1 = 0.0, 0.0, 0.0, 0.0  # node i+1
+    x2, ux2 = 0.0, 0.0  # node i+2, lateral
+    for i in range(n, first - 1, -1):
+        p00, p01, p10, p11 = work[i, 0], work[i, 1], work[i, 2], work[i, 3]
+        q0, q1 = work[i, 4], work[i, 5]
+        x = work[i, 6] - p00 * x1 - p01 * z1 - q0 * x2
+        z = work[i, 7] - p10 * x1 - p11 * z1 - q1 * x2
+        ux = work[i, 8] - p00 * ux1 - p01 * uz1 - q0 * ux2
+        uz = work[i, 9] - p10 * ux1 - p11 * uz1 - q1 * ux2
+        dvx[i], dvz[i], unit_x[i], unit_z[i] = x, z, ux, uz
+        x2, ux2 = x1, ux1
+        x1, z1, ux1, uz1 = x, z, ux, uz

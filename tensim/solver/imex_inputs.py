@@ -20,10 +20,10 @@ from tensim.physics.riser_stress import (
     wall_tension_from_effective,
 )
 from tensim.solver import coupled_kernel as reference
-from tensim.solver.band_ldl import BAND
 from tensim.solver import imex_kernel as kernel
 from tensim.solver.coupled_model import CoupledModel, cylinder_arguments
 from tensim.solver.cylinders import hydraulic
+from tensim.solver.imex_bending import lateral_bending_bands
 from tensim.solver.radiation_modal import modal_step
 from tensim.solver.stick_slip import friction_arguments, gas_arguments
 
@@ -109,6 +109,8 @@ class Riser(NamedTuple):
     radial: np.ndarray  # (n_elements, 2) Lame radial stress, outer and inner fibre [Pa]
     fibre: np.ndarray  # (3,) 1/A_s [1/m2], (D_o/2)/I and (D_i/2)/I [1/m3]
     fluid_row0: float  # load-grid row of ``fluid[0]`` (0: a whole-run table)
+    bend_band: np.ndarray  # (N+1, 3) bands of the lateral bending operator K_b [N/m]
+    bend_damping_band: np.ndarray  # (N+1, 3) bands of C_b [N s/m]
 
 
 class Tensioner(NamedTuple):
@@ -182,7 +184,7 @@ class Work(NamedTuple):
     dvz: np.ndarray
     unit_x: np.ndarray
     unit_z: np.ndarray
-    band: np.ndarray  # (2(N+1), BAND + 3) the implicit solve's banded system
+    thomas: np.ndarray
     kin: np.ndarray
     fexc: np.ndarray
     uhull: np.ndarray
@@ -342,6 +344,8 @@ def riser_inputs(model: CoupledModel, probes: tuple[np.ndarray, np.ndarray]) -> 
         probes[1].astype(float),
         *section_stress_inputs(model),
         0.0,
+        lateral_bending_bands(r.rest_length, r.bend_stiffness),
+        lateral_bending_bands(r.rest_length, r.bend_damping),
     )
 
 
@@ -452,7 +456,7 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         *(node() for _ in range(16)),
         *(element() for _ in range(4)),
         *(node() for _ in range(6)),
-        np.zeros((2 * nn, BAND + 3)),
+        np.zeros((nn, 15)),
         np.zeros((nn, 4)),
         np.zeros(6),
         np.zeros((strips, 3)),

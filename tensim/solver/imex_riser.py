@@ -15,7 +15,7 @@ from numba import njit
 from tensim.physics.riser import axial_forces_into, bending_forces_into
 from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.solver.cylinders import hydraulic, same_cylinder
-from tensim.solver.imex_axial import implicit_riser_solve
+from tensim.solver.imex_axial import implicit_axial_solve
 from tensim.solver.loop_tables import interp_3d
 from tensim.solver.stick_slip import ring_step
 
@@ -94,9 +94,8 @@ def slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
 @njit(cache=True, error_model="numpy")
 def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
     """Right sides ``H (F_slow + F_ax)``, the cylinders' gas at the mid-step stroke on the
-    ring, and the implicit solve (:func:`implicit_riser_solve`: axial, and the bending
-    tangent at the predicted mid-step state of :func:`slow_riser_loads`; ``free_bottom``: a
-    released riser). Returns the ring's Delassus scalar ``w`` [1/kg]."""
+    ring, and the implicit solve (:func:`implicit_axial_solve`, with the bending springs'
+    implicit factor; ``free_bottom``: a released riser). Returns the ring's Delassus scalar ``w`` [1/kg]."""
     nn = st.rx.size
     top = nn - 1
     for i in range(nn):
@@ -116,7 +115,7 @@ def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
                 st.hyd_cyl[k] = hydraulic(ten, s_mid, st.rate_cyl[k])
             hyd += st.hyd_cyl[k]
     wk.rhs_z[top] += h * hyd
-    return implicit_riser_solve(
+    return implicit_axial_solve(
         h,
         st.vx,
         st.vz,
@@ -136,12 +135,10 @@ def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
         wk.dvz,
         wk.unit_x,
         wk.unit_z,
-        wk.band,
+        wk.thomas,
         free_bottom,
-        wk.mx,
-        wk.mz,
-        rs.bend_stiffness,
-        rs.bend_damping,
+        rs.bend_band,
+        rs.bend_damping_band,
     )
 
 

@@ -2,9 +2,10 @@
 
 Reference: the trapezoidal step of the linearised system assembled densely with numpy from
 the element stiffness ``k t t^T + (T/l)(I - t t^T)`` and damping ``c t t^T`` matrices and the
-bending springs' tangent ``sum k_i g g^T`` with ``g = d theta_i / d r`` by central finite
-differences of the turning angles (written here, independently of the banded assembly and
-factorisation under test).
+bending springs' lateral operator ``sum_i k_i g_i g_i^T``, ``g_i`` the lateral gradient of the
+turning angle ``theta_i`` of a vertical chain by central differences of
+:func:`tensim.physics.riser.turning_angles` (written here, independently of the banded
+elimination and the band assembly under test).
 """
 
 from __future__ import annotations
@@ -13,8 +14,8 @@ import numpy as np
 import pytest
 
 from tensim.physics.riser import axial_forces_into, turning_angles
-from tensim.solver.band_ldl import BAND
-from tensim.solver.imex_axial import implicit_riser_solve
+from tensim.solver.imex_axial import implicit_axial_solve
+from tensim.solver.imex_bending import lateral_bending_bands
 
 
 def _chain(n=6, seed=3):
@@ -31,19 +32,19 @@ def _chain(n=6, seed=3):
     return x, z, vx, vz, rest, ea, damping, mass, added
 
 
-def _bending_gradients(x, z):
-    """``d theta_i / d r`` (N+1, 2(N+1)) by central differences of the turning angles."""
-    n1 = x.size
+def _lateral_gradients(rest):
+    """``d theta_i / d x_j`` (N+1, N+1) of the vertical chain with element lengths ``rest``."""
+    n1 = rest.size + 1
+    z = np.concatenate([[0.0], np.cumsum(rest)])
     zero = np.zeros(n1)
-    grad = np.zeros((n1, 2 * n1))
+    grad = np.zeros((n1, n1))
     step = 1e-6
-    for k in range(2 * n1):
-        shifted = []
-        for sign in (1.0, -1.0):
-            xs, zs = x.copy(), z.copy()
-            (xs if k % 2 == 0 else zs)[k // 2] += sign * step
-            shifted.append(turning_angles(xs, zs, zero, zero, np.pi / 2, np.pi / 2)[0])
-        grad[:, k] = (shifted[0] - shifted[1]) / (2 * step)
+    for j in range(n1):
+        plus, minus = zero.copy(), zero.copy()
+        plus[j], minus[j] = step, -step
+        theta_plus = turning_angles(plus, z, zero, zero, np.pi / 2, np.pi / 2)[0]
+        theta_minus = turning_angles(minus, z, zero, zero, np.pi / 2, np.pi / 2)[0]
+        grad[:, j] = (theta_plus - theta_minus) / (2 * step)
     return grad
 
 
@@ -76,9 +77,10 @@ def _dense_reference(
         M[2 * i : 2 * i + 2, 2 * i : 2 * i + 2] = mass[i] * np.eye(2) + added[i] * (
             np.eye(2) - np.outer(tn, tn)
         )
-    grad = _bending_gradients(x, z)
-    Kb = grad.T @ np.diag(kb) @ grad
-    Cb = grad.T @ np.diag(cb) @ grad
+    grad = _lateral_gradients(rest)
+    Kb, Cb = np.zeros((dof, dof)), np.zeros((dof, dof))
+    Kb[0::2, 0::2] = grad.T @ np.diag(kb) @ grad
+    Cb[0::2, 0::2] = grad.T @ np.diag(cb) @ grad
     v = np.zeros(dof)
     v[0::2], v[1::2] = vx, vz
     dr0 = h * v
@@ -89,7 +91,7 @@ def _dense_reference(
     free = [k for k in range(2, dof) if k != top_x]
     S = M + 0.5 * h * (C + Cb) + 0.25 * h * h * (K + Kb)
     rhs = h * f - 0.5 * h * (K @ dr0 + C @ dv0)
-    # bending at the predicted mid-step state: the top node's known mid-step shift
+    # the bending loads in f are at the predicted mid-step state: the top node's known shift
     rhs -= h * (Kb[:, top_x] * 0.5 * (top_dx - h * vx[-1]) + Cb[:, top_x] * 0.5 * top_dvx)
     dv = np.zeros(dof)
     dv[free] = np.linalg.solve(S[np.ix_(free, free)], rhs[free])
@@ -102,7 +104,7 @@ def _dense_reference(
 
 @pytest.mark.parametrize("bending", [0.0, 1.0])
 @pytest.mark.parametrize("h", [0.001, 0.02])
-def test_banded_solve_equals_dense_trapezoidal_step(h, bending):
+def test_block_solve_equals_dense_trapezoidal_step(h, bending):
     x, z, vx, vz, rest, ea, c, mass, added = _chain()
     n = rest.size
     fx, fz = np.zeros(n + 1), np.zeros(n + 1)
@@ -119,7 +121,7 @@ def test_banded_solve_equals_dense_trapezoidal_step(h, bending):
     )
     rhs_x, rhs_z = h * force_x, h * force_z
     dvx, dvz, ux, uz = (np.zeros(n + 1) for _ in range(4))
-    w = implicit_riser_solve(
+    w = implicit_axial_solve(
         h,
         vx,
         vz,
@@ -139,16 +141,14 @@ def test_banded_solve_equals_dense_trapezoidal_step(h, bending):
         dvz,
         ux,
         uz,
-        np.zeros((2 * (n + 1), BAND + 3)),
+        np.zeros((n + 1, 15)),
         False,
-        x,
-        z,
-        kb,
-        cb,
+        lateral_bending_bands(rest, kb),
+        lateral_bending_bands(rest, cb),
     )
     scale = np.abs(dv_ref).max()
-    assert np.abs(dvx - dv_ref[0::2]).max() < 1e-8 * scale
-    assert np.abs(dvz - dv_ref[1::2]).max() < 1e-8 * scale
-    assert w == pytest.approx(unit_ref[-1], rel=1e-8)
-    assert np.abs(uz - unit_ref[1::2]).max() < 1e-8 * abs(w)
-    assert np.abs(ux - unit_ref[0::2]).max() < 1e-8 * abs(w)
+    assert np.abs(dvx - dv_ref[0::2]).max() < 1e-10 * scale
+    assert np.abs(dvz - dv_ref[1::2]).max() < 1e-10 * scale
+    assert w == pytest.approx(unit_ref[-1], rel=1e-10)
+    assert np.abs(uz - unit_ref[1::2]).max() < 1e-10 * abs(w)
+    assert np.abs(ux - unit_ref[0::2]).max() < 1e-10 * abs(w)

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from tensim.physics.riser import axial_forces_into
-from tensim.solver.band_ldl import BAND
-from tensim.solver.imex_axial import implicit_riser_solve
+from tensim.solver.imex_axial import implicit_axial_solve
+from tensim.solver.imex_bending import lateral_bending_bands
 from tensim.solver.stick_slip import RingValve, ring_step
 
 
@@ -37,12 +37,12 @@ def _solve(a: dict[str, np.ndarray], free: bool, h: float = 0.01) -> tuple:
     n1 = a["x"].size
     rhs_x, rhs_z = h * a["fx"].copy(), h * (a["fz"] - 1e4)
     dvx, dvz, ux, uz = (np.zeros(n1) for _ in range(4))
-    work = np.zeros((2 * n1, BAND + 3))
+    work = np.zeros((n1, 15))
     args = (h, a["vx"], a["vz"], a["tx"], a["tz"], a["length"], a["tension"])
     rest = (a["ea"] / a["rest"], a["c"], a["mass"], a["added"], rhs_x, rhs_z, 0.01, 0.02)
     out = (dvx, dvz, ux, uz, work)
-    bending = (a["x"], a["z"], np.full(n1, 3.0e7), np.full(n1, 3.0e5))
-    w = implicit_riser_solve(*args, *rest, *out, free, *bending)
+    bending = lateral_bending_bands(a["rest"], np.full(n1, 3.0e7))
+    w = implicit_axial_solve(*args, *rest, *out, free, bending, 0.01 * bending)
     return w, dvx, dvz, uz, rhs_z, ux
 
 
