@@ -28,7 +28,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from tensim.solver.imex_bending import add_known_top_motion
+from tensim.solver.imex_bending import BENDING_MARGIN, add_known_top_motion
 
 
 @njit(cache=True, error_model="numpy")
@@ -164,62 +164,82 @@ def _node_blocks(i, n, tangent_x, tangent_z, node_mass, added_mass, work):
 
 
 @njit(cache=True, error_model="numpy")
+def _bending_bands(i, n, h, bend_k, bend_c):
+    """``A_b = (H/2) C_b + (H^2/4) K_b`` at node i: the diagonal, the coupling to node i-1 and
+    i+1, to node i-2 and i+2 (the lateral entries; the vertical ones are ``BENDING_MARGIN /
+    (1 + BENDING_MARGIN)`` of them, :mod:`tensim.solver.imex_bending`)."""
+    a, b = 0.5 * h * (1.0 + BENDING_MARGIN), 0.25 * h * h * (1.0 + BENDING_MARGIN)
+    diag = a * bend_c[i, 0] + b * bend_k[i, 0]
+    below = a * bend_c[i - 1, 1] + b * bend_k[i - 1, 1] if i > 0 else 0.0
+    above = a * bend_c[i, 1] + b * bend_k[i, 1] if i < n else 0.0
+    below2 = a * bend_c[i - 2, 2] + b * bend_k[i - 2, 2] if i >= 2 else 0.0
+    above2 = a * bend_c[i, 2] + b * bend_k[i, 2] if i + 2 <= n else 0.0
+    return diag, below, above, below2, above2
+
+
+@njit(cache=True, error_model="numpy")
 def _eliminate_forward(
     h, tangent_x, tangent_z, node_mass, added_mass, bend_k, bend_c, rhs_x, rhs_z, work, first
 ):  # fmt: skip
     """Forward elimination over nodes ``first..N`` of the block-pentadiagonal system (2x2
     blocks: masses with the normal added mass, the elements' ``S`` blocks in ``work``, and the
-    bending part ``A_b`` on the lateral entries, which couples node i to i+1 and i+2).
+    bending part ``A_b``, which couples node i to i+1 and i+2 with diagonal blocks).
 
-    Each node's row is reduced to ``y_i + P_i y_{i+1} + Q_i y_{i+2} = c_i`` (``Q_i`` has its
-    first column only, ``q_i``): ``work`` columns 0-3 ``P``, 4-5 ``q``, 6-7 ``c`` for the right
-    side, 8-9 for the unit ring load; 12-14 hold the elements' ``S`` blocks on entry.
+    Each node's row is reduced to ``y_i + P_i y_{i+1} + Q_i y_{i+2} = c_i``: ``work`` columns
+    0-3 ``P``, 4-7 ``Q``, 8-9 ``c`` for the right side, 10-11 for the unit ring load; 12-14
+    hold the elements' ``S`` blocks on entry.
     """
     n = node_mass.size - 1
-    a, b = 0.5 * h, 0.25 * h * h
+    vertical = BENDING_MARGIN / (1.0 + BENDING_MARGIN)
     for i in range(first, n + 1):
         d00, d01, d11, sb_xx, sb_xz, sb_zz, sa_xx, sa_xz, sa_zz = _node_blocks(
             i, n, tangent_x, tangent_z, node_mass, added_mass, work
         )
-        d00 += a * bend_c[i, 0] + b * bend_k[i, 0]
+        bd, bl, bu, bl2, bu2 = _bending_bands(i, n, h, bend_k, bend_c)
+        d00 += bd
+        d11 += vertical * bd
         d10 = d01
-        # lower blocks S_{i,i-1} (2x2) and S_{i,i-2} (lateral only), upper S_{i,i+1}, S_{i,i+2}
-        l00, l01, l10, l11 = -sb_xx, -sb_xz, -sb_xz, -sb_zz
-        if i > 0:
-            l00 += a * bend_c[i - 1, 1] + b * bend_k[i - 1, 1]
-        w_low = a * bend_c[i - 2, 2] + b * bend_k[i - 2, 2] if i >= 2 else 0.0
-        u00, u01, u10, u11 = -sa_xx, -sa_xz, -sa_xz, -sa_zz
-        u00 += a * bend_c[i, 1] + b * bend_k[i, 1] if i < n else 0.0
-        w_up = a * bend_c[i, 2] + b * bend_k[i, 2] if i + 2 <= n else 0.0
+        # blocks S_{i,i-1}, S_{i,i+1} (2x2), S_{i,i-2} = diag(wl), S_{i,i+2} = diag(wu)
+        l00, l01, l10, l11 = -sb_xx + bl, -sb_xz, -sb_xz, -sb_zz + vertical * bl
+        u00, u01, u10, u11 = -sa_xx + bu, -sa_xz, -sa_xz, -sa_zz + vertical * bu
+        wl0, wl1, wu0, wu1 = bl2, vertical * bl2, bu2, vertical * bu2
         b0, b1 = rhs_x[i], rhs_z[i]
         e0, e1 = 0.0, 1.0 if i == n else 0.0
         if i == n or i == 0:  # horizontal motion prescribed: trivial row and column
             d00, d01, d10 = 1.0, 0.0, 0.0
-            l00, l01, w_low, b0 = 0.0, 0.0, 0.0, 0.0
-            u00, u01 = 0.0, 0.0
-            w_up = 0.0
+            l00, l01, wl0, b0 = 0.0, 0.0, 0.0, 0.0
+            u00, u01, wu0 = 0.0, 0.0, 0.0
         if i == n - 1:  # the top node's horizontal column
             u00, u10 = 0.0, 0.0
         if i == n - 2:
-            w_up = 0.0
+            wu0 = 0.0
         if i - 2 >= first:  # substitute y_{i-2} = c - P y_{i-1} - Q y_i
             p = i - 2
-            l00 -= w_low * work[p, 0]
-            l01 -= w_low * work[p, 1]
-            d00 -= w_low * work[p, 4]
-            b0 -= w_low * work[p, 6]
-            e0 -= w_low * work[p, 8]
+            l00 -= wl0 * work[p, 0]
+            l01 -= wl0 * work[p, 1]
+            l10 -= wl1 * work[p, 2]
+            l11 -= wl1 * work[p, 3]
+            d00 -= wl0 * work[p, 4]
+            d01 -= wl0 * work[p, 5]
+            d10 -= wl1 * work[p, 6]
+            d11 -= wl1 * work[p, 7]
+            b0 -= wl0 * work[p, 8]
+            b1 -= wl1 * work[p, 9]
+            e0 -= wl0 * work[p, 10]
+            e1 -= wl1 * work[p, 11]
         if i - 1 >= first:  # substitute y_{i-1} = c - P y_i - Q y_{i+1}
             p = i - 1
             p00, p01, p10, p11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
-            q0, q1 = work[p, 4], work[p, 5]
+            q00, q01, q10, q11 = work[p, 4], work[p, 5], work[p, 6], work[p, 7]
             d00 -= l00 * p00 + l01 * p10
             d01 -= l00 * p01 + l01 * p11
             d10 -= l10 * p00 + l11 * p10
             d11 -= l10 * p01 + l11 * p11
-            u00 -= l00 * q0 + l01 * q1
-            u10 -= l10 * q0 + l11 * q1
-            c0, c1, f0, f1 = work[p, 6], work[p, 7], work[p, 8], work[p, 9]
+            u00 -= l00 * q00 + l01 * q10
+            u01 -= l00 * q01 + l01 * q11
+            u10 -= l10 * q00 + l11 * q10
+            u11 -= l10 * q01 + l11 * q11
+            c0, c1, f0, f1 = work[p, 8], work[p, 9], work[p, 10], work[p, 11]
             b0 -= l00 * c0 + l01 * c1
             b1 -= l10 * c0 + l11 * c1
             e0 -= l00 * f0 + l01 * f1
@@ -230,9 +250,10 @@ def _eliminate_forward(
         work[i, 1] = i00 * u01 + i01 * u11
         work[i, 2] = i10 * u00 + i11 * u10
         work[i, 3] = i10 * u01 + i11 * u11
-        work[i, 4], work[i, 5] = i00 * w_up, i10 * w_up
-        work[i, 6], work[i, 7] = i00 * b0 + i01 * b1, i10 * b0 + i11 * b1
-        work[i, 8], work[i, 9] = i00 * e0 + i01 * e1, i10 * e0 + i11 * e1
+        work[i, 4], work[i, 5] = i00 * wu0, i01 * wu1
+        work[i, 6], work[i, 7] = i10 * wu0, i11 * wu1
+        work[i, 8], work[i, 9] = i00 * b0 + i01 * b1, i10 * b0 + i11 * b1
+        work[i, 10], work[i, 11] = i00 * e0 + i01 * e1, i10 * e0 + i11 * e1
 
 
 @njit(cache=True, error_model="numpy")
@@ -241,14 +262,14 @@ def _substitute_back(work, first, dvx, dvz, unit_x, unit_z):
     (``dv``) and for a unit vertical load on the top node (``S^-1 e``)."""
     n = dvx.size - 1
     x1, z1, ux1, uz1 = 0.0, 0.0, 0.0, 0.0  # node i+1
-    x2, ux2 = 0.0, 0.0  # node i+2, lateral
+    x2, z2, ux2, uz2 = 0.0, 0.0, 0.0, 0.0  # node i+2
     for i in range(n, first - 1, -1):
         p00, p01, p10, p11 = work[i, 0], work[i, 1], work[i, 2], work[i, 3]
-        q0, q1 = work[i, 4], work[i, 5]
-        x = work[i, 6] - p00 * x1 - p01 * z1 - q0 * x2
-        z = work[i, 7] - p10 * x1 - p11 * z1 - q1 * x2
-        ux = work[i, 8] - p00 * ux1 - p01 * uz1 - q0 * ux2
-        uz = work[i, 9] - p10 * ux1 - p11 * uz1 - q1 * ux2
+        q00, q01, q10, q11 = work[i, 4], work[i, 5], work[i, 6], work[i, 7]
+        x = work[i, 8] - p00 * x1 - p01 * z1 - q00 * x2 - q01 * z2
+        z = work[i, 9] - p10 * x1 - p11 * z1 - q10 * x2 - q11 * z2
+        ux = work[i, 10] - p00 * ux1 - p01 * uz1 - q00 * ux2 - q01 * uz2
+        uz = work[i, 11] - p10 * ux1 - p11 * uz1 - q10 * ux2 - q11 * uz2
         dvx[i], dvz[i], unit_x[i], unit_z[i] = x, z, ux, uz
-        x2, ux2 = x1, ux1
+        x2, z2, ux2, uz2 = x1, z1, ux1, uz1
         x1, z1, ux1, uz1 = x, z, ux, uz

@@ -3,25 +3,34 @@
 The bending moments ``M_i = k_i theta_i + c_i dtheta_i/dt`` are evaluated explicitly at the
 predicted mid-step state ``r_p = r_n + (H/2) v_n`` with the velocities ``v_n``
 (:func:`tensim.solver.imex_riser.slow_riser_loads`). Their increment over the step is
-implicit through the constant lateral operator of the near-vertical riser::
+implicit through a constant operator, that of the vertical riser::
 
     theta_i ~ x_{i-1} / l_{i-1} - (1/l_{i-1} + 1/l_i) x_i + x_{i+1} / l_i   (+ const)
-    K_b = G^T diag(k) G,  C_b = G^T diag(c) G   (pentadiagonal, on the lateral x only)
+    K_b = G^T diag(k) G,  C_b = G^T diag(c) G   (pentadiagonal; G from the rest lengths)
     F_b(r_mid, v_mid) ~ F_b(r_p, v_n) - A_b dv / H,   A_b = (H/2) C_b + (H^2/4) K_b
 
-(``G`` from the rest lengths), so the step matrix of :mod:`tensim.solver.imex_axial`
-becomes ``M + A_ax + A_b``: the trapezoidal rule for the bending springs, unconditionally
-stable without numerical damping, and the step no longer set by the shortest element. The
-explicit remainder ``F_b - (-K_b x)`` is small: the actual lateral stiffness is below
-``K_b`` by the stretch (about 1e-3) and the inclination squared. The top node's horizontal
-motion is prescribed: its known mid-step shift enters the right side
-(:func:`add_known_top_motion`).
+applied as ``(1 + m) A_b`` on the lateral and ``m A_b`` on the vertical displacements
+(``m = BENDING_MARGIN``), so the step matrix of :mod:`tensim.solver.imex_axial` becomes
+``M + A_ax + A_b'``. The scheme is then the trapezoidal rule of the true bending stiffness
+``K`` with the mass raised to ``M + (H^2/4)(K' - K)``: stable when that is positive. The true
+tangent of a riser inclined by ``alpha`` is ``K_b`` times ``[[cos^2, -sin cos], [-sin cos,
+sin^2]](alpha)`` (less a stretch of order 1e-3), so ``K' - K`` is positive semi-definite for
+``(alpha^2 + m)(m - alpha^2) >= alpha^2``: up to ``alpha = 0.1`` rad with ``m = 0.1``
+(without the margin, the lateral-vertical coupling ``alpha K_b`` makes the fine elements'
+modes grow once ``alpha |K_b| H^2 / 4`` exceeds their mass). The margin acts only on the
+stiff, unresolved modes (a mass change ``m (H^2/4) K_b``): statics are exact, and the
+resolved lateral response is quasi-static against it. The step is no longer set by the
+shortest element. The top node's horizontal motion is prescribed: its known mid-step shift
+enters the right side (:func:`add_known_top_motion`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
+
+#: Margin of the implicit bending operator over ``K_b`` (module docstring) [-].
+BENDING_MARGIN = 0.1
 
 
 def lateral_bending_bands(rest_length: np.ndarray, springs: np.ndarray) -> np.ndarray:
@@ -48,13 +57,15 @@ def lateral_bending_bands(rest_length: np.ndarray, springs: np.ndarray) -> np.nd
 @njit(cache=True, error_model="numpy")
 def add_known_top_motion(h, stiffness, damping, vx_top, top_dx, top_dvx, rhs_x):
     """The bending terms of the top node's prescribed horizontal motion subtracted from
-    ``rhs_x`` (N+1,) [N s]: ``H (K_b e_N (top_dx - H vx_top) / 2 + C_b e_N top_dvx / 2)``,
+    ``rhs_x`` (N+1,) [N s]: ``H (1 + BENDING_MARGIN) (K_b e_N (top_dx - H vx_top) / 2 + C_b e_N
+    top_dvx / 2)``,
     its mid-step shift from the predicted state (``vx_top`` [m/s] the top node's horizontal
     velocity at the start of the step, ``top_dx`` [m] / ``top_dvx`` [m/s] its prescribed
     displacement and velocity change); ``stiffness``, ``damping`` (N+1, 3): the bands of
     ``K_b`` [N/m] and ``C_b`` [N s/m] (:func:`lateral_bending_bands`)."""
     n = rhs_x.size - 1
-    shift = 0.5 * (top_dx - h * vx_top)
+    shift = 0.5 * (top_dx - h * vx_top) * (1.0 + BENDING_MARGIN)
+    dv = 0.5 * top_dvx * (1.0 + BENDING_MARGIN)
     for i in range(max(n - 2, 0), n):
         k = n - i
-        rhs_x[i] -= h * (stiffness[i, k] * shift + damping[i, k] * 0.5 * top_dvx)
+        rhs_x[i] -= h * (stiffness[i, k] * shift + damping[i, k] * dv)

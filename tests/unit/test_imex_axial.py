@@ -15,7 +15,7 @@ import pytest
 
 from tensim.physics.riser import axial_forces_into, turning_angles
 from tensim.solver.imex_axial import implicit_axial_solve
-from tensim.solver.imex_bending import lateral_bending_bands
+from tensim.solver.imex_bending import BENDING_MARGIN, lateral_bending_bands
 
 
 def _chain(n=6, seed=3):
@@ -79,8 +79,9 @@ def _dense_reference(
         )
     grad = _lateral_gradients(rest)
     Kb, Cb = np.zeros((dof, dof)), np.zeros((dof, dof))
-    Kb[0::2, 0::2] = grad.T @ np.diag(kb) @ grad
-    Cb[0::2, 0::2] = grad.T @ np.diag(cb) @ grad
+    for part, factor in ((0, 1.0 + BENDING_MARGIN), (1, BENDING_MARGIN)):  # lateral, vertical
+        Kb[part::2, part::2] = factor * grad.T @ np.diag(kb) @ grad
+        Cb[part::2, part::2] = factor * grad.T @ np.diag(cb) @ grad
     v = np.zeros(dof)
     v[0::2], v[1::2] = vx, vz
     dr0 = h * v
