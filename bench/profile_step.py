@@ -197,7 +197,10 @@ def _part_times(p, step, win, pl, mo, rs, ten, st, wk, out, h) -> list[tuple[str
     f = np.zeros(6)
     rows = [
         ("axial forces (state at t_n)", _time(p["axial"], rs, st, wk)),
-        ("implicit solve (axial + bending, block-pentadiagonal, 2 rhs)", _time(p["axial_solve"], rs, st, wk, h)),
+        (
+            "implicit solve (axial + bending, block-pentadiagonal, 2 rhs)",
+            _time(p["axial_solve"], rs, st, wk, h),
+        ),
         ("bending springs + dashpots", _time(p["bending"], rs, st, wk)),
         ("wave kinematics interpolation", _time(p["kinematics"], rs, wk, t)),
         ("Morison loads", _time(p["morison"], rs, st, wk)),

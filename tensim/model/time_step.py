@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import math
 
-
 from tensim.case.schema import Case
 from tensim.errors import CaseError
 from tensim.physics.riser import RiserModel

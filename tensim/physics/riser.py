@@ -40,11 +40,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numba import njit
 
+GRADING_RATIO = 4.0  # coarsest / finest element of a graded mesh [-]
 #: Refined zones of the graded mesh (docs/theory.md#lumped-mass-model): (end, ratio [-] of the
 #: coarsest element to this zone's, zone length [m], e-folding length of the grading outside
-#: it [m]). The wave zone below the tension ring, the bending boundary layer under the upper
-#: flex joint, and the lower flex joint.
-GRADED_ZONES = (("top", 4.0, 100.0, 50.0), ("top", 32.0, 15.0, 8.0), ("bottom", 4.0, 20.0, 50.0))
+#: it [m]): the top 100 m below the tension ring and the lower flex joint.
+GRADED_ZONES = (("top", GRADING_RATIO, 100.0, 50.0), ("bottom", GRADING_RATIO, 20.0, 50.0))
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,8 @@ See ``docs/theory.md#coupled-integrator``. One step ``H`` (about 20 ms, set by
 1. riser axial state at ``t_n`` (:func:`tensim.physics.riser.axial_forces_into`): element
    tangents, lengths, effective tensions and node forces; observables of the state;
 2. slow riser loads (bending springs and dashpots, Morison with relative velocity, submerged
-   weight) explicit, at the predicted mid-step state ``r + (H/2) v``, ``t + H/2``;
+   weight) explicit, at the predicted mid-step state ``r + (H/2) v``, ``t + H/2`` (the
+   bending's increment over the step is implicit in step 4, :mod:`tensim.solver.imex_bending`);
 3. platform: mooring and loads at ``t_n`` (with the tensioner's tension and the riser's
    horizontal force at the connection), semi-implicit Euler, radiation states by the exact
    zero-order-hold step over ``H``;

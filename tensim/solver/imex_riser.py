@@ -2,8 +2,9 @@
 connected loop (:mod:`tensim.solver.imex_kernel`) and the released one
 (:mod:`tensim.solver.release_kernel`): the axial state of the riser at the start of the
 step, the slow loads (bending, Morison, weight) explicit at the predicted mid-step state,
-the implicit axial solve with the cylinders' gas at the mid-step stroke on the ring
-(:mod:`tensim.solver.imex_axial`), and the ring's stick/slip step that closes the step.
+the implicit solve (axial, and the bending's increment) with the cylinders' gas at the
+mid-step stroke on the ring (:mod:`tensim.solver.imex_axial`), and the ring's stick/slip step
+that closes the step.
 """
 
 from __future__ import annotations
@@ -94,8 +95,9 @@ def slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
 @njit(cache=True, error_model="numpy")
 def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
     """Right sides ``H (F_slow + F_ax)``, the cylinders' gas at the mid-step stroke on the
-    ring, and the implicit solve (:func:`implicit_axial_solve`, with the bending springs'
-    implicit factor; ``free_bottom``: a released riser). Returns the ring's Delassus scalar ``w`` [1/kg]."""
+    ring, and the implicit solve (:func:`implicit_axial_solve`: axial, and the bending
+    springs' increment; ``free_bottom``: a released riser). Returns the ring's Delassus
+    scalar ``w`` [1/kg]."""
     nn = st.rx.size
     top = nn - 1
     for i in range(nn):

@@ -5,7 +5,8 @@ See ``docs/theory.md#coupled-integrator`` and
 statistics over 200-300 s (steady: ``transient_drift`` below 1e-3 in every run, asserted).
 
 - step: the imex default (``solver.dt: auto``, 20 ms) against half its step (10 ms);
-- mesh: 120 against 60 graded elements (4.5 m against 9 m at the top; auto takes 12.5 ms);
+- mesh: 120 against 60 graded elements (4.5 m against 9 m at the top; both at the automatic
+  20 ms: the bending is implicit, so the step does not follow the shortest element);
 - scheme: the imex default against the reference ``symplectic_euler`` at its own automatic
   step (2.33 ms), itself shown converged by halving that step.
 Tolerance 0.5 % throughout.
@@ -65,11 +66,13 @@ def _check(name, reference, quantity, record_property):
 
 MESH_XFAIL = {
     "riser_bending_moment_max": (
-        "the largest bending moment sits at the node 2 m above the mean surface, 9 m below the "
-        "pinned upper flex joint, where the curvature varies on the bending boundary layer "
-        "sqrt(EI/T) = 4.9 m; the node's moment (EI/l) theta averages it over the two 9 m "
-        "elements: +5.3 % from 60 to 120 elements (28583 -> 30085 N m; 240: 30495, measured: "
-        "second-order convergence, docs/validation.md#stick-slip-and-convergence)"
+        "the largest bending moment sits 8-9 m below the pinned upper flex joint, where the "
+        "curvature varies on the bending boundary layer sqrt(EI/T) = 4.9 m; the 9 m nodes "
+        "miss its peak: +5.5 % from 60 to 120 elements (28516 -> 30082 N m; 240: 30492, 480: "
+        "30982, 960: 31016). A refined top zone converges it at the 20 ms step (bending "
+        "implicit), but then the top-angle range shows the error of the 36 m middle elements "
+        "that the 9 m top element cancels at 60 and 120; converging both takes about 200 "
+        "elements, below 1000x real time (docs/validation.md#stick-slip-and-convergence)"
     ),
 }
 
