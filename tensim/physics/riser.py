@@ -41,10 +41,9 @@ import numpy as np
 from numba import njit
 
 GRADING_RATIO = 4.0  # coarsest / finest element of a graded mesh [-]
-#: Refined zones of the graded mesh (docs/theory.md#lumped-mass-model): (end, ratio [-] of the
-#: coarsest element to this zone's, zone length [m], e-folding length of the grading outside
-#: it [m]): the top 100 m below the tension ring and the lower flex joint.
-GRADED_ZONES = (("top", GRADING_RATIO, 100.0, 50.0), ("bottom", GRADING_RATIO, 20.0, 50.0))
+TOP_ZONE = 100.0  # [m] refined zone below the tension ring (docs/theory.md#lumped-mass-model)
+BOTTOM_ZONE = 20.0  # [m] refined zone above the lower flex joint
+TRANSITION = 50.0  # [m] e-folding length of the grading outside the refined zones
 
 
 @dataclass(frozen=True)
@@ -103,18 +102,19 @@ class RiserModel:
 def element_lengths(length: float, n_elements: int, grading: str) -> np.ndarray:
     """Unstretched element lengths [m] from the wellhead up, summing to ``length``.
 
-    ``uniform``: equal. ``graded``: node density proportional to the largest over the zones
-    of ``GRADED_ZONES`` of ``1 + (r - 1) w(s)``, ``w = 1`` within the zone's length of its end
-    and decaying as ``exp(-d / transition)`` with the distance ``d`` outside it, so elements
-    ``r`` times finer than the middle fill each zone and sizes change smoothly.
+    ``uniform``: equal. ``graded``: node density proportional to
+    ``1 + (r - 1) w(s)``, ``w = 1`` in the top ``TOP_ZONE`` and the bottom ``BOTTOM_ZONE``
+    and decaying as ``exp(-d / TRANSITION)`` with the distance ``d`` outside them, so the
+    finest elements (``r = GRADING_RATIO`` times finer than the middle) sit at the top and
+    at the lower flex joint and sizes change smoothly.
     """
     if grading == "uniform":
         return np.full(n_elements, length / n_elements)
     s = np.linspace(0.0, length, 20001)
-    density = np.ones_like(s)
-    for end, ratio, zone, transition in GRADED_ZONES:
-        distance = np.maximum((length - s if end == "top" else s) - zone, 0.0)
-        density = np.maximum(density, 1.0 + (ratio - 1.0) * np.exp(-distance / transition))
+    from_top = np.maximum(length - s - TOP_ZONE, 0.0)
+    from_bottom = np.maximum(s - BOTTOM_ZONE, 0.0)
+    weight = np.maximum(np.exp(-from_top / TRANSITION), np.exp(-from_bottom / TRANSITION))
+    density = 1.0 + (GRADING_RATIO - 1.0) * weight
     cumulative = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(s))])
     targets = np.linspace(0.0, cumulative[-1], n_elements + 1)
     nodes = np.interp(targets, cumulative, s)

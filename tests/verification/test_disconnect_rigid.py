@@ -44,7 +44,7 @@ RIGID = [
     "riser.drag_coefficient=0",
     "riser.axial_drag_coefficient=0",
     "mud={model: column, darcy_factor: 0, exit_loss: 0}",  # sea water inside, frictionless
-    "output.dt=0.05",  # 7 solver steps (the rigid riser's step is 1/140 s)
+    "output.dt=0.1",  # 5 solver steps of 20 ms (the bending is implicit: its EI x 100 sets no step)
     "output.transient=0",
 ]
 
