@@ -214,19 +214,13 @@ def _eliminate_forward(
         if i == n - 2:
             wu0 = 0.0
         if i - 2 >= first:  # substitute y_{i-2} = c - P y_{i-1} - Q y_i
-            p = i - 2
-            l00 -= wl0 * work[p, 0]
-            l01 -= wl0 * work[p, 1]
-            l10 -= wl1 * work[p, 2]
-            l11 -= wl1 * work[p, 3]
-            d00 -= wl0 * work[p, 4]
-            d01 -= wl0 * work[p, 5]
-            d10 -= wl1 * work[p, 6]
-            d11 -= wl1 * work[p, 7]
-            b0 -= wl0 * work[p, 8]
-            b1 -= wl1 * work[p, 9]
-            e0 -= wl0 * work[p, 10]
-            e1 -= wl1 * work[p, 11]
+            p = i - 2  # diag(wl0, wl1) times the rows of P, Q, c
+            l00, l01 = l00 - wl0 * work[p, 0], l01 - wl0 * work[p, 1]
+            l10, l11 = l10 - wl1 * work[p, 2], l11 - wl1 * work[p, 3]
+            d00, d01 = d00 - wl0 * work[p, 4], d01 - wl0 * work[p, 5]
+            d10, d11 = d10 - wl1 * work[p, 6], d11 - wl1 * work[p, 7]
+            b0, b1 = b0 - wl0 * work[p, 8], b1 - wl1 * work[p, 9]
+            e0, e1 = e0 - wl0 * work[p, 10], e1 - wl1 * work[p, 11]
         if i - 1 >= first:  # substitute y_{i-1} = c - P y_i - Q y_{i+1}
             p = i - 1
             p00, p01, p10, p11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
