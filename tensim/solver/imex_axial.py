@@ -155,11 +155,11 @@ def _node_blocks(i, n, tangent_x, tangent_z, node_mass, added_mass, work):
         sa_xx, sa_xz, sa_zz = work[i, 12], work[i, 13], work[i, 14]
     else:
         sa_xx, sa_xz, sa_zz = 0.0, 0.0, 0.0
-    norm2 = tx * tx + tz * tz
     m, ma = node_mass[i], added_mass[i]
-    d00 = m + ma * (1.0 - tx * tx / norm2) + sb_xx + sa_xx
-    d01 = -ma * tx * tz / norm2 + sb_xz + sa_xz
-    d11 = m + ma * (1.0 - tz * tz / norm2) + sb_zz + sa_zz
+    scale = ma / (tx * tx + tz * tz)
+    d00 = m + ma - scale * tx * tx + sb_xx + sa_xx
+    d01 = -scale * tx * tz + sb_xz + sa_xz
+    d11 = m + ma - scale * tz * tz + sb_zz + sa_zz
     return d00, d01, d11, sb_xx, sb_xz, sb_zz, sa_xx, sa_xz, sa_zz
 
 
@@ -238,8 +238,9 @@ def _eliminate_forward(
             b1 -= l10 * c0 + l11 * c1
             e0 -= l00 * f0 + l01 * f1
             e1 -= l10 * f0 + l11 * f1
-        det = d00 * d11 - d01 * d10
-        i00, i01, i10, i11 = d11 / det, -d01 / det, -d10 / det, d00 / det
+        inverse_det = 1.0 / (d00 * d11 - d01 * d10)
+        i00, i01 = d11 * inverse_det, -d01 * inverse_det
+        i10, i11 = -d10 * inverse_det, d00 * inverse_det
         work[i, 0] = i00 * u00 + i01 * u10
         work[i, 1] = i00 * u01 + i01 * u11
         work[i, 2] = i10 * u00 + i11 * u10
