@@ -4,10 +4,10 @@ beam, against the closed form.
 A vertical chain of 40 elements, 100 m between pins, tension T = 2 MN held by a constant pull
 on the top node (free vertically, fixed laterally), no gravity, no damping, no fluid. Started
 from the first mode ``x = A sin(pi s / L)``, stepped with the imex step (axial and bending
-implicit, :func:`tensim.solver.imex_axial.implicit_axial_solve`) at H = 20 ms, about 3.6 times
+implicit, :func:`tensim.solver.imex_axial.implicit_axial_solve`) at H = 20 ms, about 3 times
 the explicit limit of its bending. Reference: the first natural frequency of a pinned
-tensioned Euler-Bernoulli beam (e.g. Blevins, Formulas for natural frequency and mode
-shape, table 8-3)::
+tensioned Euler-Bernoulli beam, ``m w_tt + EI w_ssss - T w_ss = 0`` with
+``w = sin(pi s / L) cos(omega t)``: ``m omega^2 = EI (pi/L)^4 + T (pi/L)^2``, i.e.::
 
     omega_1 = (pi / L)^2 sqrt(EI / m) sqrt(1 + T L^2 / (EI pi^2))
 
