@@ -71,7 +71,7 @@ MESH_XFAIL = {
         "miss its peak: +5.5 % from 60 to 120 elements (28516 -> 30082 N m; 240: 30492, 480: "
         "30982, 960: 31016). A refined top zone converges it at the 20 ms step (bending "
         "implicit), but then the top-angle range shows the error of the 36 m middle elements "
-        "that the 9 m top element cancels at 60 and 120; converging both takes about 200 "
+        "that the 9 m top element cancels at 60 and 120; converging both takes some 250-300 "
         "elements, below 1000x real time (docs/validation.md#stick-slip-and-convergence)"
     ),
 }
