@@ -1,4 +1,5 @@
-"""The implicit half of the IMEX coupled step: riser axial springs and dashpots, trapezoidal.
+"""The implicit half of the IMEX coupled step: riser axial springs and dashpots, trapezoidal
+(and the bending springs' implicit factor, :mod:`tensim.solver.imex_bending`).
 
 See ``docs/theory.md#coupled-integrator``. Over a step ``H`` the riser's axial element
 forces (springs on the actual node distance, stiffness-proportional dashpots) are averaged
@@ -11,7 +12,9 @@ between the start and the end of the step (trapezoidal rule), linearised about t
 j, ``k_j = EA_j / l0_j``), ``C = sum_j c_j t t^T``, ``M`` the node masses with the normal added
 mass. ``dr0`` / ``dv0`` are the known parts: ``H v_n`` for free degrees of freedom, the
 prescribed displacement and velocity change for the top node's horizontal motion (moved
-with the platform). The matrix is block-tridiagonal (2x2 blocks, nodes 1..N; node 0 is
+with the platform). The bending springs' implicit part is a factor of the step matrix that
+filters the lateral right sides first (:mod:`tensim.solver.imex_bending`). The matrix is
+block-tridiagonal (2x2 blocks, nodes 1..N; node 0 is
 fixed, node N has its vertical degree of freedom only) and is factorised every step with
 the block Thomas algorithm. A second back substitution gives ``S^-1 e`` for the unit load
 ``e`` on the tension ring, so the ring's vertical velocity responds to the tensioner's
@@ -24,6 +27,8 @@ numerical damping, period error ``(omega H)^2 / 12``.
 from __future__ import annotations
 
 from numba import njit
+
+from tensim.solver.imex_bending import BENDING_MARGIN, add_known_top_motion
 
 
 @njit(cache=True, error_model="numpy")
@@ -65,7 +70,9 @@ def implicit_axial_solve(
     unit_x,
     unit_z,
     work,
-    free_bottom=False,
+    free_bottom,
+    bend_stiffness,
+    bend_damping,
 ):
     """Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
 
@@ -80,15 +87,21 @@ def implicit_axial_solve(
     Delassus scalar ``w`` [1/kg]. ``work`` is (N+1, 15) scratch (columns 12-14: the
     elements' ``S`` blocks). ``free_bottom``: node 0's vertical degree of freedom is free
     (a released LMRP, docs/theory.md#release-time-step; its horizontal one stays fixed), and
-    then ``dvz[0]``, ``unit_z[0]`` are its entries.
+    then ``dvz[0]``, ``unit_z[0]`` are its entries. ``bend_stiffness``, ``bend_damping``
+    (N+1, 3): the bands of the bending springs' lateral operators ``K_b`` [N/m] and ``C_b``
+    [N s/m] (:mod:`tensim.solver.imex_bending`; zeros: the axial step alone).
     """
     n = vx.size - 1
     _add_known_motion(
         h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
         rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
     )  # fmt: skip
+    add_known_top_motion(h, bend_stiffness, bend_damping, vx[n], top_dx, top_dvx, rhs_x)
     first = 0 if free_bottom else 1
-    _eliminate_forward(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work, first)
+    _eliminate_forward(
+        h, tangent_x, tangent_z, node_mass, added_mass, bend_stiffness, bend_damping,
+        rhs_x, rhs_z, work, first,
+    )  # fmt: skip
     _substitute_back(work, first, dvx, dvz, unit_x, unit_z)
     dvx[0], unit_x[0] = 0.0, 0.0
     if not free_bottom:
@@ -127,84 +140,131 @@ def _add_known_motion(
 
 
 @njit(cache=True, error_model="numpy")
-def _eliminate_forward(tangent_x, tangent_z, node_mass, added_mass, rhs_x, rhs_z, work, first):
-    """Forward elimination of the block Thomas algorithm over nodes ``first..N`` (2x2 blocks:
-    node masses with the normal added mass, and the elements' ``S`` blocks in ``work``)."""
+def _node_blocks(i, n, tangent_x, tangent_z, node_mass, added_mass, work):
+    """Node i's diagonal block (d00, d01, d11) without bending, and the S blocks of the
+    elements below and above it (xx, xz, zz each; zeros past the ends)."""
+    if i > 0:
+        sb_xx, sb_xz, sb_zz = work[i - 1, 12], work[i - 1, 13], work[i - 1, 14]
+        tx, tz = tangent_x[i - 1], tangent_z[i - 1]
+    else:  # the free bottom node: no element below
+        sb_xx, sb_xz, sb_zz = 0.0, 0.0, 0.0
+        tx, tz = 0.0, 0.0
+    if i < n:
+        tx += tangent_x[i]
+        tz += tangent_z[i]
+        sa_xx, sa_xz, sa_zz = work[i, 12], work[i, 13], work[i, 14]
+    else:
+        sa_xx, sa_xz, sa_zz = 0.0, 0.0, 0.0
+    m, ma = node_mass[i], added_mass[i]
+    scale = ma / (tx * tx + tz * tz)
+    d00 = m + ma - scale * tx * tx + sb_xx + sa_xx
+    d01 = -scale * tx * tz + sb_xz + sa_xz
+    d11 = m + ma - scale * tz * tz + sb_zz + sa_zz
+    return d00, d01, d11, sb_xx, sb_xz, sb_zz, sa_xx, sa_xz, sa_zz
+
+
+@njit(cache=True, error_model="numpy")
+def _bending_bands(i, n, h, bend_k, bend_c):
+    """``A_b = (H/2) C_b + (H^2/4) K_b`` at node i: the diagonal, the coupling to node i-1 and
+    i+1, to node i-2 and i+2 (the lateral entries; the vertical ones are ``BENDING_MARGIN /
+    (1 + BENDING_MARGIN)`` of them, :mod:`tensim.solver.imex_bending`)."""
+    a, b = 0.5 * h * (1.0 + BENDING_MARGIN), 0.25 * h * h * (1.0 + BENDING_MARGIN)
+    diag = a * bend_c[i, 0] + b * bend_k[i, 0]
+    below = a * bend_c[i - 1, 1] + b * bend_k[i - 1, 1] if i > 0 else 0.0
+    above = a * bend_c[i, 1] + b * bend_k[i, 1] if i < n else 0.0
+    below2 = a * bend_c[i - 2, 2] + b * bend_k[i - 2, 2] if i >= 2 else 0.0
+    above2 = a * bend_c[i, 2] + b * bend_k[i, 2] if i + 2 <= n else 0.0
+    return diag, below, above, below2, above2
+
+
+@njit(cache=True, error_model="numpy")
+def _eliminate_forward(
+    h, tangent_x, tangent_z, node_mass, added_mass, bend_k, bend_c, rhs_x, rhs_z, work, first
+):  # fmt: skip
+    """Forward elimination over nodes ``first..N`` of the block-pentadiagonal system (2x2
+    blocks: masses with the normal added mass, the elements' ``S`` blocks in ``work``, and the
+    bending part ``A_b``, which couples node i to i+1 and i+2 with diagonal blocks).
+
+    Each node's row is reduced to ``y_i + P_i y_{i+1} + Q_i y_{i+2} = c_i``: ``work`` columns
+    0-3 ``P``, 4-7 ``Q``, 8-9 ``c`` for the right side, 10-11 for the unit ring load; 12-14
+    hold the elements' ``S`` blocks on entry.
+    """
     n = node_mass.size - 1
-    # block Thomas over nodes 1..n; work columns: 0-3 inverse of the reduced diagonal,
-    # 4-7 upper block S_{i,i+1}, 8-9 reduced right side, 12-14 element j's S block
+    vertical = BENDING_MARGIN / (1.0 + BENDING_MARGIN)
     for i in range(first, n + 1):
-        if i > 0:
-            sb_xx, sb_xz, sb_zz = work[i - 1, 12], work[i - 1, 13], work[i - 1, 14]
-            tx = tangent_x[i - 1]
-            tz = tangent_z[i - 1]
-        else:  # the free bottom node: no element below
-            sb_xx, sb_xz, sb_zz = 0.0, 0.0, 0.0
-            tx, tz = 0.0, 0.0
-        if i < n:
-            tx += tangent_x[i]
-            tz += tangent_z[i]
-            sa_xx, sa_xz, sa_zz = work[i, 12], work[i, 13], work[i, 14]
-        else:
-            sa_xx, sa_xz, sa_zz = 0.0, 0.0, 0.0
-        norm2 = tx * tx + tz * tz
-        m, ma = node_mass[i], added_mass[i]
-        d00 = m + ma * (1.0 - tx * tx / norm2) + sb_xx + sa_xx
-        d01 = -ma * tx * tz / norm2 + sb_xz + sa_xz
-        d11 = m + ma * (1.0 - tz * tz / norm2) + sb_zz + sa_zz
+        d00, d01, d11, sb_xx, sb_xz, sb_zz, sa_xx, sa_xz, sa_zz = _node_blocks(
+            i, n, tangent_x, tangent_z, node_mass, added_mass, work
+        )
+        bd, bl, bu, bl2, bu2 = _bending_bands(i, n, h, bend_k, bend_c)
+        d00 += bd
+        d11 += vertical * bd
         d10 = d01
+        # blocks S_{i,i-1}, S_{i,i+1} (2x2), S_{i,i-2} = diag(wl), S_{i,i+2} = diag(wu)
+        l00, l01, l10, l11 = -sb_xx + bl, -sb_xz, -sb_xz, -sb_zz + vertical * bl
+        u00, u01, u10, u11 = -sa_xx + bu, -sa_xz, -sa_xz, -sa_zz + vertical * bu
+        wl0, wl1, wu0, wu1 = bl2, vertical * bl2, bu2, vertical * bu2
         b0, b1 = rhs_x[i], rhs_z[i]
-        # lower block L_i = S_{i,i-1} = -S_below; at the top node its horizontal row is 0
-        l00, l01, l10, l11 = -sb_xx, -sb_xz, -sb_xz, -sb_zz
-        if i == n or i == 0:  # horizontal motion prescribed: trivial first row and column
+        e0, e1 = 0.0, 1.0 if i == n else 0.0
+        if i == n or i == 0:  # horizontal motion prescribed: trivial row and column
             d00, d01, d10 = 1.0, 0.0, 0.0
-            l00, l01 = 0.0, 0.0
-            b0 = 0.0
-        if i > first:
+            l00, l01, wl0, b0 = 0.0, 0.0, 0.0, 0.0
+            u00, u01, wu0 = 0.0, 0.0, 0.0
+        if i == n - 1:  # the top node's horizontal column
+            u00, u10 = 0.0, 0.0
+        if i == n - 2:
+            wu0 = 0.0
+        if i - 2 >= first:  # substitute y_{i-2} = c - P y_{i-1} - Q y_i
+            p = i - 2  # diag(wl0, wl1) times the rows of P, Q, c
+            l00, l01 = l00 - wl0 * work[p, 0], l01 - wl0 * work[p, 1]
+            l10, l11 = l10 - wl1 * work[p, 2], l11 - wl1 * work[p, 3]
+            d00, d01 = d00 - wl0 * work[p, 4], d01 - wl0 * work[p, 5]
+            d10, d11 = d10 - wl1 * work[p, 6], d11 - wl1 * work[p, 7]
+            b0, b1 = b0 - wl0 * work[p, 8], b1 - wl1 * work[p, 9]
+            e0, e1 = e0 - wl0 * work[p, 10], e1 - wl1 * work[p, 11]
+        if i - 1 >= first:  # substitute y_{i-1} = c - P y_i - Q y_{i+1}
             p = i - 1
-            i00, i01, i10, i11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
-            u00, u01, u10, u11 = work[p, 4], work[p, 5], work[p, 6], work[p, 7]
-            # G = L D'^-1
-            g00 = l00 * i00 + l01 * i10
-            g01 = l00 * i01 + l01 * i11
-            g10 = l10 * i00 + l11 * i10
-            g11 = l10 * i01 + l11 * i11
-            d00 -= g00 * u00 + g01 * u10
-            d01 -= g00 * u01 + g01 * u11
-            d10 -= g10 * u00 + g11 * u10
-            d11 -= g10 * u01 + g11 * u11
-            b0 -= g00 * work[p, 8] + g01 * work[p, 9]
-            b1 -= g10 * work[p, 8] + g11 * work[p, 9]
-        det = d00 * d11 - d01 * d10
-        work[i, 0], work[i, 1] = d11 / det, -d01 / det
-        work[i, 2], work[i, 3] = -d10 / det, d00 / det
-        # upper block U_i = S_{i,i+1} = -S_above; towards the top node its first column is 0
-        work[i, 4], work[i, 5] = -sa_xx, -sa_xz
-        work[i, 6], work[i, 7] = -sa_xz, -sa_zz
-        if i == n - 1:
-            work[i, 4], work[i, 6] = 0.0, 0.0
-        if i == 0:  # the bottom node's horizontal row is trivial
-            work[i, 4], work[i, 5] = 0.0, 0.0
-        work[i, 8], work[i, 9] = b0, b1
+            p00, p01, p10, p11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
+            q00, q01, q10, q11 = work[p, 4], work[p, 5], work[p, 6], work[p, 7]
+            d00 -= l00 * p00 + l01 * p10
+            d01 -= l00 * p01 + l01 * p11
+            d10 -= l10 * p00 + l11 * p10
+            d11 -= l10 * p01 + l11 * p11
+            u00 -= l00 * q00 + l01 * q10
+            u01 -= l00 * q01 + l01 * q11
+            u10 -= l10 * q00 + l11 * q10
+            u11 -= l10 * q01 + l11 * q11
+            c0, c1, f0, f1 = work[p, 8], work[p, 9], work[p, 10], work[p, 11]
+            b0 -= l00 * c0 + l01 * c1
+            b1 -= l10 * c0 + l11 * c1
+            e0 -= l00 * f0 + l01 * f1
+            e1 -= l10 * f0 + l11 * f1
+        inverse_det = 1.0 / (d00 * d11 - d01 * d10)
+        i00, i01 = d11 * inverse_det, -d01 * inverse_det
+        i10, i11 = -d10 * inverse_det, d00 * inverse_det
+        work[i, 0] = i00 * u00 + i01 * u10
+        work[i, 1] = i00 * u01 + i01 * u11
+        work[i, 2] = i10 * u00 + i11 * u10
+        work[i, 3] = i10 * u01 + i11 * u11
+        work[i, 4], work[i, 5] = i00 * wu0, i01 * wu1
+        work[i, 6], work[i, 7] = i10 * wu0, i11 * wu1
+        work[i, 8], work[i, 9] = i00 * b0 + i01 * b1, i10 * b0 + i11 * b1
+        work[i, 10], work[i, 11] = i00 * e0 + i01 * e1, i10 * e0 + i11 * e1
 
 
 @njit(cache=True, error_model="numpy")
 def _substitute_back(work, first, dvx, dvz, unit_x, unit_z):
-    """Back substitution of the block Thomas algorithm, for the right side (``dv``) and for a
-    unit vertical load on the top node (``S^-1 e``)."""
+    """Back substitution ``y_i = c_i - P_i y_{i+1} - Q_i y_{i+2}`` for the right side
+    (``dv``) and for a unit vertical load on the top node (``S^-1 e``)."""
     n = dvx.size - 1
-    # back substitution for the right side and for the unit ring load
-    next_x, next_z, next_ux, next_uz = 0.0, 0.0, 0.0, 0.0
+    x1, z1, ux1, uz1 = 0.0, 0.0, 0.0, 0.0  # node i+1
+    x2, z2, ux2, uz2 = 0.0, 0.0, 0.0, 0.0  # node i+2
     for i in range(n, first - 1, -1):
-        r0, r1 = work[i, 8], work[i, 9]
-        e0, e1 = 0.0, 1.0 if i == n else 0.0
-        if i < n:
-            r0 -= work[i, 4] * next_x + work[i, 5] * next_z
-            r1 -= work[i, 6] * next_x + work[i, 7] * next_z
-            e0 -= work[i, 4] * next_ux + work[i, 5] * next_uz
-            e1 -= work[i, 6] * next_ux + work[i, 7] * next_uz
-        next_x = work[i, 0] * r0 + work[i, 1] * r1
-        next_z = work[i, 2] * r0 + work[i, 3] * r1
-        next_ux = work[i, 0] * e0 + work[i, 1] * e1
-        next_uz = work[i, 2] * e0 + work[i, 3] * e1
-        dvx[i], dvz[i], unit_x[i], unit_z[i] = next_x, next_z, next_ux, next_uz
+        p00, p01, p10, p11 = work[i, 0], work[i, 1], work[i, 2], work[i, 3]
+        q00, q01, q10, q11 = work[i, 4], work[i, 5], work[i, 6], work[i, 7]
+        x = work[i, 8] - p00 * x1 - p01 * z1 - q00 * x2 - q01 * z2
+        z = work[i, 9] - p10 * x1 - p11 * z1 - q10 * x2 - q11 * z2
+        ux = work[i, 10] - p00 * ux1 - p01 * uz1 - q00 * ux2 - q01 * uz2
+        uz = work[i, 11] - p10 * ux1 - p11 * uz1 - q10 * ux2 - q11 * uz2
+        dvx[i], dvz[i], unit_x[i], unit_z[i] = x, z, ux, uz
+        x2, z2, ux2, uz2 = x1, z1, ux1, uz1
+        x1, z1, ux1, uz1 = x, z, ux, uz

@@ -10,6 +10,7 @@ import pytest
 
 from tensim.physics.riser import axial_forces_into
 from tensim.solver.imex_axial import implicit_axial_solve
+from tensim.solver.imex_bending import lateral_bending_bands
 from tensim.solver.stick_slip import RingValve, ring_step
 
 
@@ -32,7 +33,7 @@ def _chain(n: int = 12) -> dict[str, np.ndarray]:
     return arrays
 
 
-def _solve(a: dict[str, np.ndarray], free: bool | None, h: float = 0.01) -> tuple:
+def _solve(a: dict[str, np.ndarray], free: bool, h: float = 0.01) -> tuple:
     n1 = a["x"].size
     rhs_x, rhs_z = h * a["fx"].copy(), h * (a["fz"] - 1e4)
     dvx, dvz, ux, uz = (np.zeros(n1) for _ in range(4))
@@ -40,10 +41,8 @@ def _solve(a: dict[str, np.ndarray], free: bool | None, h: float = 0.01) -> tupl
     args = (h, a["vx"], a["vz"], a["tx"], a["tz"], a["length"], a["tension"])
     rest = (a["ea"] / a["rest"], a["c"], a["mass"], a["added"], rhs_x, rhs_z, 0.01, 0.02)
     out = (dvx, dvz, ux, uz, work)
-    if free is None:
-        w = implicit_axial_solve(*args, *rest, *out)
-    else:
-        w = implicit_axial_solve(*args, *rest, *out, free)
+    bending = lateral_bending_bands(a["rest"], np.full(n1, 3.0e7))
+    w = implicit_axial_solve(*args, *rest, *out, free, bending, 0.01 * bending)
     return w, dvx, dvz, uz, rhs_z, ux
 
 
