@@ -2,9 +2,15 @@
 
 from __future__ import annotations
 
+import os
 from typing import TYPE_CHECKING, Any
 
 from tensim._version import __version__
+
+# LLVM optimisation level of the compiled kernels, read by numba at its import: level 1
+# compiles a first run about 20 % faster than numba's default 3 and the kernels run as fast,
+# with bit-identical results (docs/validation.md#performance); a NUMBA_OPT already set wins.
+os.environ.setdefault("NUMBA_OPT", "1")
 
 if TYPE_CHECKING:
     from tensim.case.schema import Case
