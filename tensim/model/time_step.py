@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from tensim.case.schema import Case
 from tensim.errors import CaseError
 from tensim.physics.riser import RiserModel
@@ -47,6 +49,28 @@ def imex_limits(riser: RiserModel, tensioner: Tensioner) -> dict[str, float]:
     ring_mass = float(riser.node_mass[-1])
     end_stop = 2.0 / math.sqrt(tensioner.n_active * tensioner.end_stop_stiffness / ring_mass)
     return {"end stop": SAFETY * end_stop}
+
+
+#: Margin of the imex step's implicit bending operator over the vertical riser's ``K_b``
+#: (:mod:`tensim.solver.imex_bending`) [-]: the explicit remainder is stable while every
+#: element's inclination alpha from the vertical keeps ``sin(alpha) <= BENDING_MARGIN``.
+BENDING_MARGIN = 0.25
+
+
+def imex_inclination_limit(riser: RiserModel, h: float) -> float:
+    """Largest inclination of the riser from the vertical [rad] at which the imex step ``h``
+    [s] is stable for this mesh: the explicit remainder of the implicit bending needs the
+    mass ``M + (H^2/4) (m - sin(alpha)) K_b`` positive (docs/theory.md#coupled-integrator),
+    so ``sin(alpha) < m + 4 / (H^2 omega_b^2)`` with ``omega_b`` the highest bending frequency
+    (:func:`element_omega_bound`; the dashpots' smaller part is left out). 90 deg (any
+    inclination) for coarse meshes, about ``asin(m)`` = 14.5 deg for 1 m elements at 20 ms."""
+    omega, _ = element_omega_bound(
+        riser.rest_length, riser.bend_stiffness, riser.bend_damping, riser.node_mass,
+        riser.added_mass,
+    )  # fmt: skip
+    if omega <= 0.0:
+        return 0.5 * math.pi
+    return math.asin(min(1.0, BENDING_MARGIN + 4.0 / (h * h * omega * omega)))
 
 
 def coupled_time_step(case: Case, riser: RiserModel, tensioner: Tensioner) -> float:
@@ -83,3 +107,40 @@ def fixed_time_step(case: Case) -> float:
     if case.solver.dt != "auto":
         return float(case.solver.dt)
     return PRESCRIBED_STEP if case.kind == "prescribed_stroke" else PLATFORM_STEP
+
+
+def element_omega_bound(
+    rest_length: np.ndarray,
+    bend_stiffness: np.ndarray,
+    bend_damping: np.ndarray,
+    node_mass: np.ndarray,
+    added_mass: np.ndarray,
+) -> tuple[float, float]:
+    """Upper bound on the highest lateral (bending) frequency [rad/s] and its damping ratio.
+
+    Gershgorin bound of ``M^-1 K_b`` for the rotational springs ``k_i`` on the turning angles
+    (``d theta_i / d x`` has entries ``1/l_{i-1}``, ``-(1/l_{i-1} + 1/l_i)``, ``1/l_i`` on
+    nodes i-1, i, i+1 for a near-vertical riser), lateral mass ``m + m_a`` at each node.
+    The damping ratio is that of the bending dashpots at that frequency.
+    """
+    n = rest_length.size
+    rows = np.zeros(n + 1)
+    rows_c = np.zeros(n + 1)
+    for i in range(n + 1):
+        grad = np.zeros(n + 1)
+        if i > 0:
+            grad[i - 1] += 1.0 / rest_length[i - 1]
+            grad[i] -= 1.0 / rest_length[i - 1]
+        if i < n:
+            grad[i] -= 1.0 / rest_length[i]
+            grad[i + 1] += 1.0 / rest_length[i]
+        total = np.abs(grad).sum()
+        rows += bend_stiffness[i] * np.abs(grad) * total
+        rows_c += bend_damping[i] * np.abs(grad) * total
+    lateral = node_mass + added_mass
+    interior = slice(1, n)
+    omega2 = rows[interior] / lateral[interior]
+    i = int(np.argmax(omega2))
+    omega = math.sqrt(float(omega2[i]))
+    zeta = 0.5 * float(rows_c[interior][i] / lateral[interior][i]) / omega if omega > 0 else 0.0
+    return omega, zeta

@@ -21,6 +21,7 @@ import numpy as np
 
 from tensim.case.schema import Case
 from tensim.errors import RunError
+from tensim.model.time_step import imex_inclination_limit
 from tensim.physics.riser_stress import ALLOWABLE_FRACTION, fibre_von_mises_squared
 from tensim.post.stats import summary_defaults
 from tensim.result import Result
@@ -527,4 +528,26 @@ def run_coupled(case: Case, progress: Progress | None = None, sink: Sink | None 
         raise RunError(
             _failure(model, status, steps, detail), time=t_fail, state=state, partial=result
         )
+    _check_inclination(model, result)
     return result
+
+
+def _check_inclination(model: CoupledModel, result: Result) -> None:
+    """Raise :class:`RunError` (the result kept, marked incomplete) when an imex run's riser
+    leaned at a flex joint beyond the inclination to which its implicit bending is stable for
+    this mesh and step (:func:`tensim.model.time_step.imex_inclination_limit`): past it the
+    finest elements' modes grow and the moments are not to be trusted."""
+    if model.case.solver.integrator != "imex":
+        return
+    limit = imex_inclination_limit(model.riser, model.dt)
+    angle = float(result.summary["flex_joint_angle_max"])
+    if angle > limit:
+        result.metadata["complete"] = False
+        raise RunError(
+            f"the riser leaned {math.degrees(angle):.1f} deg at a flex joint, beyond the "
+            f"{math.degrees(limit):.1f} deg to which the imex step's implicit bending is stable "
+            f"with {model.riser.n_elements} elements (shortest "
+            f"{model.riser.rest_length.min():.2f} m) at {model.dt:g} s: rerun with fewer or "
+            "longer top elements or solver.integrator=symplectic_euler",
+            partial=result,
+        )

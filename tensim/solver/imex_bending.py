@@ -9,19 +9,23 @@ implicit through a constant operator, that of the vertical riser::
     K_b = G^T diag(k) G,  C_b = G^T diag(c) G   (pentadiagonal; G from the rest lengths)
     F_b(r_mid, v_mid) ~ F_b(r_p, v_n) - A_b dv / H,   A_b = (H/2) C_b + (H^2/4) K_b
 
-applied as ``(1 + m) A_b`` on the lateral and ``m A_b`` on the vertical displacements
-(``m = BENDING_MARGIN``), so the step matrix of :mod:`tensim.solver.imex_axial` becomes
-``M + A_ax + A_b'``. The scheme is then the trapezoidal rule of the true bending stiffness
-``K`` with the mass raised to ``M + (H^2/4)(K' - K)``: stable when that is positive. The true
-tangent of a riser inclined by ``alpha`` is ``K_b`` times ``[[cos^2, -sin cos], [-sin cos,
-sin^2]](alpha)`` (less a stretch of order 1e-3), so ``K' - K`` is positive semi-definite for
-``(alpha^2 + m)(m - alpha^2) >= alpha^2``: up to ``alpha = 0.1`` rad with ``m = 0.1``
-(without the margin, the lateral-vertical coupling ``alpha K_b`` makes the fine elements'
-modes grow once ``alpha |K_b| H^2 / 4`` exceeds their mass). The margin acts only on the
-stiff, unresolved modes (a mass change ``m (H^2/4) K_b``): statics are exact, and the
-resolved lateral response is quasi-static against it. The step is no longer set by the
-shortest element. The top node's horizontal motion is prescribed: its known mid-step shift
-enters the right side (:func:`add_known_top_motion`).
+applied as ``(1 + m) A_b`` on the lateral and ``m A_b`` on the vertical displacements (``m =
+BENDING_MARGIN``), so the step matrix of :mod:`tensim.solver.imex_axial` becomes ``M + A_ax
++ A_b'``. The scheme is then the trapezoidal rule of the true bending stiffness ``K`` with
+the mass raised to ``M + (H^2/4)(K' - K)``: stable when that is positive. The true tangent
+of a riser inclined by ``alpha`` is ``K_b`` times ``[[cos^2, -sin cos], [-sin cos,
+sin^2]](alpha)`` (less a stretch of order 1e-3), so ``K' - K`` is ``K_b`` times ``[[m +
+sin^2, sin cos], [sin cos, m - sin^2]]``, whose eigenvalues are ``m +- sin(alpha)``:
+positive semi-definite while ``sin(alpha) <= m``, up to 14.5 deg with ``m = 0.25`` (without
+the margin, the lateral-vertical coupling ``alpha K_b`` makes the fine elements' modes grow
+once ``alpha |K_b| H^2 / 4`` exceeds their mass: a 480-element riser in a 1.5 m/s current,
+leaning 7.6 deg, did so at ``m = 0.1``). Where the step and mesh leave no other margin
+(``tensim.model.time_step.imex_inclination_limit``), a run whose riser leans further at a
+flex joint ends with an error. The margin acts only on the stiff, unresolved modes (a mass
+change ``m (H^2/4) K_b``): statics are exact, and the resolved lateral response is
+quasi-static against it. The step is no longer set by the shortest element. The top node's
+horizontal motion is prescribed: its known mid-step shift enters the right side
+(:func:`add_known_top_motion`).
 """
 
 from __future__ import annotations
@@ -29,8 +33,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-#: Margin of the implicit bending operator over ``K_b`` (module docstring) [-].
-BENDING_MARGIN = 0.1
+from tensim.model.time_step import BENDING_MARGIN
 
 
 def lateral_bending_bands(rest_length: np.ndarray, springs: np.ndarray) -> np.ndarray:

@@ -125,3 +125,22 @@ def test_n_minus_one_runs_with_lower_mean_tension(tmp_path, regular1_short):
     # riser then settles at a new static stroke, so the mean is about, not exactly, 2/3 of intact
     assert mean < 0.75 * intact["tension_mean"]
     assert mean > 0.6 * intact["tension_mean"]
+
+
+def test_imex_stops_a_riser_leaning_past_its_bending_stability(tmp_path):
+    """480 elements (1.1 m at the top and bottom) at the 20 ms step in a 3 m/s current: the
+    lower flex joint leans about 15 deg, past the 14.7 deg to which the implicit bending's
+    explicit remainder is stable for that mesh (sin(alpha) < 0.25 + 4 / (H omega_b)^2): the
+    run ends with exit 2 naming the angle and the way out, its file kept marked incomplete;
+    the shipped 60 elements in the same current lean as far and run (no limit at 9 m)."""
+    current = "environment.current={surface_speed: 3.0}"
+    result = invoke("regular1", tmp_path, current, "riser.n_elements=480")
+    assert result.exit_code == 2, result.output
+    assert re.search(r"leaned 1[4-9]\.\d deg at a flex joint, beyond the 14\.7 deg", result.output)
+    assert "symplectic_euler" in result.output
+    with h5py.File(tmp_path / "regular1.h5") as f:
+        assert not f.attrs["complete"]
+    coarse = invoke("regular1", tmp_path / "coarse", current)
+    assert coarse.exit_code == 0, coarse.output
+    angle = float(read_summary(tmp_path / "coarse" / "summary.csv")["flex_joint_angle_max"])
+    assert angle > 0.2  # leaning like the fine mesh, yet within the 60-element limit (any angle)
