@@ -68,7 +68,7 @@ MESH_XFAIL = {
     "riser_bending_moment_max": (
         "the largest bending moment sits 8-9 m below the pinned upper flex joint, where the "
         "curvature varies on the bending boundary layer sqrt(EI/T) = 4.9 m; the 9 m nodes "
-        "miss its peak: +5.5 % from 60 to 120 elements (28516 -> 30082 N m; 240: 30492, 480: "
+        "miss its peak: +5.5 % from 60 to 120 elements (28508 -> 30082 N m; 240: 30492, 480: "
         "30982, 960: 31016). A refined top zone converges it at the 20 ms step (bending "
         "implicit), but then the top-angle range shows the error of the 36 m middle elements "
         "that the 9 m top element cancels at 60 and 120; converging both takes some 250-300 "
