@@ -7,8 +7,9 @@
   same command run again: it resumes, re-running only the points without complete outputs,
   and under ``--quiet`` prints nothing (distributed's own INFO logging silenced too).
 
-Points are the prescribed-stroke case at 200 s (about 1 s of work each), long enough to
-be caught mid-run.
+Points are the prescribed-stroke case at 1000 s (its loop about 1 s, the point with its
+set-up and file 1.5-2 s), long enough to be caught mid-run on a fast host: at 200 s a point
+took under the 0.7 s the worker test waits before its kill, and no point was caught.
 """
 
 from __future__ import annotations
@@ -27,7 +28,8 @@ import pytest
 from tensim.io.hdf5 import is_complete, read_result
 from tensim.sweep import grid_points, run_sweep
 
-LONG = ["solver.duration=200", "output.transient=10", "output.dt=0.1"]
+DURATION = 1000.0  # [s] simulated per point
+LONG = [f"solver.duration={DURATION:g}", "output.transient=10", "output.dt=0.1"]
 
 
 def _rows(path: Path) -> list[dict[str, str]]:
@@ -100,10 +102,11 @@ def test_killed_worker_is_rescheduled_and_nothing_is_lost(tmp_path, cases_dir):
     assert rescheduled >= 2  # the killed point was rescheduled, not silently dropped
     _no_torn_files(out, rows)
     assert not list(out.glob("*.tmp"))
-    # every file holds the whole run (200 s), not a part of one
+    # every file holds the whole run, not a part of one
     for row in rows:
         result = read_result(out / f"{row['case']}.h5")
-        assert result.time[-1] == pytest.approx(200.0) and result.time.size == 2001
+        assert result.time[-1] == pytest.approx(DURATION)
+        assert result.time.size == round(DURATION / 0.1) + 1
 
 
 def test_killed_client_resumes_quietly(tmp_path, cases_dir):
