@@ -327,7 +327,7 @@ def axial_forces_into(
         l_j = math.sqrt(dx * dx + dz * dz)
         tx, tz = dx / l_j, dz / l_j
         stretch_rate = (vx[j + 1] - vx[j]) * tx + (vz[j + 1] - vz[j]) * tz
-        t_j = ea[j] * (l_j - rest_length[j]) / rest_length[j] + axial_damping[j] * stretch_rate
+        t_j = axial_tension(ea[j], rest_length[j], axial_damping[j], l_j, stretch_rate)
         tangent_x[j], tangent_z[j], length[j], tension[j] = tx, tz, l_j, t_j
         fx[j] += t_j * tx
         fz[j] += t_j * tz
@@ -482,7 +482,16 @@ def tension_of_element(
     dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
     length = math.sqrt(dx * dx + dz * dz)
     rate = ((vx[j + 1] - vx[j]) * dx + (vz[j + 1] - vz[j]) * dz) / length
-    return ea[j] * (length - rest_length[j]) / rest_length[j] + axial_damping[j] * rate
+    return axial_tension(ea[j], rest_length[j], axial_damping[j], length, rate)
+
+
+@njit(cache=True, error_model="numpy")
+def axial_tension(
+    ea: float, rest_length: float, damping: float, length: float, stretch_rate: float
+) -> float:
+    """Effective tension of one element [N]: ``EA (l - l0) / l0 + c dl/dt`` (length [m],
+    stretch rate [m/s])."""
+    return ea * (length - rest_length) / rest_length + damping * stretch_rate
 
 
 @njit(cache=True, error_model="numpy")
