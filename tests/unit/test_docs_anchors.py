@@ -2,8 +2,9 @@
 
 Every ``docs/<page>.md#<anchor>`` cited in ``tensim/``, ``tests/``, ``bench/``, ``tools/`` or
 ``cases/`` must be the GitHub slug of a heading of that page (lowercase, spaces to ``-``,
-punctuation other than ``-`` and ``_`` dropped); and no file may cite a specification
-section ("SPEC Sec. 7") or an issue number ("issue 6"), which nobody who clones can follow.
+punctuation other than ``-`` and ``_`` dropped); and no file may cite a section of the
+external specification or an issue number, which nobody who clones can follow (the two
+forms are the pattern ``FOREIGN`` below).
 """
 
 from __future__ import annotations
@@ -21,10 +22,6 @@ SUFFIXES = {".py", ".yaml", ".yml", ".toml", ".md", ".cfg", ".txt"}
 CITATION = re.compile(r"docs/([\w-]+\.md)#([\w-]+)")
 # "--values SPEC" is the sweep option's metavar (a value specification), not a citation.
 FOREIGN = re.compile(r"(?<!--values )\bSPEC\b|\b[Ii]ssues? #?\d+")
-
-#: Files of the coupled-kernel rewrite that still cite the specification: the lead replaces
-#: their citations (anchors suggested in the branch's notes) and then empties this list.
-FOREIGN_ALLOWED: set[str] = set()
 
 
 def github_slug(heading: str) -> str:
@@ -53,7 +50,7 @@ def _files() -> list[Path]:
         if path.is_file()
         and path.suffix in SUFFIXES
         and "__pycache__" not in path.parts
-        and path != Path(__file__).resolve()  # its docstring quotes the forbidden forms
+        and path != Path(__file__).resolve()  # its pattern spells the forbidden forms
     )
 
 
@@ -88,8 +85,4 @@ def test_no_spec_or_issue_citations(path: Path) -> None:
         for lineno, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1)
         if FOREIGN.search(line)
     ]
-    if rel in FOREIGN_ALLOWED:
-        if not found:
-            pytest.fail(f"{rel} cites no SPEC/issue any more: remove it from FOREIGN_ALLOWED")
-        pytest.xfail(f"{rel}: {len(found)} SPEC/issue citations left for the kernel rewrite")
     assert not found, "cite docs/<page>.md#<section> instead:\n" + "\n".join(found)
