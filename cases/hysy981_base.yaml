@@ -37,11 +37,12 @@ riser:
   density: 7850                # [kg/m3] Table 4
   youngs_modulus: 2.07e11      # [Pa] assumed (docs/theory.md#lumped-mass-model)
   internal_fluid_density: 1025 # [kg/m3] seawater (docs/theory.md#lumped-mass-model)
-  n_elements: 60
-  grading: graded              # 9 m elements in the top 100 m and at the wellhead, 36 m
-                               # between: resolves the bending boundary layer at the flex
-                               # joints (sqrt(EI/T) ~ 5 m); 25 m uniform elements under-read
-                               # the maximum bending moment by 60 % (tests/verification)
+  n_elements: 100
+  grading: graded              # 1.3 m elements in the top 15 m (the bending moment peaks
+                               # 8 m below the pinned flex joint, inside sqrt(EI/T) ~ 5 m),
+                               # 5 m at the wellhead, 21 m between (resolves the lateral
+                               # string waves): converged to 0.5 % on doubling
+                               # (docs/validation.md#stick-slip-and-convergence)
   top_mass: 30 t               # tension ring, assumed
   damping_ratio: 0.01          # 1 % at the first axial mode (docs/theory.md#damping)
   drag_coefficient: 1.2        # docs/theory.md#hydrodynamic-loads

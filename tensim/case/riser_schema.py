@@ -9,8 +9,8 @@ Example (defaults: paper Table 4, E = 207 GPa assumed)::
       density: 7850                  # [kg/m3] steel
       youngs_modulus: 2.07e11        # [Pa]
       internal_fluid_density: 1025   # [kg/m3] seawater (mud: e.g. 1500)
-      n_elements: 60
-      grading: graded                # graded (fine at the top 100 m and the flex joints) | uniform
+      n_elements: 100
+      grading: graded                # graded (fine at the top 15 m and the flex joints) | uniform
       top_mass: 30 t                 # tension ring and slip joint, assumed
       buoyancy: {outer_diameter: 1.2, density: 500, covered_length: 1000, distance_from_top: 150}
       yield_stress: 552 MPa          # API 5L X80 (80 ksi), assumed: the paper gives no grade
@@ -62,7 +62,7 @@ class RiserSection(StrictModel):
     density: Positive[Density] = 7850.0
     youngs_modulus: Positive[Pressure] = 2.07e11
     internal_fluid_density: Positive[Density] = 1025.0
-    n_elements: int = Field(60, ge=2, le=5000)
+    n_elements: int = Field(100, ge=2, le=5000)
     grading: Literal["graded", "uniform"] = "graded"
     wellhead_height: NonNegative[Length] = 0.0
     top_mass: NonNegative[Mass] = 30000.0

@@ -104,6 +104,7 @@ def build_riser(
         mass_per_length=mass_per_length,
         node_mass=node_mass,
         added_mass=np.zeros(arc.size),
+        mass_coupling=np.zeros(lengths.size),
         hydro_diameter=_lump_mean(diameter, lengths),
         hydro_length=np.zeros(arc.size),
         node_weight=np.zeros(arc.size),

@@ -3,8 +3,9 @@
 See ``docs/theory.md#time-step-rule``. Each integrator takes its step from the model only,
 never from ``output.dt``:
 
-- ``symplectic_euler`` (reference): 90 % of the explicit limit ``2 / omega_max`` of the
-  riser's highest axial mode (the axial dashpots are implicit);
+- ``symplectic_euler`` (reference): 90 % of the explicit limits of the riser's highest
+  axial mode ``2 / omega_max`` (the axial dashpots are implicit) and of its highest bending
+  mode with the bending dashpots explicit;
 - ``imex`` (default): the axial part and the bending springs' tangent are implicit and
   unconditionally stable, so the step is the accuracy step ``IMEX_ACCURACY_STEP`` (period
   error of the first axial mode ``(omega H)^2 / 12``: 0.04 % at 20 ms) whatever the mesh,
@@ -23,7 +24,7 @@ import numpy as np
 
 from tensim.case.schema import Case
 from tensim.errors import CaseError
-from tensim.physics.riser import RiserModel
+from tensim.physics.riser import RiserModel, lateral_mass_floor
 from tensim.physics.riser_statics import stable_time_step
 from tensim.physics.tensioner import Tensioner
 
@@ -65,9 +66,8 @@ def imex_inclination_limit(riser: RiserModel, h: float) -> float:
     (:func:`element_omega_bound`; the dashpots' smaller part is left out). 90 deg (any
     inclination) for coarse meshes, about ``asin(m)`` = 14.5 deg for 1 m elements at 20 ms."""
     omega, _ = element_omega_bound(
-        riser.rest_length, riser.bend_stiffness, riser.bend_damping, riser.node_mass,
-        riser.added_mass,
-    )  # fmt: skip
+        riser.rest_length, riser.bend_stiffness, riser.bend_damping, lateral_mass_floor(riser)
+    )
     if omega <= 0.0:
         return 0.5 * math.pi
     return math.asin(min(1.0, BENDING_MARGIN + 4.0 / (h * h * omega * omega)))
@@ -77,11 +77,15 @@ def coupled_time_step(case: Case, riser: RiserModel, tensioner: Tensioner) -> fl
     """The coupled step [s]: the automatic one, or the case's checked against the rule."""
     solver = case.solver
     if solver.integrator == "symplectic_euler":
-        limits = {"axial": SAFETY * stable_time_step(riser, implicit_damping=True)}
+        limits = {
+            "axial": SAFETY * stable_time_step(riser, implicit_damping=True),
+            "bending dashpots": SAFETY * explicit_bending_limit(riser),
+        }
         rule = (
-            f"{SAFETY:.0%} of the explicit limit 2/omega_max of the highest axial mode "
-            f"({riser.n_elements} elements, shortest {riser.rest_length.min():.2f} m; the "
-            "axial dashpots are implicit)"
+            f"{SAFETY:.0%} of the explicit limits of the highest axial mode, 2/omega_max "
+            f"({limits['axial']:.3g} s; the axial dashpots are implicit), and of the highest "
+            f"bending mode with its explicit dashpots ({limits['bending dashpots']:.3g} s); "
+            f"{riser.n_elements} elements, shortest {riser.rest_length.min():.2f} m"
         )
     else:
         limits = imex_limits(riser, tensioner)
@@ -102,6 +106,19 @@ def coupled_time_step(case: Case, riser: RiserModel, tensioner: Tensioner) -> fl
     return dt
 
 
+def explicit_bending_limit(riser: RiserModel) -> float:
+    """Stable step [s] of the highest bending mode with its Rayleigh dashpots explicit (the
+    reference scheme): ``(2 / w) (sqrt(1 + zeta^2) - zeta)`` at the bound ``w`` of
+    :func:`element_omega_bound` and its damping ratio ``zeta`` (about ``1 / (w zeta)`` when
+    overdamped: 0.1 ms for 1.3 m elements, against 0.33 ms for their axial limit)."""
+    omega, zeta = element_omega_bound(
+        riser.rest_length, riser.bend_stiffness, riser.bend_damping, lateral_mass_floor(riser)
+    )
+    if omega <= 0.0:
+        return math.inf
+    return 2.0 / omega * (math.sqrt(1.0 + zeta * zeta) - zeta)
+
+
 def fixed_time_step(case: Case) -> float:
     """The step [s] of a prescribed-stroke or platform-only run."""
     if case.solver.dt != "auto":
@@ -113,14 +130,14 @@ def element_omega_bound(
     rest_length: np.ndarray,
     bend_stiffness: np.ndarray,
     bend_damping: np.ndarray,
-    node_mass: np.ndarray,
-    added_mass: np.ndarray,
+    lateral_mass: np.ndarray,
 ) -> tuple[float, float]:
     """Upper bound on the highest lateral (bending) frequency [rad/s] and its damping ratio.
 
     Gershgorin bound of ``M^-1 K_b`` for the rotational springs ``k_i`` on the turning angles
     (``d theta_i / d x`` has entries ``1/l_{i-1}``, ``-(1/l_{i-1} + 1/l_i)``, ``1/l_i`` on
-    nodes i-1, i, i+1 for a near-vertical riser), lateral mass ``m + m_a`` at each node.
+    nodes i-1, i, i+1 for a near-vertical riser) over ``lateral_mass`` [kg] (N+1,), the lower
+    bound of each node's lateral mass (:func:`tensim.physics.riser.lateral_mass_floor`).
     The damping ratio is that of the bending dashpots at that frequency.
     """
     n = rest_length.size
@@ -137,7 +154,7 @@ def element_omega_bound(
         total = np.abs(grad).sum()
         rows += bend_stiffness[i] * np.abs(grad) * total
         rows_c += bend_damping[i] * np.abs(grad) * total
-    lateral = node_mass + added_mass
+    lateral = lateral_mass
     interior = slice(1, n)
     omega2 = rows[interior] / lateral[interior]
     i = int(np.argmax(omega2))

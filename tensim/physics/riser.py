@@ -29,7 +29,10 @@ the normal added mass kept on the left side; end tangents and flex-joint angles 
 :mod:`tensim.physics.riser_angles`. The model of a case's riser section is built by
 :func:`tensim.model.riser.build_riser`. Masses are lumped: each node carries half of each adjacent
 element (steel + internal fluid, which moves with the pipe, + modules); the top node also
-carries the tension ring ``top_mass``.
+carries the tension ring ``top_mass``. In the lateral direction the integrators add the
+higher-order coupling ``mass_coupling`` (:data:`CONSISTENT_SHARE` of the consistent mass,
+docs/theory.md#lateral-mass): the average of the lumped and consistent mass matrices, whose
+string-wave dispersion error is fourth order in the element length instead of second.
 """
 
 from __future__ import annotations
@@ -40,10 +43,19 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numba import njit
 
-GRADING_RATIO = 4.0  # coarsest / finest element of a graded mesh [-]
-TOP_ZONE = 100.0  # [m] refined zone below the tension ring (docs/theory.md#lumped-mass-model)
-BOTTOM_ZONE = 20.0  # [m] refined zone above the lower flex joint
-TRANSITION = 50.0  # [m] e-folding length of the grading outside the refined zones
+# Graded mesh (docs/theory.md#lumped-mass-model): element size ``f(s)`` times the middle
+# elements', ``f = min(1, a_t + d_t / G_t, a_b + d_b / G_b)`` with ``d`` the distance beyond
+# each end's fine zone.
+TOP_FINE_ZONE = 15.0  # [m] below the ring: the bending moment's peak, ~3 sqrt(EI/T) down
+TOP_FINEST = 1.0 / 16.0  # [-] size of the top elements over the middle ones
+TOP_TAPER = 120.0  # [m] G_t: the size grows by the middle size per G_t (~17 % per element)
+BOTTOM_FINE_ZONE = 20.0  # [m] above the lower flex joint
+BOTTOM_FINEST = 0.25  # [-]
+BOTTOM_TAPER = 120.0  # [m]
+#: Share of the consistent mass in the lateral mass matrix, ``M = (1 - a) M_lumped + a
+#: M_consistent`` [-]: 1/2 cancels the second-order dispersion error of either alone
+#: (docs/theory.md#lateral-mass).
+CONSISTENT_SHARE = 0.5
 
 
 @dataclass(frozen=True)
@@ -68,6 +80,7 @@ class RiserModel:
     mass_per_length: np.ndarray  # (N,) steel + contents + modules [kg/m]
     node_mass: np.ndarray  # (N+1,) lumped structural + contents (+ ring at the top) [kg]
     added_mass: np.ndarray  # (N+1,) normal added mass, wetted part [kg]
+    mass_coupling: np.ndarray  # (N,) lateral coupling b_j of element j's two nodes [kg]
     hydro_diameter: np.ndarray  # (N+1,) Morison diameter (modules where fitted) [m]
     hydro_length: np.ndarray  # (N+1,) wetted length lumped at the node [m]
     node_weight: np.ndarray  # (N+1,) submerged weight, downward positive [N]
@@ -102,19 +115,24 @@ class RiserModel:
 def element_lengths(length: float, n_elements: int, grading: str) -> np.ndarray:
     """Unstretched element lengths [m] from the wellhead up, summing to ``length``.
 
-    ``uniform``: equal. ``graded``: node density proportional to
-    ``1 + (r - 1) w(s)``, ``w = 1`` in the top ``TOP_ZONE`` and the bottom ``BOTTOM_ZONE``
-    and decaying as ``exp(-d / TRANSITION)`` with the distance ``d`` outside them, so the
-    finest elements (``r = GRADING_RATIO`` times finer than the middle) sit at the top and
-    at the lower flex joint and sizes change smoothly.
+    ``uniform``: equal. ``graded``: element size proportional to ``f(s) = min(1, a_t +
+    d_t / G_t, a_b + d_b / G_b)`` (node density ``1 / f``), ``d_t`` the distance below the
+    ring beyond ``TOP_FINE_ZONE``, ``d_b`` above the wellhead beyond ``BOTTOM_FINE_ZONE``:
+    the finest elements (``a_t`` = ``TOP_FINEST`` of the middle size) in the top zone, where
+    the bending moment peaks inside the boundary layer ``sqrt(EI/T)`` below the pinned flex
+    joint, sizes growing steadily (neighbours within 20 %) to the middle size, which
+    resolves the lateral string waves (docs/theory.md#lumped-mass-model).
     """
     if grading == "uniform":
         return np.full(n_elements, length / n_elements)
-    s = np.linspace(0.0, length, 20001)
-    from_top = np.maximum(length - s - TOP_ZONE, 0.0)
-    from_bottom = np.maximum(s - BOTTOM_ZONE, 0.0)
-    weight = np.maximum(np.exp(-from_top / TRANSITION), np.exp(-from_bottom / TRANSITION))
-    density = 1.0 + (GRADING_RATIO - 1.0) * weight
+    s = np.linspace(0.0, length, 30001)
+    from_top = np.maximum(length - s - TOP_FINE_ZONE, 0.0)
+    from_bottom = np.maximum(s - BOTTOM_FINE_ZONE, 0.0)
+    size = np.minimum(
+        1.0,
+        np.minimum(TOP_FINEST + from_top / TOP_TAPER, BOTTOM_FINEST + from_bottom / BOTTOM_TAPER),
+    )
+    density = 1.0 / size
     cumulative = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(s))])
     targets = np.linspace(0.0, cumulative[-1], n_elements + 1)
     nodes = np.interp(targets, cumulative, s)
@@ -174,12 +192,39 @@ def wetted(
     weight = _lump(model.mass_per_length * lengths * model.gravity)
     weight -= displaced_at_nodes * model.gravity
     weight[-1] += model.top_mass * model.gravity
+    lateral = model.mass_per_length * lengths + model.added_mass_coefficient * displaced * (
+        lower + upper
+    )
     return replace(
         model,
         node_weight=weight,
         added_mass=model.added_mass_coefficient * displaced_at_nodes,
+        mass_coupling=lateral_mass_coupling(lateral),
         hydro_length=_lump_shares(lengths, lower, upper),
     )
+
+
+def lateral_mass_coupling(element_mass: np.ndarray) -> np.ndarray:
+    """Coupling ``b_j = a m_j / 6`` [kg] of each element's lateral mass ``m_j`` [kg] (N,)
+    (steel, contents, modules and the wetted part's normal added mass).
+
+    Element ``j``'s lateral mass matrix ``(1 - a) (m_j / 2) I + a (m_j / 6) [[2, 1], [1, 2]]``
+    (``a`` = :data:`CONSISTENT_SHARE`) is the lumped ``(m_j / 2) I`` plus ``b_j [[-1, 1],
+    [1, -1]]``: the integrators add ``b_j`` between the two nodes and take it from both
+    diagonals, so each node's total (the lumped mass) is unchanged
+    (docs/theory.md#lateral-mass).
+    """
+    return CONSISTENT_SHARE * np.asarray(element_mass, dtype=float) / 6.0
+
+
+def lateral_mass_floor(model: RiserModel) -> np.ndarray:
+    """Lower bound of the lateral mass matrix's eigenvalues row by row [kg], (N+1,)
+    (Gershgorin): ``m_i + m_a,i - 2 (b_{i-1} + b_i)``, about 2/3 of the lumped lateral mass
+    (the highest mode's). For the explicit stability bounds of the lateral modes."""
+    floor = model.node_mass + model.added_mass
+    floor[:-1] -= 2.0 * model.mass_coupling
+    floor[1:] -= 2.0 * model.mass_coupling
+    return floor
 
 
 def _lump_shares(per_element: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:

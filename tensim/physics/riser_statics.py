@@ -24,7 +24,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tensim.physics.riser import RiserModel, element_tension, internal_forces
+from tensim.physics.riser import (
+    RiserModel,
+    element_tension,
+    internal_forces,
+    lateral_mass_floor,
+)
 from tensim.physics.riser_hydro import node_mass_matrices
 
 VERTICAL = math.pi / 2.0  # axis angle of a vertical wellhead / platform axis [rad]
@@ -77,8 +82,8 @@ def linearise(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Stiffness ``K = -dF/dq`` [N/m], damping ``C = -dF/dv`` [N s/m] and mass ``M`` [kg].
 
-    Interleaved (2(N+1))^2 matrices about the state (x, z) at rest; ``M`` is block-diagonal
-    with the node mass matrices (lumped + normal added mass).
+    Interleaved (2(N+1))^2 matrices about the state (x, z) at rest; ``M`` holds the node mass
+    matrices (lumped + normal added mass) and the lateral coupling of each element.
     """
     q = _interleave(x, z)
     v = np.zeros_like(q)
@@ -88,6 +93,12 @@ def linearise(
     import scipy.linalg  # imported where used: start-up (docs/validation.md#performance)
 
     mass = scipy.linalg.block_diag(*blocks)
+    for j, b in enumerate(model.mass_coupling):  # lateral coupling (docs/theory.md#lateral-mass)
+        a, c = 2 * j, 2 * j + 2
+        mass[a, a] -= b
+        mass[c, c] -= b
+        mass[a, c] += b
+        mass[c, a] += b
     return stiffness, damping, mass
 
 
@@ -133,8 +144,11 @@ def riser_statics(
     q = _static_guess(model, top_tension, top_x_offset)
     free = np.ones(q.size, dtype=bool)
     free[[0, 1, q.size - 2]] = False  # wellhead x, z; top x
-    scale_force = abs(top_tension)
     scale_length = float(model.arc_length[-1])
+    # force tolerance: 1e-9 of the top tension, or the rounding of the stiffest element's
+    # spring force at the riser's coordinates, whichever is larger (short, stiff elements)
+    spring = float(np.max(model.axial_stiffness / model.rest_length))
+    tolerance = max(1e-9 * abs(top_tension), 16.0 * np.finfo(float).eps * spring * scale_length)
     residual = _residual(model, q, top_tension)
     for _ in range(max_iterations):
         stiffness = _jacobian(model, q, np.zeros_like(q), wrt_velocity=False)
@@ -150,7 +164,7 @@ def riser_statics(
             factor *= 0.5
         q, residual = trial, trial_residual
         if (
-            np.max(np.abs(residual[free])) < 1e-9 * scale_force
+            np.max(np.abs(residual[free])) < tolerance
             and factor * np.max(np.abs(step)) < 1e-9 * scale_length
         ):
             x, z = q[0::2].copy(), q[1::2].copy()
@@ -224,7 +238,8 @@ def highest_frequency_bound(model: RiserModel) -> float:
     Axial rows: ``2 (k_{i-1} + k_i) / m_i`` with ``k_j = EA / l0_j`` (exact for a uniform
     chain's highest mode as N grows). Bending rows add, for each rotational spring ``k_b``
     at nodes i-1, i, i+1, ``2 k_b (1/l_a + 1/l_b)^2 / m_i`` (``l_a``, ``l_b`` the lengths
-    beside the spring). The geometric stiffness ``T / l`` is left out: it is
+    beside the spring), over the lateral mass's lower bound
+    (:func:`tensim.physics.riser.lateral_mass_floor`). The geometric stiffness ``T / l`` is left out: it is
     ``T / EA`` (about 0.15 %) of the axial term and acts on the other (lateral) rows.
     """
     axial = model.axial_stiffness / model.rest_length
@@ -236,10 +251,11 @@ def highest_frequency_bound(model: RiserModel) -> float:
     lever[:-1] += inverse
     lever[1:] += inverse
     bending = 2.0 * model.bend_stiffness * lever**2
-    rows += bending
-    rows[:-1] += bending[1:]
-    rows[1:] += bending[:-1]
-    return float(np.sqrt(np.max(rows / model.node_mass)))
+    lateral = bending.copy()
+    lateral[:-1] += bending[1:]
+    lateral[1:] += bending[:-1]
+    rows = rows / model.node_mass + lateral / lateral_mass_floor(model)
+    return float(np.sqrt(np.max(rows)))
 
 
 def stable_time_step(model: RiserModel, implicit_damping: bool = False) -> float:

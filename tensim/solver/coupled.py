@@ -85,6 +85,7 @@ def _arguments(model: CoupledModel, buffers: dict[str, np.ndarray]) -> tuple[Any
         rs.bend_damping,
         rs.added_mass,
         rs.node_mass,
+        rs.mass_coupling,
         rs.node_weight,
         rs.diameter,
         rs.wet_length,

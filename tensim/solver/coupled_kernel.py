@@ -38,7 +38,12 @@ from tensim.physics.tensioner_friction import static_friction_bound_raw
 from tensim.solver.coupled_platform import connection_loads_into
 from tensim.solver.cylinders import friction_parts, gas_force, gas_volume_lost
 from tensim.solver.euler_axial import implicit_axial_damping
-from tensim.solver.loop_statistics import accumulate_statistics, minmax
+from tensim.solver.loop_statistics import (
+    END_TENSION_HISTORY,
+    accumulate_statistics,
+    end_tension_extremes,
+    minmax,
+)
 from tensim.solver.loop_tables import interp_rows, radiation_step
 from tensim.solver.platform_kernel import _loads
 from tensim.solver.stick_slip import ring_step
@@ -149,6 +154,7 @@ def run_kernel(
     bend_damping,
     added_mass,
     node_mass,
+    mass_coupling,
     node_weight,
     diameter,
     wet_length,
@@ -213,6 +219,7 @@ def run_kernel(
     uhull = np.zeros((ufl.shape[1], 3))
     w_inv = np.zeros((nn, 2, 2))
     g_work = np.zeros((nn, 2))
+    end_history = np.zeros(END_TENSION_HISTORY)
     f_moor = np.zeros(6)
     f_hull = np.zeros(6)
     f_rad = np.zeros(6)
@@ -341,6 +348,7 @@ def run_kernel(
             for e in range(nn):
                 out_moment[j, e] = bend_stiffness[e] * theta[e]
             out_tension[j] = element_tension(rx, rz, vx, vz, rest_length, ea, axial_damping)
+        end_tension_extremes(stats, end_history, 0, top_t, bottom_t, step - 1 >= i_stats)
         if step >= i_stats:
             accumulate_statistics(
                 stats,
@@ -348,8 +356,6 @@ def run_kernel(
                 tension,
                 stroke,
                 rd,
-                top_t,
-                bottom_t,
                 moor_t,
                 flex_upper,
                 flex_lower,
@@ -391,16 +397,17 @@ def run_kernel(
             vz_old[i] = vz[i]
         for i in range(1, top):
             fz[i] -= node_weight[i]
+        gxp = x[0] + x[4] * cz - x[5] * cy + cx  # the top node follows the platform
+        gyp = x[1] + x[5] * cx - x[3] * cz + cy
+        new_top_x = d[0] * gxp + d[1] * gyp
         implicit_axial_damping(
-            vx, vz, rx, rz, fx, fz, dt, node_mass, added_mass, axial_damping, w_inv, g_work
-        )
+            vx, vz, rx, rz, fx, fz, dt, node_mass, added_mass, axial_damping,
+            mass_coupling, (new_top_x - rx[top]) / dt, w_inv, g_work,
+        )  # fmt: skip
         for i in range(1, top):
             rx[i] += dt * vx[i]
             rz[i] += dt * vz[i]
         # ---- top node: horizontal with the platform, vertical through the tensioner ----
-        gxp = x[0] + x[4] * cz - x[5] * cy + cx
-        gyp = x[1] + x[5] * cx - x[3] * cz + cy
-        new_top_x = d[0] * gxp + d[1] * gyp
         v_conn = v[2] + v[3] * cy - v[4] * cx
         hyd_force = 0.0
         for k in range(n_cyl):

@@ -73,6 +73,7 @@ def implicit_axial_solve(
     free_bottom,
     bend_stiffness,
     bend_damping,
+    mass_coupling,
 ):
     """Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
 
@@ -90,6 +91,8 @@ def implicit_axial_solve(
     then ``dvz[0]``, ``unit_z[0]`` are its entries. ``bend_stiffness``, ``bend_damping``
     (N+1, 3): the bands of the bending springs' lateral operators ``K_b`` [N/m] and ``C_b``
     [N s/m] (:mod:`tensim.solver.imex_bending`; zeros: the axial step alone).
+    ``mass_coupling`` (N,) [kg]: each element's lateral mass coupling ``b_j``
+    (:func:`tensim.physics.riser.lateral_mass_coupling`; zeros: lumped masses).
     """
     n = vx.size - 1
     _add_known_motion(
@@ -97,10 +100,15 @@ def implicit_axial_solve(
         rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
     )  # fmt: skip
     add_known_top_motion(h, bend_stiffness, bend_damping, vx[n], top_dx, top_dvx, rhs_x)
+    # the top node's prescribed horizontal velocity change through the mass: the coupling to
+    # the node below, and its own added mass's horizontal-vertical term
+    rhs_x[n - 1] -= mass_coupling[n - 1] * top_dvx if n >= 2 else 0.0
+    tx, tz = tangent_x[n - 1], tangent_z[n - 1]
+    rhs_z[n] += added_mass[n] * tx * tz / (tx * tx + tz * tz) * top_dvx
     first = 0 if free_bottom else 1
     _eliminate_forward(
         h, tangent_x, tangent_z, node_mass, added_mass, bend_stiffness, bend_damping,
-        rhs_x, rhs_z, work, first,
+        mass_coupling, rhs_x, rhs_z, work, first,
     )  # fmt: skip
     _substitute_back(work, first, dvx, dvz, unit_x, unit_z)
     dvx[0], unit_x[0] = 0.0, 0.0
@@ -179,11 +187,14 @@ def _bending_bands(i, n, h, bend_k, bend_c):
 
 @njit(cache=True, error_model="numpy")
 def _eliminate_forward(
-    h, tangent_x, tangent_z, node_mass, added_mass, bend_k, bend_c, rhs_x, rhs_z, work, first
+    h, tangent_x, tangent_z, node_mass, added_mass, bend_k, bend_c, coupling,
+    rhs_x, rhs_z, work, first,
 ):  # fmt: skip
     """Forward elimination over nodes ``first..N`` of the block-pentadiagonal system (2x2
-    blocks: masses with the normal added mass, the elements' ``S`` blocks in ``work``, and the
-    bending part ``A_b``, which couples node i to i+1 and i+2 with diagonal blocks).
+    blocks: masses with the normal added mass and the lateral coupling ``b_j`` of each
+    element (``coupling``, docs/theory.md#lateral-mass), the elements' ``S`` blocks in
+    ``work``, and the bending part ``A_b``, which couples node i to i+1 and i+2 with
+    diagonal blocks).
 
     Each node's row is reduced to ``y_i + P_i y_{i+1} + Q_i y_{i+2} = c_i``: ``work`` columns
     0-3 ``P``, 4-7 ``Q``, 8-9 ``c`` for the right side, 10-11 for the unit ring load; 12-14
@@ -196,12 +207,14 @@ def _eliminate_forward(
             i, n, tangent_x, tangent_z, node_mass, added_mass, work
         )
         bd, bl, bu, bl2, bu2 = _bending_bands(i, n, h, bend_k, bend_c)
-        d00 += bd
+        b_below = coupling[i - 1] if i > 0 else 0.0
+        b_above = coupling[i] if i < n else 0.0
+        d00 += bd - b_below - b_above
         d11 += vertical * bd
         d10 = d01
         # blocks S_{i,i-1}, S_{i,i+1} (2x2), S_{i,i-2} = diag(wl), S_{i,i+2} = diag(wu)
-        l00, l01, l10, l11 = -sb_xx + bl, -sb_xz, -sb_xz, -sb_zz + vertical * bl
-        u00, u01, u10, u11 = -sa_xx + bu, -sa_xz, -sa_xz, -sa_zz + vertical * bu
+        l00, l01, l10, l11 = -sb_xx + bl + b_below, -sb_xz, -sb_xz, -sb_zz + vertical * bl
+        u00, u01, u10, u11 = -sa_xx + bu + b_above, -sa_xz, -sa_xz, -sa_zz + vertical * bu
         wl0, wl1, wu0, wu1 = bl2, vertical * bl2, bu2, vertical * bu2
         b0, b1 = rhs_x[i], rhs_z[i]
         e0, e1 = 0.0, 1.0 if i == n else 0.0

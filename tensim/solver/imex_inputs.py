@@ -111,6 +111,7 @@ class Riser(NamedTuple):
     fluid_row0: float  # load-grid row of ``fluid[0]`` (0: a whole-run table)
     bend_band: np.ndarray  # (N+1, 3) bands of the lateral bending operator K_b [N/m]
     bend_damping_band: np.ndarray  # (N+1, 3) bands of C_b [N s/m]
+    mass_coupling: np.ndarray  # (N,) lateral higher-order mass coupling per element [kg]
 
 
 class Tensioner(NamedTuple):
@@ -168,11 +169,9 @@ class Work(NamedTuple):
     mz: np.ndarray
     vx_old: np.ndarray
     vz_old: np.ndarray
-    scratch_x: np.ndarray
-    scratch_z: np.ndarray
     theta: np.ndarray
     theta_rate: np.ndarray
-    theta_out: np.ndarray
+    theta_out: np.ndarray  # turning angles of the state at t (the loads take mid-step ones)
     theta_rate_out: np.ndarray
     tangent_x: np.ndarray
     tangent_z: np.ndarray
@@ -346,6 +345,7 @@ def riser_inputs(model: CoupledModel, probes: tuple[np.ndarray, np.ndarray]) -> 
         0.0,
         lateral_bending_bands(r.rest_length, r.bend_stiffness),
         lateral_bending_bands(r.rest_length, r.bend_damping),
+        r.mass_coupling,
     )
 
 
@@ -453,7 +453,7 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         return np.zeros(ne)
 
     return Work(  # type: ignore[call-arg]
-        *(node() for _ in range(16)),
+        *(node() for _ in range(14)),
         *(element() for _ in range(4)),
         *(node() for _ in range(6)),
         np.zeros((nn, 15)),

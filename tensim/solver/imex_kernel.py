@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from tensim.physics.riser import bending_forces_into
+from tensim.physics.riser import turning_angles_into
 from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_stress import fibre_von_mises_squared
 from tensim.physics.tensioner import end_stop_raw
@@ -53,7 +53,12 @@ from tensim.solver.cylinders import (
     same_cylinder,
 )
 from tensim.solver.imex_riser import axial_state, ring_update, slow_riser_loads
-from tensim.solver.loop_statistics import accumulate_statistics, minmax
+from tensim.solver.loop_statistics import (
+    END_TENSION_HISTORY,
+    accumulate_statistics,
+    end_tension_extremes,
+    minmax,
+)
 
 #: The loop entry is compiled without numba's reference counting: its arrays belong to the
 #: caller, nothing in the loop allocates, and the atomic increments and decrements of the
@@ -63,7 +68,8 @@ NO_REFCOUNT: dict[str, Any] = {"_nrt": False}
 # Scalars of the resumable state (``state.scalar``).
 TENSION, STROKE, RATE, HYD_FORCE, ANY_STUCK, N_EVENTS, N_STOP, IN_CONTACT = range(8)
 ONSET_TENSION, ONSET_TIME, LAST_STUCK_TENSION, TOP_TENSION, FRICTION = range(8, 13)
-N_SCALARS = 13
+END_HISTORY = 13  # the end tensions of the two previous steps (END_TENSION_HISTORY slots)
+N_SCALARS = END_HISTORY + END_TENSION_HISTORY
 # Statistics slots added by this integrator after the reference layout (``STATS``):
 # the largest |bending moment| [N m]; the square of the largest von Mises stress [Pa^2], its
 # element and time [s].
@@ -73,8 +79,20 @@ N_STATS = 39
 
 
 @njit(cache=True, error_model="numpy")
-def write_sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, bottom_t):
-    """Output sample j of the state at the start of the step."""
+def state_turning_angles(st, wk, top_axis):
+    """Turning angles of the state at t into ``wk.theta_out`` (and rates): the moments of
+    the samples, envelopes and probes. The loads take them at the predicted mid-step state
+    instead, whose ``r + (H/2) v`` would add the stiff modes' velocity to the moments of a
+    fine mesh (+12 % on the largest moment at 0.16 m elements)."""
+    turning_angles_into(
+        st.rx, st.rz, st.vx, st.vz, 0.5 * math.pi, top_axis, wk.theta_out, wk.theta_rate_out
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def write_sample(j, st, wk, rs, ten, out, rd, flex_upper, flex_lower, bottom_t):
+    """Output sample j of the state at the start of the step (its turning angles from
+    :func:`state_turning_angles` first)."""
     for k in range(6):
         out.platform[j, k] = st.x[k]
     es, fa, fb, fcp = 0.0, 0.0, 0.0, 0.0
@@ -106,21 +124,7 @@ def write_sample(j, st, wk, rs, ten, out, top_axis, rd, flex_upper, flex_lower, 
         out.mooring[j, m] = wk.moor_t[m]
     for e in range(wk.tension.size):
         out.tension[j, e] = wk.tension[e]
-    # moments of the state at t (not the mid-step state the loads use)
-    bending_forces_into(
-        st.rx,
-        st.rz,
-        st.vx,
-        st.vz,
-        rs.bend_stiffness,
-        rs.bend_damping,
-        0.5 * math.pi,
-        top_axis,
-        wk.scratch_x,
-        wk.scratch_z,
-        wk.theta_out,
-        wk.theta_rate_out,
-    )
+    # moments of the state at t (wk.theta_out, from _observe; the loads use mid-step ones)
     for e in range(st.rx.size):
         out.moment[j, e] = rs.bend_stiffness[e] * wk.theta_out[e]
 
@@ -136,8 +140,8 @@ def _series(i, st, wk, rs, out):
         out.probe_tension[i, p] = (1.0 - w) * _node_tension(wk.tension, a) + w * _node_tension(
             wk.tension, b
         )
-        moment_a = rs.bend_stiffness[a] * wk.theta[a]
-        moment_b = rs.bend_stiffness[b] * wk.theta[b]
+        moment_a = rs.bend_stiffness[a] * wk.theta_out[a]
+        moment_b = rs.bend_stiffness[b] * wk.theta_out[b]
         out.probe_moment[i, p] = (1.0 - w) * moment_a + w * moment_b
 
 
@@ -168,6 +172,8 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
         st.rx, st.rz, rs.rest_length, rs.bend_stiffness, wk.tension[top - 1], bottom_t, tilt
     )
     rd = st.x[2] + st.x[3] * cy - st.x[4] * cx + cz - st.rz[top]
+    if step % win.stride == 0 or step >= win.i_stats:
+        state_turning_angles(st, wk, 0.5 * math.pi - tilt)
     mid_tilt = tilt + 0.5 * h * (st.v[4] * d[0] - st.v[3] * d[1])
     slow_riser_loads(rs, st, wk, (step + 0.5) * h, h, 0.5 * math.pi - mid_tilt)
     if step % win.stride == 0:
@@ -178,12 +184,14 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
             rs,
             ten,
             out,
-            0.5 * math.pi - tilt,
             rd,
             flex_upper,
             flex_lower,
             bottom_t,
         )
+    end_tension_extremes(
+        out.stats, sc, END_HISTORY, sc[TOP_TENSION], bottom_t, step - 1 >= win.i_stats
+    )
     if step >= win.i_stats:
         stats = out.stats
         accumulate_statistics(
@@ -192,8 +200,6 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
             sc[TENSION],
             sc[STROKE],
             rd,
-            sc[TOP_TENSION],
-            bottom_t,
             wk.moor_t,
             flex_upper,
             flex_lower,
@@ -210,11 +216,11 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
 def _stress_envelope(stats, rs, wk, t):
     """Every-step envelopes of the bending moment and the von Mises stress of each element
     (at its more loaded end node; docs/theory.md#riser-stress)."""
-    moment_below = abs(rs.bend_stiffness[0] * wk.theta[0])
+    moment_below = abs(rs.bend_stiffness[0] * wk.theta_out[0])
     if moment_below > stats[STAT_MOMENT_MAX]:
         stats[STAT_MOMENT_MAX] = moment_below
     for e in range(wk.tension.size):
-        moment_above = abs(rs.bend_stiffness[e + 1] * wk.theta[e + 1])
+        moment_above = abs(rs.bend_stiffness[e + 1] * wk.theta_out[e + 1])
         if moment_above > stats[STAT_MOMENT_MAX]:
             stats[STAT_MOMENT_MAX] = moment_above
         moment = max(moment_below, moment_above)

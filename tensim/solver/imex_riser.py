@@ -141,6 +141,7 @@ def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
         free_bottom,
         rs.bend_band,
         rs.bend_damping_band,
+        rs.mass_coupling,
     )
 
 

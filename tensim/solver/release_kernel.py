@@ -54,6 +54,7 @@ from tensim.solver.imex_kernel import (
     STROKE,
     TENSION,
     TOP_TENSION,
+    state_turning_angles,
     write_sample,
 )
 from tensim.solver.imex_riser import axial_state, ring_update, slow_riser_loads
@@ -298,9 +299,8 @@ def _sample_release(j, rel, pl, rs, ten, st, wk, out, rsc, rout):
     _, flex_upper, flex_lower = flex_joint_angles(  # docs/theory.md#flex-joint-angles
         st.rx, st.rz, rs.rest_length, rs.bend_stiffness, wk.tension[top - 1], wk.tension[0], tilt
     )
-    write_sample(
-        j, st, wk, rs, ten, out, 0.5 * math.pi - tilt, rd, flex_upper, flex_lower, wk.tension[0]
-    )
+    state_turning_angles(st, wk, 0.5 * math.pi - tilt)
+    write_sample(j, st, wk, rs, ten, out, rd, flex_upper, flex_lower, wk.tension[0])
     row = rout[j]
     row[0], row[1] = st.rz[0] - rsc[Z_LATCH], st.vz[0]
     row[2] = rsc[AREA] if rel.has_valve else math.nan

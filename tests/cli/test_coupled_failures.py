@@ -99,7 +99,7 @@ def test_too_large_dt_is_bad_input(tmp_path):
     result = invoke("regular1", tmp_path, "solver.dt=0.01", "solver.integrator=symplectic_euler")
     assert result.exit_code == 1, result.output
     assert "solver.dt" in result.output
-    assert re.search(r"must be <= 0\.0023\d* s", result.output), result.output
+    assert re.search(r"must be <= 0\.000143\d* s", result.output), result.output
     assert "(got 0.01 s)" in result.output
     assert not (tmp_path / "regular1.h5").exists()
 
@@ -107,7 +107,7 @@ def test_too_large_dt_is_bad_input(tmp_path):
 def test_too_large_imex_dt_names_its_explicit_limits(tmp_path):
     result = invoke("regular1", tmp_path, "solver.dt=0.05")
     assert result.exit_code == 1, result.output
-    assert re.search(r"solver\.dt: must be <= 0\.026\d* s .*imex", result.output), result.output
+    assert re.search(r"solver\.dt: must be <= 0\.0255\d* s .*imex", result.output), result.output
     assert "end stop" in result.output and "(got 0.05 s)" in result.output
 
 
@@ -128,19 +128,19 @@ def test_n_minus_one_runs_with_lower_mean_tension(tmp_path, regular1_short):
 
 
 def test_imex_stops_a_riser_leaning_past_its_bending_stability(tmp_path):
-    """480 elements (1.1 m at the top and bottom) at the 20 ms step in a 3 m/s current: the
-    lower flex joint leans about 15 deg, past the 14.7 deg to which the implicit bending's
-    explicit remainder is stable for that mesh (sin(alpha) < 0.25 + 4 / (H omega_b)^2): the
-    run ends with exit 2 naming the angle and the way out, its file kept marked incomplete;
-    the shipped 60 elements in the same current lean as far and run (no limit at 9 m)."""
+    """480 elements (0.27 m at the top) at the 20 ms step in a 3 m/s current: the lower flex
+    joint leans about 15 deg, past the 14.5 deg to which the implicit bending's explicit
+    remainder is stable for that mesh (sin(alpha) < 0.25 + 4 / (H omega_b)^2): the run ends
+    with exit 2 naming the angle and the way out, its file kept marked incomplete; 30
+    elements (4.3 m at the top, limit 60 deg) in the same current lean as far and run."""
     current = "environment.current={surface_speed: 3.0}"
     result = invoke("regular1", tmp_path, current, "riser.n_elements=480")
     assert result.exit_code == 2, result.output
-    assert re.search(r"leaned 1[4-9]\.\d deg at a flex joint, beyond the 14\.7 deg", result.output)
+    assert re.search(r"leaned 1[4-9]\.\d deg at a flex joint, beyond the 14\.5 deg", result.output)
     assert "symplectic_euler" in result.output
     with h5py.File(tmp_path / "regular1.h5") as f:
         assert not f.attrs["complete"]
-    coarse = invoke("regular1", tmp_path / "coarse", current)
+    coarse = invoke("regular1", tmp_path / "coarse", current, "riser.n_elements=30")
     assert coarse.exit_code == 0, coarse.output
     angle = float(read_summary(tmp_path / "coarse" / "summary.csv")["flex_joint_angle_max"])
-    assert angle > 0.2  # leaning like the fine mesh, yet within the 60-element limit (any angle)
+    assert angle > 0.2  # leaning like the fine mesh, yet within the 30-element limit

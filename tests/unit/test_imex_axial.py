@@ -49,7 +49,7 @@ def _lateral_gradients(rest):
 
 
 def _dense_reference(
-    h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb
+    h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb, b
 ):
     n = rest.size
     dof = 2 * (n + 1)
@@ -77,6 +77,11 @@ def _dense_reference(
         M[2 * i : 2 * i + 2, 2 * i : 2 * i + 2] = mass[i] * np.eye(2) + added[i] * (
             np.eye(2) - np.outer(tn, tn)
         )
+    for j in range(n):  # lateral coupling of element j's nodes: b [[-1, 1], [1, -1]]
+        M[2 * j, 2 * j] -= b[j]
+        M[2 * j + 2, 2 * j + 2] -= b[j]
+        M[2 * j, 2 * j + 2] += b[j]
+        M[2 * j + 2, 2 * j] += b[j]
     grad = _lateral_gradients(rest)
     Kb, Cb = np.zeros((dof, dof)), np.zeros((dof, dof))
     for part, factor in ((0, 1.0 + BENDING_MARGIN), (1, BENDING_MARGIN)):  # lateral, vertical
@@ -91,7 +96,7 @@ def _dense_reference(
     dr0[0:2] = 0.0
     free = [k for k in range(2, dof) if k != top_x]
     S = M + 0.5 * h * (C + Cb) + 0.25 * h * h * (K + Kb)
-    rhs = h * f - 0.5 * h * (K @ dr0 + C @ dv0)
+    rhs = h * f - 0.5 * h * (K @ dr0 + C @ dv0) - M[:, top_x] * top_dvx
     # the bending loads in f are at the predicted mid-step state: the top node's known shift
     rhs -= h * (Kb[:, top_x] * 0.5 * (top_dx - h * vx[-1]) + Cb[:, top_x] * 0.5 * top_dvx)
     dv = np.zeros(dof)
@@ -103,9 +108,10 @@ def _dense_reference(
     return dv, unit
 
 
+@pytest.mark.parametrize("coupled_mass", [0.0, 1.0])
 @pytest.mark.parametrize("bending", [0.0, 1.0])
 @pytest.mark.parametrize("h", [0.001, 0.02])
-def test_block_solve_equals_dense_trapezoidal_step(h, bending):
+def test_block_solve_equals_dense_trapezoidal_step(h, bending, coupled_mass):
     x, z, vx, vz, rest, ea, c, mass, added = _chain()
     n = rest.size
     fx, fz = np.zeros(n + 1), np.zeros(n + 1)
@@ -117,8 +123,10 @@ def test_block_solve_equals_dense_trapezoidal_step(h, bending):
     top_dx, top_dvx = 0.01, 0.05
     kb = bending * np.random.default_rng(11).uniform(1e6, 3e7, n + 1)  # [N m/rad]
     cb = 0.01 * kb
+    # an element's coupling b = m_e / 12 is under a sixth of its nodes' lumped masses
+    b = coupled_mass * np.minimum(mass[:-1], mass[1:]) / 6.0
     dv_ref, unit_ref = _dense_reference(
-        h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb
+        h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb, b
     )
     rhs_x, rhs_z = h * force_x, h * force_z
     dvx, dvz, ux, uz = (np.zeros(n + 1) for _ in range(4))
@@ -146,6 +154,7 @@ def test_block_solve_equals_dense_trapezoidal_step(h, bending):
         False,
         lateral_bending_bands(rest, kb),
         lateral_bending_bands(rest, cb),
+        b,
     )
     scale = np.abs(dv_ref).max()
     assert np.abs(dvx - dv_ref[0::2]).max() < 1e-10 * scale

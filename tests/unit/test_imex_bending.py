@@ -83,7 +83,7 @@ def _run(duration: float):
         dvx, dvz, ux, uz = out[:4]
         implicit_axial_solve(
             H, vx, vz, *e, EA / rest, zero_e, mass, zero_n, rhs_x, rhs_z, 0.0, 0.0,
-            dvx, dvz, ux, uz, work, False, stiffness_band, damping_band,
+            dvx, dvz, ux, uz, work, False, stiffness_band, damping_band, zero_e,
         )  # fmt: skip
         x += H * (vx + 0.5 * dvx)
         z[1:] += H * (vz[1:] + 0.5 * dvz[1:])

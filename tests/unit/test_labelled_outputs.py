@@ -85,7 +85,7 @@ def test_unknown_coordinates_fall_back_to_numbers():
 def test_coupled_result_is_labelled(tmp_path, regular1_short):
     path = write_result(regular1_short, tmp_path / "regular1.h5")
     with xr.open_dataset(path, group="regular1", engine="h5netcdf") as ds:
-        assert ds.sizes["element"] == 60 and ds.sizes["node"] == 61
+        assert ds.sizes["element"] == 100 and ds.sizes["node"] == 101
         assert float(ds["node"][0]) == 0.0 and float(ds["node"][-1]) == pytest.approx(1500.0)
         assert ds["riser_effective_tension"].dims == ("time", "element")
         z = ds["node_z"].values

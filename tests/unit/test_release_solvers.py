@@ -42,7 +42,8 @@ def _solve(a: dict[str, np.ndarray], free: bool, h: float = 0.01) -> tuple:
     rest = (a["ea"] / a["rest"], a["c"], a["mass"], a["added"], rhs_x, rhs_z, 0.01, 0.02)
     out = (dvx, dvz, ux, uz, work)
     bending = lateral_bending_bands(a["rest"], np.full(n1, 3.0e7))
-    w = implicit_axial_solve(*args, *rest, *out, free, bending, 0.01 * bending)
+    coupling = np.minimum(a["mass"][:-1], a["mass"][1:]) / 6.0
+    w = implicit_axial_solve(*args, *rest, *out, free, bending, 0.01 * bending, coupling)
     return w, dvx, dvz, uz, rhs_z, ux
 
 

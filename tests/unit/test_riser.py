@@ -12,7 +12,10 @@ from pydantic import ValidationError
 from tensim.case.riser_schema import RiserSection
 from tensim.model.riser import build_riser
 from tensim.physics.riser import (
-    GRADING_RATIO,
+    BOTTOM_FINE_ZONE,
+    BOTTOM_FINEST,
+    TOP_FINE_ZONE,
+    TOP_FINEST,
     bending_moment,
     element_lengths,
     riser_internal_forces,
@@ -76,19 +79,27 @@ def test_schema_accepts_unit_strings() -> None:
 
 @pytest.mark.parametrize("grading", ["graded", "uniform"])
 def test_element_lengths_cover_the_riser(grading) -> None:
-    lengths = element_lengths(1500.0, 60, grading)
-    assert lengths.size == 60
+    lengths = element_lengths(1500.0, 100, grading)
+    assert lengths.size == 100
     assert lengths.sum() == pytest.approx(1500.0, rel=1e-14)
     assert np.all(np.abs(np.diff(np.log(lengths))) < 0.2)  # smooth: neighbours within 22 %
 
 
 def test_graded_mesh_is_fine_at_the_top_and_the_lower_flex_joint() -> None:
-    lengths = element_lengths(1500.0, 60, "graded")
-    middle = np.cumsum(lengths) - 0.5 * lengths
-    top = lengths[middle > 1400.0]
-    assert top.max() < 1.01 * lengths.min()
-    assert lengths[0] < 1.01 * lengths.min()
-    assert lengths.max() / lengths.min() == pytest.approx(GRADING_RATIO, rel=0.02)
+    """The size ratios of the rule: top zone at TOP_FINEST of the middle size, the lower flex
+    joint's zone at BOTTOM_FINEST (docs/theory.md#lumped-mass-model)."""
+    lengths = element_lengths(1500.0, 100, "graded")
+    upper = np.cumsum(lengths)
+    lower = upper - lengths
+    top = lengths[lower > 1500.0 - TOP_FINE_ZONE]
+    bottom = lengths[upper < BOTTOM_FINE_ZONE]
+    middle = lengths.max()
+    assert top.size >= 10
+    assert np.ptp(top) < 1e-3 * top.min() and top.min() == pytest.approx(lengths.min())
+    assert top.min() / middle == pytest.approx(TOP_FINEST, rel=0.01)
+    assert bottom.size >= 3
+    assert bottom.max() / middle == pytest.approx(BOTTOM_FINEST, rel=0.01)
+    assert np.sum(lengths > 0.99 * middle) > 40  # a uniform middle section
 
 
 def test_masses_and_weights() -> None:

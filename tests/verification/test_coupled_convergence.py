@@ -5,11 +5,14 @@ See ``docs/theory.md#coupled-integrator`` and
 statistics over 200-300 s (steady: ``transient_drift`` below 1e-3 in every run, asserted).
 
 - step: the imex default (``solver.dt: auto``, 20 ms) against half its step (10 ms);
-- mesh: 120 against 60 graded elements (4.5 m against 9 m at the top; both at the automatic
-  20 ms: the bending is implicit, so the step does not follow the shortest element);
+- mesh: 200 against the shipped 100 graded elements (0.65 m against 1.3 m at the top, 10 m
+  against 21 m in the middle; both at the automatic 20 ms: the bending is implicit, so the
+  step does not follow the shortest element);
 - scheme: the imex default against the reference ``symplectic_euler`` at its own automatic
-  step (2.33 ms), itself shown converged by halving that step.
-Tolerance 0.5 % throughout.
+  step (0.143 ms, set by the explicit bending dashpots of the 1.3 m elements), itself shown
+  converged by halving that step.
+Tolerance 0.5 % throughout. The reference at half its step (about 95 s) runs with the slow
+tests (``make test-all``).
 """
 
 from __future__ import annotations
@@ -26,9 +29,9 @@ REFERENCE = "solver.integrator=symplectic_euler"
 RUNS = {
     "imex": SHORT,
     "imex_half_dt": (*SHORT, "solver.dt=0.01"),
-    "imex_double_elements": (*SHORT, "riser.n_elements=120"),
+    "imex_double_elements": (*SHORT, "riser.n_elements=200"),
     "reference": (*SHORT, REFERENCE),
-    "reference_half_dt": (*SHORT, REFERENCE, "solver.dt=0.0011627906976744186"),
+    "reference_half_dt": (*SHORT, REFERENCE, f"solver.dt={0.1 / 1396!r}"),
 }
 
 
@@ -64,20 +67,13 @@ def _check(name, reference, quantity, record_property):
     assert abs(value) < TOLERANCE
 
 
-MESH_XFAIL = {
-    "riser_bending_moment_max": (
-        "the largest bending moment sits 8-9 m below the pinned upper flex joint, where the "
-        "curvature varies on the bending boundary layer sqrt(EI/T) = 4.9 m; the 9 m nodes "
-        "miss its peak: +5.5 % from 60 to 120 elements (28508 -> 30082 N m; 240: 30492, 480: "
-        "30982, 960: 31016). A refined top zone converges it at the 20 ms step (bending "
-        "implicit), but then the top-angle range shows the error of the 36 m middle elements "
-        "that the 9 m top element cancels at 60 and 120; converging both takes some 250-300 "
-        "elements, below 1000x real time (docs/validation.md#stick-slip-and-convergence)"
-    ),
-}
+# The reference at half its step takes about 95 s of the suite: with the slow tests.
+SLOW_RUNS = ("reference_half_dt",)
 
 
-@pytest.mark.parametrize("name", list(RUNS))
+@pytest.mark.parametrize(
+    "name", [pytest.param(n, marks=pytest.mark.slow) if n in SLOW_RUNS else n for n in RUNS]
+)
 def test_window_is_steady(name):
     assert coupled_run("regular1", *RUNS[name]).summary["transient_drift"] < 1e-3
 
@@ -85,16 +81,19 @@ def test_window_is_steady(name):
 def test_automatic_steps():
     assert coupled_run("regular1", *RUNS["imex"]).summary["solver_dt"] == pytest.approx(0.02)
     step = coupled_run("regular1", *RUNS["reference"]).summary["solver_dt"]
-    assert step == pytest.approx(0.1 / 43)  # 90 % of the axial limit 2.64 ms, on the 0.1 s grid
+    assert step == pytest.approx(0.1 / 698)  # 90 % of the bending dashpots' 0.159 ms, on grid
 
 
 def test_reference_scheme_refuses_a_step_above_its_limit():
-    """The reference's stability rule refuses 2 ms for 120 elements and names the limit."""
+    """The reference's stability rule refuses 0.2 ms for the shipped mesh and names the
+    limit: the explicit bending dashpots of the 1.3 m top elements (0.143 ms), below the
+    axial limit (0.33 ms)."""
     case = tensim.load_case(
-        CASES / "regular1.yaml",
-        overrides=[*SHORT, REFERENCE, "solver.dt=0.002", "riser.n_elements=120"],
+        CASES / "regular1.yaml", overrides=[*SHORT, REFERENCE, "solver.dt=0.0002"]
     )
-    with pytest.raises(CaseError, match=r"solver\.dt: must be <= 0\.0011\d* s .*120 elements"):
+    with pytest.raises(
+        CaseError, match=r"solver\.dt: must be <= 0\.000143\d* s .*dashpots \(0\.000143 s\)"
+    ):
         tensim.run(case)
 
 
@@ -112,6 +111,7 @@ ALL = (
 )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("quantity", ALL)
 def test_reference_is_converged_in_its_step(quantity, record_property):
     _check("reference_half_dt", "reference", quantity, record_property)
@@ -127,14 +127,6 @@ def test_halving_the_imex_step(quantity, record_property):
     _check("imex_half_dt", "imex", quantity, record_property)
 
 
-@pytest.mark.parametrize(
-    "quantity",
-    [
-        pytest.param(q, marks=pytest.mark.xfail(strict=True, reason=MESH_XFAIL[q]))
-        if q in MESH_XFAIL
-        else q
-        for q in ALL
-    ],
-)
+@pytest.mark.parametrize("quantity", ALL)
 def test_doubling_elements(quantity, record_property):
     _check("imex_double_elements", "imex", quantity, record_property)

@@ -54,6 +54,7 @@ def test_compiled_and_plain_python_kernels_agree(cases_dir):
         case = tensim.load_case(
             cases_dir / "regular1.yaml",
             [
+                "riser.n_elements=20",  # the plain path is slow: 6.5 m top elements, 1.7 ms limit
                 "solver.duration=2.5",
                 "output.transient=0",
                 "output.dt=0.0625",
