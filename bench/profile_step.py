@@ -55,7 +55,7 @@ def _parts():
     from tensim.solver.coupled_platform import platform_step
     from tensim.solver.imex_axial import implicit_axial_solve
     from tensim.solver.imex_riser import ring_update, slow_riser_loads
-    from tensim.solver.loop_statistics import accumulate_statistics
+    from tensim.solver.loop_statistics import accumulate_statistics, end_tension_extremes
     from tensim.solver.loop_tables import interp_2d, interp_3d, modal_radiation_step
     from tensim.solver.platform_kernel import _loads_into
 
@@ -139,7 +139,7 @@ def _parts():
                 h, st.vx, st.vz, wk.tangent_x, wk.tangent_z, wk.length, wk.tension,
                 rs.axial_spring, rs.axial_damping, rs.node_mass, rs.added_mass, wk.rhs_x,
                 wk.rhs_z, 0.0, 0.0, wk.dvx, wk.dvz, wk.unit_x, wk.unit_z, wk.thomas, False,
-                rs.bend_band, rs.bend_damping_band,
+                rs.bend_band, rs.bend_damping_band, rs.mass_coupling,
             )  # fmt: skip
 
     @njit
@@ -157,14 +157,13 @@ def _parts():
     @njit
     def statistics(n, step, win, rs, ten, st, wk, out):
         for _ in range(n):
+            end_tension_extremes(out.stats, st.scalar, k.END_HISTORY, 6e6, 5e6, True)
             accumulate_statistics(
-                out.stats, True, 6e6, -3.0, 6.3, 6e6, 5e6, wk.moor_t, 0.01, 0.01, 0.01,
+                out.stats, True, 6e6, -3.0, 6.3, wk.moor_t, 0.01, 0.01, 0.01,
                 st.stuck_cyl, ten.active, ten.n_active,
             )  # fmt: skip
-            for e in range(st.rx.size):
-                moment = abs(rs.bend_stiffness[e] * wk.theta[e])
-                if moment > out.stats[k.STAT_MOMENT_MAX]:
-                    out.stats[k.STAT_MOMENT_MAX] = moment
+            k.state_turning_angles(st, wk, 0.5 * math.pi)
+            k._stress_envelope(out.stats, rs, wk, 1.0)
             k._series(0, st, wk, rs, out)
             k._energy(out.stats, st, wk, rs, h=0.02)
             k._end_stop_events(out.stats, st, ten, out, 1.0)
@@ -172,7 +171,7 @@ def _parts():
     @njit
     def sample(n, st, wk, rs, ten, out):
         for _ in range(n):
-            k.write_sample(0, st, wk, rs, ten, out, 0.5 * math.pi, 6.3, 0.0, 0.0, 5e6)
+            k.write_sample(0, st, wk, rs, ten, out, 6.3, 0.0, 0.0, 5e6)
 
     return locals()
 
@@ -215,7 +214,7 @@ def _part_times(p, step, win, pl, mo, rs, ten, st, wk, out, h) -> list[tuple[str
     tens = _time(p["tensioner"], step, win, pl, ten, st, saved, wk, out) - restore
     rows.append(("tensioner state (strokes, gas, events)", tens))
     stats = _time(p["statistics"], 0, win, rs, ten, st, wk, out)
-    rows.append(("statistics, energy, series", stats))
+    rows.append(("statistics, stress envelopes, energy, series", stats))
     sample = _time(p["sample"], st, wk, rs, ten, out) / win.stride
     rows.append((f"output sample (1 in {win.stride} steps)", sample))
     slow = _time(p["slow"], rs, st, wk, t, h)

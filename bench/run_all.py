@@ -34,6 +34,10 @@ def bench_prescribed_stroke() -> str:
 
 
 SCHEMES = {"imex (new)": [], "symplectic_euler (old)": ["solver.integrator=symplectic_euler"]}
+#: The old scheme's step on the shipped mesh is 0.143 ms (its explicit bending dashpots), so it
+#: runs 200 s of each case (a rate per simulated second, as the new scheme's): 1000 s would
+#: take about 2.5 minutes a run, the 3-hour sea about 30.
+OLD_SPAN = ["solver.duration=200", "output.transient=100"]
 THREE_HOURS = ["solver.duration=10800", "output.transient=1000"]
 _PEAK = (
     "import atexit, resource, runpy, sys; "
@@ -83,17 +87,19 @@ def bench_schemes(case: str, overrides: list[str], label: str, repeats: int = 2)
     run that fills the JIT and model caches)."""
     lines = [f"{label}:"]
     for scheme, extra in SCHEMES.items():
-        settings = [*overrides, *extra]
-        if repeats > 1:
+        old = bool(extra)
+        settings = [*overrides, *extra, *(OLD_SPAN if old else [])]
+        if repeats > 1 and not old:
             _cli_run(case, settings)  # warm: JIT cache, model caches
-        runs = [_cli_run(case, settings) for _ in range(repeats)]
+        runs = [_cli_run(case, settings) for _ in range(1 if old else repeats)]
         row, wall, peak = min(runs, key=lambda r: float(r[0]["wall_time"]))
         loop = float(row["wall_time"])
         simulated = float(row["simulated_time"])
         lines.append(
             f"  {scheme:24s} loop {float(row['realtime_factor']):7.0f}x real time, "
             f"{1e6 * loop / simulated:8.0f} us per simulated s, process {wall:7.2f} s, "
-            f"peak {peak:5.0f} MiB (dt {float(row['solver_dt']) * 1e3:.2f} ms)"
+            f"peak {peak:5.0f} MiB (dt {float(row['solver_dt']) * 1e3:.3f} ms"
+            f"{', 200 s simulated' if old else ''})"
         )
     return lines
 

@@ -49,7 +49,7 @@ CONVERGENCE = {  # the default integrator at its automatic step (20 ms), the ste
     # and the riser elements doubled at the automatic step
     "base": QUICK,
     "half_dt": (*QUICK, "solver.dt=0.01"),
-    "double_elements": (*QUICK, "riser.n_elements=120"),
+    "double_elements": (*QUICK, "riser.n_elements=200"),
 }
 Runner = Callable[..., Result]  # runner(case_name, *overrides) -> Result
 
@@ -234,10 +234,9 @@ def convergence_section(run: Runner) -> list[str]:
     return [
         "## Convergence (regular waves 1, hysteretic, 300 s, statistics over 200-300 s)",
         "",
-        "dt 2 ms against 1 ms (60 graded elements); 120 against 60 graded elements, both at "
-        "1 ms (the stability rule refuses 2 ms for 120 elements). Target: changes < 0.5 %; the "
-        "top-angle range on the finer mesh is a known miss (the top element's chord angle "
-        "converges with the element length, docs/theory.md).",
+        "The default imex step (20 ms) against 10 ms, and the shipped 100 graded elements (1.3 m "
+        "at the top, 21 m in the middle) against 200, both at 20 ms (the bending is implicit). "
+        "Target: changes < 0.5 % (docs/validation.md#stick-slip-and-convergence).",
         "",
         *table(convergence_rows(results)),
     ]

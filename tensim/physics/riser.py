@@ -292,8 +292,31 @@ def axial_bar_mode(
 
 @njit(cache=True, error_model="numpy")
 def _wrap(angle: float) -> float:
-    """Angle wrapped to (-pi, pi] [rad]."""
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+    """Angle wrapped to [-pi, pi) [rad]."""
+    while angle >= math.pi:
+        angle -= 2.0 * math.pi
+    while angle < -math.pi:
+        angle += 2.0 * math.pi
+    return angle
+
+
+@njit(cache=True, error_model="numpy")
+def _turn(cross: float, dot: float) -> float:
+    """``atan2(cross, dot)`` [rad]: the angle from one element to the next. For ``|cross| <=
+    0.1 dot`` (a turn under 5.7 deg, every interior node of a riser) by the series of
+    ``atan(r)``, ``r = cross / dot``, to ``r^15`` (the first term left out, ``r^17 / 17``, is
+    below 1e-18 of ``r``), which is several times faster than ``atan2``."""
+    if dot > 0.0 and abs(cross) <= 0.1 * dot:
+        r = cross / dot
+        q = r * r
+        series = 1.0 / 13.0 - q / 15.0
+        series = 1.0 / 11.0 - q * series
+        series = 1.0 / 9.0 - q * series
+        series = 1.0 / 7.0 - q * series
+        series = 1.0 / 5.0 - q * series
+        series = 1.0 / 3.0 - q * series
+        return r * (1.0 - q * series)
+    return math.atan2(cross, dot)
 
 
 @njit(cache=True, error_model="numpy")
@@ -307,21 +330,28 @@ def turning_angles_into(
     theta: np.ndarray,
     rate: np.ndarray,
 ) -> None:
-    """:func:`turning_angles` written into ``theta`` and ``rate`` (N+1,) (no allocation)."""
+    """:func:`turning_angles` written into ``theta`` and ``rate`` (N+1,) (no allocation).
+
+    Interior nodes: ``theta_i = atan2(d_{i-1} x d_i, d_{i-1} . d_i)`` of the element vectors
+    ``d`` (:func:`_turn`), equal to ``phi_i - phi_{i-1}`` wrapped; the ends against the axes.
+    """
     n = x.size - 1
-    previous = bottom_axis
-    previous_rate = 0.0
+    last_dx, last_dz, last_rate = 0.0, 0.0, 0.0
     for j in range(n + 1):
         if j < n:
             dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
             dvx, dvz = vx[j + 1] - vx[j], vz[j + 1] - vz[j]
-            phi = math.atan2(dz, dx)
             phi_rate = (dx * dvz - dz * dvx) / (dx * dx + dz * dz)
         else:
-            phi, phi_rate = top_axis, 0.0
-        theta[j] = _wrap(phi - previous)
-        rate[j] = phi_rate - previous_rate
-        previous, previous_rate = phi, phi_rate
+            dx, dz, phi_rate = 0.0, 0.0, 0.0
+        if j == 0:
+            theta[j] = _wrap(math.atan2(dz, dx) - bottom_axis)
+        elif j == n:
+            theta[j] = _wrap(top_axis - math.atan2(last_dz, last_dx))
+        else:
+            theta[j] = _turn(last_dx * dz - last_dz * dx, last_dx * dx + last_dz * dz)
+        rate[j] = phi_rate - last_rate
+        last_dx, last_dz, last_rate = dx, dz, phi_rate
 
 
 @njit(cache=True, error_model="numpy")

@@ -125,17 +125,17 @@ def hydro_loads_into(
     :func:`node_tangents`; the per-node Morison load of :func:`morison_point`.
     """
     n = x.size - 1
+    below_x, below_z = 0.0, 0.0  # unit vector of the element below node i
     for i in range(n + 1):
+        above_x, above_z = 0.0, 0.0
+        if i < n:
+            dx, dz = x[i + 1] - x[i], z[i + 1] - z[i]
+            length = math.sqrt(dx * dx + dz * dz)
+            above_x, above_z = dx / length, dz / length
+        tx, tz = below_x + above_x, below_z + above_z
+        below_x, below_z = above_x, above_z
         if wet_length[i] <= 0.0:
             continue
-        tx = 0.0
-        tz = 0.0
-        for j in (i - 1, i):
-            if 0 <= j < n:
-                dx, dz = x[j + 1] - x[j], z[j + 1] - z[j]
-                length = math.sqrt(dx * dx + dz * dz)
-                tx += dx / length
-                tz += dz / length
         norm = math.sqrt(tx * tx + tz * tz)
         gx, gz = _morison_point(
             fluid[i, 0],

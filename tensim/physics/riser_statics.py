@@ -239,8 +239,9 @@ def highest_frequency_bound(model: RiserModel) -> float:
     chain's highest mode as N grows). Bending rows add, for each rotational spring ``k_b``
     at nodes i-1, i, i+1, ``2 k_b (1/l_a + 1/l_b)^2 / m_i`` (``l_a``, ``l_b`` the lengths
     beside the spring), over the lateral mass's lower bound
-    (:func:`tensim.physics.riser.lateral_mass_floor`). The geometric stiffness ``T / l`` is left out: it is
-    ``T / EA`` (about 0.15 %) of the axial term and acts on the other (lateral) rows.
+    (:func:`tensim.physics.riser.lateral_mass_floor`). The geometric stiffness ``T / l`` is
+    left out: it is ``T / EA`` (about 0.15 %) of the axial term and acts on the other
+    (lateral) rows.
     """
     axial = model.axial_stiffness / model.rest_length
     rows = np.zeros(model.node_mass.size)

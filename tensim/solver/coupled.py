@@ -179,6 +179,8 @@ def simulate_imex(
     )
     function = imex_kernel.run_imex if compiled else imex_kernel.run_imex.py_func
     step, status, detail = 0, kernel.OK, 0.0
+    if compiled:  # load the compiled loop from numba's cache before the clock starts
+        function(*args, 0, 0)
     started = wallclock.perf_counter()
     outside = 0.0  # kinematics tables and streamed samples: not the time loop's
     try:

@@ -197,8 +197,9 @@ def _eliminate_forward(
     diagonal blocks).
 
     Each node's row is reduced to ``y_i + P_i y_{i+1} + Q_i y_{i+2} = c_i``: ``work`` columns
-    0-3 ``P``, 4-7 ``Q``, 8-9 ``c`` for the right side, 10-11 for the unit ring load; 12-14
-    hold the elements' ``S`` blocks on entry.
+    0-3 ``P``, 4-7 ``Q``, 8-9 ``c`` for the right side, 10-11 for the unit ring load (zero
+    but at node N, as the load is: nothing to eliminate); 12-14 hold the elements' ``S``
+    blocks on entry.
     """
     n = node_mass.size - 1
     vertical = BENDING_MARGIN / (1.0 + BENDING_MARGIN)
@@ -217,7 +218,6 @@ def _eliminate_forward(
         u00, u01, u10, u11 = -sa_xx + bu + b_above, -sa_xz, -sa_xz, -sa_zz + vertical * bu
         wl0, wl1, wu0, wu1 = bl2, vertical * bl2, bu2, vertical * bu2
         b0, b1 = rhs_x[i], rhs_z[i]
-        e0, e1 = 0.0, 1.0 if i == n else 0.0
         if i == n or i == 0:  # horizontal motion prescribed: trivial row and column
             d00, d01, d10 = 1.0, 0.0, 0.0
             l00, l01, wl0, b0 = 0.0, 0.0, 0.0, 0.0
@@ -233,7 +233,6 @@ def _eliminate_forward(
             d00, d01 = d00 - wl0 * work[p, 4], d01 - wl0 * work[p, 5]
             d10, d11 = d10 - wl1 * work[p, 6], d11 - wl1 * work[p, 7]
             b0, b1 = b0 - wl0 * work[p, 8], b1 - wl1 * work[p, 9]
-            e0, e1 = e0 - wl0 * work[p, 10], e1 - wl1 * work[p, 11]
         if i - 1 >= first:  # substitute y_{i-1} = c - P y_i - Q y_{i+1}
             p = i - 1
             p00, p01, p10, p11 = work[p, 0], work[p, 1], work[p, 2], work[p, 3]
@@ -246,11 +245,9 @@ def _eliminate_forward(
             u01 -= l00 * q01 + l01 * q11
             u10 -= l10 * q00 + l11 * q10
             u11 -= l10 * q01 + l11 * q11
-            c0, c1, f0, f1 = work[p, 8], work[p, 9], work[p, 10], work[p, 11]
+            c0, c1 = work[p, 8], work[p, 9]
             b0 -= l00 * c0 + l01 * c1
             b1 -= l10 * c0 + l11 * c1
-            e0 -= l00 * f0 + l01 * f1
-            e1 -= l10 * f0 + l11 * f1
         inverse_det = 1.0 / (d00 * d11 - d01 * d10)
         i00, i01 = d11 * inverse_det, -d01 * inverse_det
         i10, i11 = -d10 * inverse_det, d00 * inverse_det
@@ -261,7 +258,8 @@ def _eliminate_forward(
         work[i, 4], work[i, 5] = i00 * wu0, i01 * wu1
         work[i, 6], work[i, 7] = i10 * wu0, i11 * wu1
         work[i, 8], work[i, 9] = i00 * b0 + i01 * b1, i10 * b0 + i11 * b1
-        work[i, 10], work[i, 11] = i00 * e0 + i01 * e1, i10 * e0 + i11 * e1
+        # the unit ring load e = (0, 1) at node N: its reduced rows are zero below N
+        work[i, 10], work[i, 11] = (i01, i11) if i == n else (0.0, 0.0)
 
 
 @njit(cache=True, error_model="numpy")

@@ -26,7 +26,8 @@ END_TENSION_HISTORY = 5
 @njit(cache=True, error_model="numpy")
 def end_tension_extremes(stats, history, at, top_t, bottom_t, in_window):
     """Widen the riser top- and bottom-tension extremes (``stats`` slots 9-12) with the
-    centred step mean ``(T_{n-2} + 2 T_{n-1} + T_n) / 4`` of step ``n - 1`` (docs/theory.md#statistics).
+    centred step mean ``(T_{n-2} + 2 T_{n-1} + T_n) / 4`` of step ``n - 1``
+    (docs/theory.md#statistics).
 
     The trapezoidal imex step leaves the stiff, unresolved axial mode of the ring on the
     short top element (about 50 Hz) ringing at the two-step period after a stick onset; the

@@ -24,7 +24,7 @@ from tensim.solver.operating_point import tensioner_from_section
 
 FS = 40950.66  # [N] static friction Ar |Ppr| of one cylinder (docs/theory.md#friction)
 N_ACTIVE = 3
-DT = 0.002  # [s] the shipped solver.dt
+DT = 0.02  # [s] the automatic imex step of the shipped case (regular1_short)
 
 
 @pytest.fixture(scope="module")
