@@ -146,9 +146,10 @@ def riser_statics(
     free[[0, 1, q.size - 2]] = False  # wellhead x, z; top x
     scale_length = float(model.arc_length[-1])
     # force tolerance: 1e-9 of the top tension, or the rounding of the stiffest element's
-    # spring force at the riser's coordinates, whichever is larger (short, stiff elements)
+    # spring force at the riser's coordinates where that is larger (short elements of a
+    # stiffened riser; for the shipped 1.3 m steel elements it is 4.4e-3 N, below 6e-3 N)
     spring = float(np.max(model.axial_stiffness / model.rest_length))
-    tolerance = max(1e-9 * abs(top_tension), 16.0 * np.finfo(float).eps * spring * scale_length)
+    tolerance = max(1e-9 * abs(top_tension), 4.0 * np.finfo(float).eps * spring * scale_length)
     residual = _residual(model, q, top_tension)
     for _ in range(max_iterations):
         stiffness = _jacobian(model, q, np.zeros_like(q), wrt_velocity=False)

@@ -102,7 +102,7 @@ def implicit_axial_solve(
     add_known_top_motion(h, bend_stiffness, bend_damping, vx[n], top_dx, top_dvx, rhs_x)
     # the top node's prescribed horizontal velocity change through the mass: the coupling to
     # the node below, and its own added mass's horizontal-vertical term
-    rhs_x[n - 1] -= mass_coupling[n - 1] * top_dvx if n >= 2 else 0.0
+    rhs_x[n - 1] -= mass_coupling[n - 1] * top_dvx  # (n = 1: row 0 is the fixed node's)
     tx, tz = tangent_x[n - 1], tangent_z[n - 1]
     rhs_z[n] += added_mass[n] * tx * tz / (tx * tx + tz * tz) * top_dvx
     first = 0 if free_bottom else 1

@@ -22,9 +22,9 @@ import math
 
 import numpy as np
 import pytest
+from pinned_chain import advance
 
 from tensim.physics.riser import axial_forces_into, bending_forces_into
-from tensim.solver.imex_axial import implicit_axial_solve
 from tensim.solver.imex_bending import lateral_bending_bands
 
 N, SPAN, EI, MU, EA, TENSION = 40, 100.0, 1.35e8, 600.0, 4.0e9, 2.0e6
@@ -66,29 +66,21 @@ def _run(duration: float):
     work = np.zeros((N + 1, 15))
     f = [np.zeros(N + 1) for _ in range(4)]
     e = [np.zeros(N) for _ in range(4)]
-    out = [np.zeros(N + 1) for _ in range(6)]
+    out = [np.zeros(N + 1) for _ in range(2)]
     history = []
     for _ in range(int(round(duration / H))):
         fx, fz, gx, gz = f
         for a in f:
             a[:] = 0.0
         axial_forces_into(x, z, vx, vz, rest, EA * np.ones(N), zero_e, fx, fz, *e)
-        theta, rate = out[4], out[5]
+        theta, rate = out
         bending_forces_into(
             x + 0.5 * H * vx, z + 0.5 * H * vz, vx, vz, springs, zero_n,
             0.5 * np.pi, 0.5 * np.pi, gx, gz, theta, rate,
         )  # fmt: skip
         rhs_x, rhs_z = H * (fx + gx), H * (fz + gz)
-        rhs_z[-1] += H * TENSION  # the constant pull on the ring
-        dvx, dvz, ux, uz = out[:4]
-        implicit_axial_solve(
-            H, vx, vz, *e, EA / rest, zero_e, mass, zero_n, rhs_x, rhs_z, 0.0, 0.0,
-            dvx, dvz, ux, uz, work, False, stiffness_band, damping_band, zero_e,
-        )  # fmt: skip
-        x += H * (vx + 0.5 * dvx)
-        z[1:] += H * (vz[1:] + 0.5 * dvz[1:])
-        vx += dvx
-        vz += dvz
+        bands = (stiffness_band, damping_band)
+        advance(H, x, z, vx, vz, e, EA / rest, mass, rhs_x, rhs_z, TENSION, bands, zero_e, work)
         history.append(x[N // 2])
     return np.array(history), _explicit_limit(rest, mass, springs)
 

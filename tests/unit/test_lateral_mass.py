@@ -4,8 +4,8 @@ against the closed form.
 A vertical chain of 12 elements, 100 m between pins, tension T = 2 MN held by a constant pull
 on the top node (free vertically, fixed laterally), no bending, gravity, damping or fluid.
 Started from the third mode ``x = A sin(3 pi s / L)`` (four elements per half wave, ``k h =
-pi / 4``), stepped with the imex step (:func:`tensim.solver.imex_axial.implicit_axial_solve`)
-at a step of 1/400 of the period (trapezoidal period error ``(omega H)^2 / 12``, 2e-5).
+pi / 4``), stepped with the imex step (:func:`tensim.solver.imex_axial.implicit_axial_solve`
+through ``pinned_chain.advance``) at a step of 1/400 of the period (trapezoidal period error ``(omega H)^2 / 12``, 2e-5).
 Reference: the string's ``omega_3 = 3 pi sqrt(T / m) / L``. The chain's own error at ``k h =
 pi / 4`` is, in the frequency:
 
@@ -24,9 +24,9 @@ import math
 
 import numpy as np
 import pytest
+from pinned_chain import advance
 
 from tensim.physics.riser import axial_forces_into, lateral_mass_coupling
-from tensim.solver.imex_axial import implicit_axial_solve
 
 N, SPAN, MU, EA, TENSION, MODE = 12, 100.0, 600.0, 4.0e9, 2.0e6, 3
 OMEGA = MODE * math.pi * math.sqrt(TENSION / MU) / SPAN
@@ -43,26 +43,17 @@ def _period(coupling: np.ndarray) -> float:
     z = np.linspace(0.0, SPAN, N + 1)
     x = 1e-3 * np.sin(MODE * np.pi * z / SPAN)
     vx, vz = np.zeros(N + 1), np.zeros(N + 1)
-    zero_n, zero_e = np.zeros(N + 1), np.zeros(N)
-    bands = np.zeros((N + 1, 3))
+    zero_e = np.zeros(N)
+    bands = (np.zeros((N + 1, 3)), np.zeros((N + 1, 3)))
     work = np.zeros((N + 1, 15))
     fx, fz = np.zeros(N + 1), np.zeros(N + 1)
     e = [np.zeros(N) for _ in range(4)]
-    dvx, dvz, ux, uz = (np.zeros(N + 1) for _ in range(4))
     history = []
     for _ in range(int(round(3.2 * PERIOD / H))):
         fx[:], fz[:] = 0.0, 0.0
         axial_forces_into(x, z, vx, vz, rest, EA * np.ones(N), zero_e, fx, fz, *e)
         rhs_x, rhs_z = H * fx, H * fz
-        rhs_z[-1] += H * TENSION  # the constant pull on the ring
-        implicit_axial_solve(
-            H, vx, vz, *e, EA / rest, zero_e, mass, zero_n, rhs_x, rhs_z, 0.0, 0.0,
-            dvx, dvz, ux, uz, work, False, bands, bands, coupling,
-        )  # fmt: skip
-        x += H * (vx + 0.5 * dvx)
-        z[1:] += H * (vz[1:] + 0.5 * dvz[1:])
-        vx += dvx
-        vz += dvz
+        advance(H, x, z, vx, vz, e, EA / rest, mass, rhs_x, rhs_z, TENSION, bands, coupling, work)
         history.append(x[N // 6])
     signal = np.array(history)
     t = H * np.arange(1, signal.size + 1)
