@@ -5,7 +5,8 @@ A vertical chain of 12 elements, 100 m between pins, tension T = 2 MN held by a 
 on the top node (free vertically, fixed laterally), no bending, gravity, damping or fluid.
 Started from the third mode ``x = A sin(3 pi s / L)`` (four elements per half wave, ``k h =
 pi / 4``), stepped with the imex step (:func:`tensim.solver.imex_axial.implicit_axial_solve`
-through ``pinned_chain.advance``) at a step of 1/400 of the period (trapezoidal period error ``(omega H)^2 / 12``, 2e-5).
+through ``pinned_chain.advance``) at a step of 1/400 of the period (trapezoidal period error
+``(omega H)^2 / 12``, 2e-5).
 Reference: the string's ``omega_3 = 3 pi sqrt(T / m) / L``. The chain's own error at ``k h =
 pi / 4`` is, in the frequency:
 
