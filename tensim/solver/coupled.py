@@ -327,12 +327,18 @@ def _riser_envelopes(
             fibre_von_mises_squared(axial, element_moment * fibre[1], hoop[:, 0], radial[:, 0]),
             fibre_von_mises_squared(axial, element_moment * fibre[2], hoop[:, 1], radial[:, 1]),
         )
-        squared_max = max(squared_max, float(np.max(squared)))
-        moment_max = max(moment_max, float(np.max(moment)))
-    return {
-        "riser_stress_max": math.sqrt(squared_max) if rows.size else math.nan,
-        "riser_bending_moment_max": moment_max if rows.size else math.nan,
+        squared_max = max(squared_max, _finite_max(squared))
+        moment_max = max(moment_max, _finite_max(moment))
+    return {  # a failed run's samples end in NaN; none finite: NaN
+        "riser_stress_max": math.sqrt(squared_max) if squared_max >= 0.0 else math.nan,
+        "riser_bending_moment_max": moment_max if moment_max >= 0.0 else math.nan,
     }
+
+
+def _finite_max(values: np.ndarray) -> float:
+    """Largest finite entry of ``values``, -inf if there is none."""
+    finite = values[np.isfinite(values)]
+    return float(finite.max()) if finite.size else -math.inf
 
 
 def _stress_summary(model: CoupledModel, stress: np.ndarray) -> dict[str, float]:

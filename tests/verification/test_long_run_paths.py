@@ -101,3 +101,30 @@ def test_cache_file_with_another_key_is_recomputed(tmp_path):
     np.savez(path, **arrays)
     assert np.array_equal(cached_arrays(tmp_path, "x", {"k": 1.0}, compute)["a"], np.arange(3.0))
     assert len(calls) == 2
+
+
+def test_envelopes_of_a_failed_run_skip_its_unfilled_samples():
+    # a run that fails inside its statistics window leaves its later samples NaN (and may
+    # end in non-finite values): the envelopes are those of the finite samples, and NaN
+    # when there are none, never an error
+    from tensim.solver.coupled import _riser_envelopes
+
+    model = coupled_model.build_coupled_model(
+        tensim.load_case(CASES / "regular1.yaml", ["solver.duration=10", "output.transient=0"])
+    )
+    n_el = model.riser_x.size - 1
+    rows = 5
+    moment = np.full((rows, n_el + 1), np.nan)
+    tension = np.full((rows, n_el), np.nan)
+    moment[:2] = 1.0e4  # two finite samples [N m], then the failure
+    tension[:2] = 6.0e6
+    moment[1, 3] = 3.0e4
+    keep = np.ones(rows, dtype=bool)
+    channels = {"riser_bending_moment": moment, "riser_effective_tension": tension}
+    envelope = _riser_envelopes(model, channels, keep)
+    assert envelope["riser_bending_moment_max"] == 3.0e4
+    assert np.isfinite(envelope["riser_stress_max"]) and envelope["riser_stress_max"] > 0.0
+    empty = _riser_envelopes(
+        model, {k: np.full_like(v, np.nan) for k, v in channels.items()}, keep
+    )
+    assert np.isnan(empty["riser_stress_max"]) and np.isnan(empty["riser_bending_moment_max"])
