@@ -32,12 +32,21 @@ from tensim.physics.tensioner import Tensioner
 SAFETY = 0.9
 #: Accuracy step of the IMEX integrator [s].
 IMEX_ACCURACY_STEP = 0.02
+#: Longest riser sub-step of an imex step in which a cylinder sticks [s]: such a step is
+#: redone in sub-steps (docs/theory.md#stick-onset-sub-steps).
+ONSET_SUBSTEP = 1.0e-3
 #: Automatic steps divide this interval [s].
 SAMPLE_GRID = 0.1
 #: Automatic step of prescribed-stroke runs [s] (exact kinematics; sets the sampling).
 PRESCRIBED_STEP = 1.0e-3
 #: Automatic step of platform-only runs (RK4 on the Cummins equation) [s].
 PLATFORM_STEP = 0.05
+
+
+def onset_substeps(dt: float) -> int:
+    """Riser sub-steps of an imex step ``dt`` [s] in which a cylinder sticks: the fewest
+    whose length is at most ``ONSET_SUBSTEP``."""
+    return max(1, math.ceil(dt / ONSET_SUBSTEP - 1e-9))
 
 
 def on_grid(limit: float) -> float:

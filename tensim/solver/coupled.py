@@ -21,7 +21,7 @@ import numpy as np
 
 from tensim.case.schema import Case
 from tensim.errors import RunError
-from tensim.model.time_step import imex_inclination_limit
+from tensim.model.time_step import imex_inclination_limit, onset_substeps
 from tensim.physics.riser_stress import ALLOWABLE_FRACTION, fibre_von_mises_squared
 from tensim.post.stats import summary_defaults
 from tensim.result import Result
@@ -503,6 +503,9 @@ def run_coupled(case: Case, progress: Progress | None = None, sink: Sink | None 
         summary["riser_bending_moment_max"] = float(buffers["moment_max"][0])
         summary.update(_stress_summary(model, buffers["stress_max"]))
     summary["solver_dt"] = model.dt
+    # the riser's sub-steps of a step with a stick onset (docs/theory.md#stick-onset-sub-steps)
+    imex = model.case.solver.integrator == "imex"
+    summary["solver_inner_dt"] = model.dt / onset_substeps(model.dt) if imex else math.nan
     n_events = int(summary["stick_events"])
     metadata: dict[str, Any] = {
         "complete": status == kernel.OK,

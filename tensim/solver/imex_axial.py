@@ -74,6 +74,7 @@ def implicit_axial_solve(
     bend_stiffness,
     bend_damping,
     mass_coupling,
+    margin_step=0.0,
 ):
     """Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
 
@@ -93,13 +94,19 @@ def implicit_axial_solve(
     [N s/m] (:mod:`tensim.solver.imex_bending`; zeros: the axial step alone).
     ``mass_coupling`` (N,) [kg]: each element's lateral mass coupling ``b_j``
     (:func:`tensim.physics.riser.lateral_mass_coupling`; zeros: lumped masses).
+    ``margin_step`` [s]: the step whose bending margin the matrix carries (0: ``h``; a
+    sub-step of a longer step keeps that step's, :func:`_bending_bands`).
     """
     n = vx.size - 1
+    if margin_step <= 0.0:
+        margin_step = h
     _add_known_motion(
         h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
         rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
     )  # fmt: skip
-    add_known_top_motion(h, bend_stiffness, bend_damping, vx[n], top_dx, top_dvx, rhs_x)
+    add_known_top_motion(
+        h, bend_stiffness, bend_damping, vx[n], top_dx, top_dvx, rhs_x, margin_step
+    )
     # the top node's prescribed horizontal velocity change through the mass: the coupling to
     # the node below, and its own added mass's horizontal-vertical term
     rhs_x[n - 1] -= mass_coupling[n - 1] * top_dvx  # (n = 1: row 0 is the fixed node's)
@@ -108,7 +115,7 @@ def implicit_axial_solve(
     first = 0 if free_bottom else 1
     _eliminate_forward(
         h, tangent_x, tangent_z, node_mass, added_mass, bend_stiffness, bend_damping,
-        mass_coupling, rhs_x, rhs_z, work, first,
+        mass_coupling, rhs_x, rhs_z, work, first, margin_step,
     )  # fmt: skip
     _substitute_back(work, first, dvx, dvz, unit_x, unit_z)
     dvx[0], unit_x[0] = 0.0, 0.0
@@ -172,23 +179,44 @@ def _node_blocks(i, n, tangent_x, tangent_z, node_mass, added_mass, work):
 
 
 @njit(cache=True, error_model="numpy")
-def _bending_bands(i, n, h, bend_k, bend_c):
-    """``A_b = (H/2) C_b + (H^2/4) K_b`` at node i: the diagonal, the coupling to node i-1 and
-    i+1, to node i-2 and i+2 (the lateral entries; the vertical ones are ``BENDING_MARGIN /
-    (1 + BENDING_MARGIN)`` of them, :mod:`tensim.solver.imex_bending`)."""
-    a, b = 0.5 * h * (1.0 + BENDING_MARGIN), 0.25 * h * h * (1.0 + BENDING_MARGIN)
-    diag = a * bend_c[i, 0] + b * bend_k[i, 0]
-    below = a * bend_c[i - 1, 1] + b * bend_k[i - 1, 1] if i > 0 else 0.0
-    above = a * bend_c[i, 1] + b * bend_k[i, 1] if i < n else 0.0
-    below2 = a * bend_c[i - 2, 2] + b * bend_k[i - 2, 2] if i >= 2 else 0.0
-    above2 = a * bend_c[i, 2] + b * bend_k[i, 2] if i + 2 <= n else 0.0
-    return diag, below, above, below2, above2
+def _bending_bands(i, n, h, margin_step, bend_k, bend_c):
+    """The bending part of the step matrix at node i, lateral then vertical entries: the
+    diagonal, the coupling to node i-1 and i+1, to node i-2 and i+2.
+
+    Lateral ``(h/2) C_b + (h^2/4) K_b`` (the trapezoidal increment) plus the margin ``m ((H/2)
+    C_b + (H^2/4) K_b)``, vertical the margin alone (:mod:`tensim.solver.imex_bending`), with
+    ``H = margin_step``: for ``H = h``, ``(1 + m) A_b`` and ``m A_b``. The margin is a mass
+    of the stiff bending modes; sub-steps of a step keep the step's, as a mass that changed
+    at each switch of the step would pump those modes (an undamped riser did grow)."""
+    ak = 0.25 * h * h + 0.25 * margin_step * margin_step * BENDING_MARGIN
+    ac = 0.5 * h + 0.5 * margin_step * BENDING_MARGIN
+    vk = 0.25 * margin_step * margin_step * BENDING_MARGIN
+    vc = 0.5 * margin_step * BENDING_MARGIN
+    diag = ac * bend_c[i, 0] + ak * bend_k[i, 0]
+    v_diag = vc * bend_c[i, 0] + vk * bend_k[i, 0]
+    below, v_below, above, v_above = 0.0, 0.0, 0.0, 0.0
+    below2, v_below2, above2, v_above2 = 0.0, 0.0, 0.0, 0.0
+    if i > 0:
+        below = ac * bend_c[i - 1, 1] + ak * bend_k[i - 1, 1]
+        v_below = vc * bend_c[i - 1, 1] + vk * bend_k[i - 1, 1]
+    if i < n:
+        above = ac * bend_c[i, 1] + ak * bend_k[i, 1]
+        v_above = vc * bend_c[i, 1] + vk * bend_k[i, 1]
+    if i >= 2:
+        below2 = ac * bend_c[i - 2, 2] + ak * bend_k[i - 2, 2]
+        v_below2 = vc * bend_c[i - 2, 2] + vk * bend_k[i - 2, 2]
+    if i + 2 <= n:
+        above2 = ac * bend_c[i, 2] + ak * bend_k[i, 2]
+        v_above2 = vc * bend_c[i, 2] + vk * bend_k[i, 2]
+    return (
+        diag, below, above, below2, above2, v_diag, v_below, v_above, v_below2, v_above2
+    )  # fmt: skip
 
 
 @njit(cache=True, error_model="numpy")
 def _eliminate_forward(
     h, tangent_x, tangent_z, node_mass, added_mass, bend_k, bend_c, coupling,
-    rhs_x, rhs_z, work, first,
+    rhs_x, rhs_z, work, first, margin_step,
 ):  # fmt: skip
     """Forward elimination over nodes ``first..N`` of the block-pentadiagonal system (2x2
     blocks: masses with the normal added mass and the lateral coupling ``b_j`` of each
@@ -202,21 +230,22 @@ def _eliminate_forward(
     blocks on entry.
     """
     n = node_mass.size - 1
-    vertical = BENDING_MARGIN / (1.0 + BENDING_MARGIN)
     for i in range(first, n + 1):
         d00, d01, d11, sb_xx, sb_xz, sb_zz, sa_xx, sa_xz, sa_zz = _node_blocks(
             i, n, tangent_x, tangent_z, node_mass, added_mass, work
         )
-        bd, bl, bu, bl2, bu2 = _bending_bands(i, n, h, bend_k, bend_c)
+        bd, bl, bu, bl2, bu2, vd, vl, vu, vl2, vu2 = _bending_bands(
+            i, n, h, margin_step, bend_k, bend_c
+        )
         b_below = coupling[i - 1] if i > 0 else 0.0
         b_above = coupling[i] if i < n else 0.0
         d00 += bd - b_below - b_above
-        d11 += vertical * bd
+        d11 += vd
         d10 = d01
         # blocks S_{i,i-1}, S_{i,i+1} (2x2), S_{i,i-2} = diag(wl), S_{i,i+2} = diag(wu)
-        l00, l01, l10, l11 = -sb_xx + bl + b_below, -sb_xz, -sb_xz, -sb_zz + vertical * bl
-        u00, u01, u10, u11 = -sa_xx + bu + b_above, -sa_xz, -sa_xz, -sa_zz + vertical * bu
-        wl0, wl1, wu0, wu1 = bl2, vertical * bl2, bu2, vertical * bu2
+        l00, l01, l10, l11 = -sb_xx + bl + b_below, -sb_xz, -sb_xz, -sb_zz + vl
+        u00, u01, u10, u11 = -sa_xx + bu + b_above, -sa_xz, -sa_xz, -sa_zz + vu
+        wl0, wl1, wu0, wu1 = bl2, vl2, bu2, vu2
         b0, b1 = rhs_x[i], rhs_z[i]
         if i == n or i == 0:  # horizontal motion prescribed: trivial row and column
             d00, d01, d10 = 1.0, 0.0, 0.0

@@ -13,6 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from tensim.model.time_step import onset_substeps
 from tensim.physics.riser_stress import (
     lame_stresses,
     second_moment,
@@ -39,6 +40,7 @@ class Window(NamedTuple):
     i_energy: int  # first step of the whole-cycle energy window
     i_half: int  # first step of the second half of the statistics window
     sample0: int = 0  # output sample held in row 0 of the sample buffers (streamed runs)
+    onset_substeps: int = 1  # riser sub-steps of a step in which a cylinder sticks
 
 
 class Platform(NamedTuple):
@@ -200,6 +202,10 @@ class Work(NamedTuple):
     zero: np.ndarray
     ring: np.ndarray  # (3 n_cyl,) scratch of the ring's Moreau step
     f_total: np.ndarray  # (6,) platform load
+    rx_save: np.ndarray  # the riser's positions at the start of the step (a redone step)
+    rz_save: np.ndarray
+    cyl_save: np.ndarray  # (6, n_cyl): the cylinders' rate, stuck, friction, stroke, and the
+    # step's previous rate and stuck flag
 
 
 #: The outputs the reference kernel fills too (all but the per-step series).
@@ -242,7 +248,15 @@ def window(model: CoupledModel) -> Window:
         span = (model.n_steps - i_stats) * model.dt
         cycles = max(1, math.floor(span / period + 1e-9))
         i_energy = max(model.n_steps - int(round(cycles * period / model.dt)), i_stats)
-    return Window(model.dt, model.n_steps, model.stride, i_stats, i_energy, i_half)
+    return Window(
+        model.dt,
+        model.n_steps,
+        model.stride,
+        i_stats,
+        i_energy,
+        i_half,
+        onset_substeps=onset_substeps(model.dt),
+    )
 
 
 def _discretized(model: CoupledModel, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -473,6 +487,9 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         np.zeros(n_cyl),
         np.zeros(3 * n_cyl),
         np.zeros(6),
+        node(),
+        node(),
+        np.zeros((6, n_cyl)),
     )
 
 

@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from tensim.physics.riser import turning_angles_into
+from tensim.physics.riser import tension_of_element, turning_angles_into
 from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_stress import fibre_von_mises_squared
 from tensim.physics.tensioner import end_stop_raw
@@ -325,11 +325,11 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
         if status >= 0:
             return MOORING_TABLE, step, float(status)
         top_dx, top_dvx = connection_motion(pl, ten, st, wk)
-        for i in range(top + 1):
-            wk.vx_old[i] = st.vx[i]
-            wk.vz_old[i] = st.vz[i]
+        _save_step_start(st, wk)
         was_stuck = st.scalar[ANY_STUCK] > 0.0
         friction = ring_update(st, wk, rs, ten, h, top_dx, top_dvx, False, None)
+        if win.onset_substeps > 1 and _sticks(st, wk, ten):
+            friction = _onset_substeps(step, win, pl, rs, ten, st, wk, out, top_dx, top_dvx)
         _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck)
         if step + 1 > win.i_energy:
             _energy(out.stats, st, wk, rs, h)
@@ -340,6 +340,104 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     if stop == win.n_steps:
         _observe(stop, win, pl, mo, rs, ten, st, wk, out)
     return OK, stop, 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def _save_step_start(st, wk):
+    """The riser's and the cylinders' state at the start of the step (``wk.*_old``,
+    ``wk.*_save``), for the energy rule and for a step redone in sub-steps."""
+    for i in range(st.rx.size):
+        wk.vx_old[i] = st.vx[i]
+        wk.vz_old[i] = st.vz[i]
+        wk.rx_save[i] = st.rx[i]
+        wk.rz_save[i] = st.rz[i]
+    for k in range(st.s_cyl.size):
+        wk.cyl_save[0, k] = st.rate_cyl[k]
+        wk.cyl_save[1, k] = 1.0 if st.stuck_cyl[k] else 0.0
+        wk.cyl_save[2, k] = st.fric_cyl[k]
+        wk.cyl_save[3, k] = st.s_cyl[k]
+
+
+@njit(cache=True, error_model="numpy")
+def _sticks(st, wk, ten):
+    """Whether a slipping cylinder stuck in the step just taken (a stick onset)."""
+    for k in range(st.s_cyl.size):
+        if ten.active[k] and st.stuck_cyl[k] and not wk.prev_stuck[k] and wk.prev_rate[k] != 0.0:
+            return True
+    return False
+
+
+@njit(cache=True, error_model="numpy")
+def _onset_substeps(step, win, pl, rs, ten, st, wk, out, top_dx, top_dvx):
+    """Redo the riser's part of a step with a stick onset in ``win.onset_substeps`` sub-steps
+    (docs/theory.md#stick-onset-sub-steps); returns the friction at its end [N].
+
+    The platform's step and the connection's velocity stay those of the step; the top
+    node's horizontal motion is shared evenly and the platform's tilt interpolated. Each
+    sub-step is the imex riser step with its own axial state and slow loads
+    (:func:`slow_riser_loads`, :func:`ring_update`; the bending margin that of the step,
+    :func:`tensim.solver.imex_axial._bending_bands`), so the ring sticks at the sub-step where
+    it reaches the connection's velocity and the riser's end tensions at the sub-steps
+    enter the extremes (their centred sub-step mean, as at the steps). The cylinders'
+    strokes advance by their rates; the step's end recomputes them.
+    """
+    n_sub = win.onset_substeps
+    h = win.dt / n_sub
+    top = st.rx.size - 1
+    for k in range(st.s_cyl.size):  # the step's previous rate and stuck flag, kept
+        wk.cyl_save[4, k] = wk.prev_rate[k]
+        wk.cyl_save[5, k] = 1.0 if wk.prev_stuck[k] else 0.0
+        st.rate_cyl[k] = wk.cyl_save[0, k]
+        st.stuck_cyl[k] = wk.cyl_save[1, k] != 0.0
+        st.fric_cyl[k] = wk.cyl_save[2, k]
+        st.s_cyl[k] = wk.cyl_save[3, k]
+    for i in range(top + 1):
+        st.rx[i], st.rz[i] = wk.rx_save[i], wk.rz_save[i]
+        st.vx[i], st.vz[i] = wk.vx_old[i], wk.vz_old[i]
+    in_window = step >= win.i_stats
+    # end tensions of the two previous sub-states (the step's start first)
+    top_a, bottom_a = 0.0, 0.0
+    top_b, bottom_b = wk.tension[top - 1], wk.tension[0]
+    friction = 0.0
+    d = pl.d
+    tilt_end = platform_tilt(st.x, d)  # the platform is at the step's end
+    tilt_rate = st.v[4] * d[0] - st.v[3] * d[1]
+    for j in range(n_sub):
+        axial_state(rs, st, wk)
+        t_mid = (step + (j + 0.5) / n_sub) * win.dt
+        tilt_mid = tilt_end - ((step + 1) * win.dt - t_mid) * tilt_rate
+        slow_riser_loads(rs, st, wk, t_mid, h, 0.5 * math.pi - tilt_mid)
+        if j > 1:
+            _substep_extremes(out.stats, 9, in_window, top_a, top_b, wk.tension[top - 1])
+            _substep_extremes(out.stats, 11, in_window, bottom_a, bottom_b, wk.tension[0])
+        if j > 0:
+            top_a, bottom_a = top_b, bottom_b
+            top_b, bottom_b = wk.tension[top - 1], wk.tension[0]
+        friction = ring_update(
+            st, wk, rs, ten, h, top_dx / n_sub, top_dvx / n_sub, False, None, win.dt
+        )
+        for k in range(st.s_cyl.size):
+            st.s_cyl[k] += h * st.rate_cyl[k]
+    top_end = tension_of_element(
+        st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping, top - 1
+    )
+    bottom_end = tension_of_element(
+        st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping, 0
+    )
+    _substep_extremes(out.stats, 9, in_window, top_a, top_b, top_end)
+    _substep_extremes(out.stats, 11, in_window, bottom_a, bottom_b, bottom_end)
+    for k in range(st.s_cyl.size):
+        wk.prev_rate[k] = wk.cyl_save[4, k]
+        wk.prev_stuck[k] = wk.cyl_save[5, k] != 0.0
+    return friction
+
+
+@njit(cache=True, error_model="numpy")
+def _substep_extremes(stats, slot, in_window, before, value, after):
+    """Widen the end-tension extremes (``stats`` slots ``slot``, ``slot + 1``: 9 the top,
+    11 the bottom) with the centred sub-step mean ``(before + 2 value + after) / 4`` [N]."""
+    if in_window:
+        minmax(stats, slot, 0.25 * (before + 2.0 * value + after))
 
 
 @njit(cache=True, error_model="numpy")

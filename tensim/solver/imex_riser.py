@@ -93,11 +93,11 @@ def slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
 
 
 @njit(cache=True, error_model="numpy")
-def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
+def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, margin_step=0.0):
     """Right sides ``H (F_slow + F_ax)``, the cylinders' gas at the mid-step stroke on the
     ring, and the implicit solve (:func:`implicit_axial_solve`: axial, and the bending
-    springs' increment; ``free_bottom``: a released riser). Returns the ring's Delassus
-    scalar ``w`` [1/kg]."""
+    springs' increment; ``free_bottom``: a released riser; ``margin_step``: the bending
+    margin's step, 0 for ``h``). Returns the ring's Delassus scalar ``w`` [1/kg]."""
     nn = st.rx.size
     top = nn - 1
     for i in range(nn):
@@ -142,19 +142,21 @@ def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom):
         rs.bend_band,
         rs.bend_damping_band,
         rs.mass_coupling,
+        margin_step,
     )
 
 
 @njit(cache=True, error_model="numpy")
-def ring_update(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, valve):
+def ring_update(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, valve, margin_step=0.0):
     """Implicit axial solve (:func:`axial_solve`) and the ring's stick/slip step
     (:func:`tensim.solver.stick_slip.ring_step`, with the anti-recoil ``valve`` after a
     release, else None); advances the riser state. ``top_dx`` [m], ``top_dvx`` [m/s]: the top
-    node's prescribed horizontal motion; ``free_bottom``: a released riser (node 0 free).
+    node's prescribed horizontal motion; ``free_bottom``: a released riser (node 0 free);
+    ``margin_step`` [s]: the bending margin's step (0: ``h``; :func:`axial_solve`).
 
     Returns the friction (plus valve) force of all cylinders [N] over the step."""
     top = st.rx.size - 1
-    w = axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom)
+    w = axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, margin_step)
     u = ring_step(
         1.0 / w,
         h,

@@ -17,6 +17,8 @@ tests (``make test-all``).
 
 from __future__ import annotations
 
+import math
+
 import pytest
 from coupled_runs import CASES, SHORT, coupled_run
 
@@ -82,6 +84,11 @@ def test_automatic_steps():
     assert coupled_run("regular1", *RUNS["imex"]).summary["solver_dt"] == pytest.approx(0.02)
     step = coupled_run("regular1", *RUNS["reference"]).summary["solver_dt"]
     assert step == pytest.approx(0.1 / 698)  # 90 % of the bending dashpots' 0.159 ms, on grid
+    # the riser's sub-steps of a stick-onset step: 1 ms, 20 (10) per step of 20 (10) ms
+    assert coupled_run("regular1", *RUNS["imex"]).summary["solver_inner_dt"] == pytest.approx(1e-3)
+    half = coupled_run("regular1", *RUNS["imex_half_dt"]).summary["solver_inner_dt"]
+    assert half == pytest.approx(1e-3)
+    assert math.isnan(coupled_run("regular1", *RUNS["reference"]).summary["solver_inner_dt"])
 
 
 def test_reference_scheme_refuses_a_step_above_its_limit():

@@ -8,12 +8,10 @@ extremes and range, stroke range, riser top- and bottom-tension ranges, the maxi
 moment and the flex-joint angle agree within 0.5 %. Slow: the reference run takes about
 3 minutes (the explicit bending dashpots of the 1.3 m top elements set its step).
 
-The riser top-tension range misses (-0.87 %, measured): the reference resolves the axial
-transient of the ring on the 1.3 m top element at each stick onset (about 50 Hz, a stress
-wave of ``EA / c`` times the ring's velocity change, some 3-4 kN on each extreme), which no
-imex step of 10 or 20 ms resolves (20 -> 10 ms moves the imex range by +0.05 %). With the
-9 m top elements of earlier versions the lumped chain smeared it and the two agreed within
-0.1 %. A strict expected failure (docs/validation.md#stick-slip-and-convergence).
+The riser's end-tension extremes at stick onsets come from the step redone in 1 ms riser
+sub-steps (docs/theory.md#stick-onset-sub-steps): without them a 20 ms step read the
+top-tension range 0.87 % low, as it cannot resolve the cusp of the top tension where the
+ring sticks (the dashpots' stress of the ring's change of acceleration).
 """
 
 from __future__ import annotations
@@ -24,10 +22,6 @@ from coupled_runs import coupled_run
 pytestmark = pytest.mark.slow
 
 TOLERANCE = 0.005  # < 0.5 %
-TOP_TENSION_XFAIL = (
-    "the reference resolves the ring-on-top-element transient at stick onsets (about 50 Hz), "
-    "which a 10-20 ms imex step cannot: -0.87 % on the top-tension range"
-)
 WINDOW = ("waves.seed=1",)  # the shipped 1000 s run, statistics over 800-1000 s
 REFERENCE = "solver.integrator=symplectic_euler"
 
@@ -62,15 +56,7 @@ QUANTITIES = tuple(
 )
 
 
-@pytest.mark.parametrize(
-    "quantity",
-    [
-        pytest.param(q, marks=pytest.mark.xfail(strict=True, reason=TOP_TENSION_XFAIL))
-        if q == "top_tension_range"
-        else q
-        for q in QUANTITIES
-    ],
-)
+@pytest.mark.parametrize("quantity", QUANTITIES)
 def test_imex_agrees_with_the_reference_in_irregular_waves(quantity, record_property):
     imex = _quantities()[quantity]
     reference = _quantities(REFERENCE)[quantity]

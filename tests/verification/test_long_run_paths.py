@@ -124,7 +124,5 @@ def test_envelopes_of_a_failed_run_skip_its_unfilled_samples():
     envelope = _riser_envelopes(model, channels, keep)
     assert envelope["riser_bending_moment_max"] == 3.0e4
     assert np.isfinite(envelope["riser_stress_max"]) and envelope["riser_stress_max"] > 0.0
-    empty = _riser_envelopes(
-        model, {k: np.full_like(v, np.nan) for k, v in channels.items()}, keep
-    )
+    empty = _riser_envelopes(model, {k: np.full_like(v, np.nan) for k, v in channels.items()}, keep)
     assert np.isnan(empty["riser_stress_max"]) and np.isnan(empty["riser_bending_moment_max"])
