@@ -190,24 +190,34 @@ def _bending_bands(i, n, h, margin_step, bend_k, bend_c):
     at each switch of the step would pump those modes (an undamped riser did grow)."""
     ak = 0.25 * h * h + 0.25 * margin_step * margin_step * BENDING_MARGIN
     ac = 0.5 * h + 0.5 * margin_step * BENDING_MARGIN
-    vk = 0.25 * margin_step * margin_step * BENDING_MARGIN
-    vc = 0.5 * margin_step * BENDING_MARGIN
+    below, above, below2, above2 = 0.0, 0.0, 0.0, 0.0
     diag = ac * bend_c[i, 0] + ak * bend_k[i, 0]
-    v_diag = vc * bend_c[i, 0] + vk * bend_k[i, 0]
-    below, v_below, above, v_above = 0.0, 0.0, 0.0, 0.0
-    below2, v_below2, above2, v_above2 = 0.0, 0.0, 0.0, 0.0
     if i > 0:
         below = ac * bend_c[i - 1, 1] + ak * bend_k[i - 1, 1]
-        v_below = vc * bend_c[i - 1, 1] + vk * bend_k[i - 1, 1]
     if i < n:
         above = ac * bend_c[i, 1] + ak * bend_k[i, 1]
-        v_above = vc * bend_c[i, 1] + vk * bend_k[i, 1]
     if i >= 2:
         below2 = ac * bend_c[i - 2, 2] + ak * bend_k[i - 2, 2]
-        v_below2 = vc * bend_c[i - 2, 2] + vk * bend_k[i - 2, 2]
     if i + 2 <= n:
         above2 = ac * bend_c[i, 2] + ak * bend_k[i, 2]
-        v_above2 = vc * bend_c[i, 2] + vk * bend_k[i, 2]
+    if margin_step == h:  # the vertical entries are m / (1 + m) of the lateral ones
+        f = BENDING_MARGIN / (1.0 + BENDING_MARGIN)
+        v_diag, v_below, v_above, v_below2, v_above2 = (
+            f * diag, f * below, f * above, f * below2, f * above2
+        )  # fmt: skip
+    else:
+        vk = 0.25 * margin_step * margin_step * BENDING_MARGIN
+        vc = 0.5 * margin_step * BENDING_MARGIN
+        v_diag = vc * bend_c[i, 0] + vk * bend_k[i, 0]
+        v_below, v_above, v_below2, v_above2 = 0.0, 0.0, 0.0, 0.0
+        if i > 0:
+            v_below = vc * bend_c[i - 1, 1] + vk * bend_k[i - 1, 1]
+        if i < n:
+            v_above = vc * bend_c[i, 1] + vk * bend_k[i, 1]
+        if i >= 2:
+            v_below2 = vc * bend_c[i - 2, 2] + vk * bend_k[i - 2, 2]
+        if i + 2 <= n:
+            v_above2 = vc * bend_c[i, 2] + vk * bend_k[i, 2]
     return (
         diag, below, above, below2, above2, v_diag, v_below, v_above, v_below2, v_above2
     )  # fmt: skip
