@@ -5,7 +5,9 @@ the element stiffness ``k t t^T + (T/l)(I - t t^T)`` and damping ``c t t^T`` mat
 bending springs' lateral operator ``sum_i k_i g_i g_i^T``, ``g_i`` the lateral gradient of the
 turning angle ``theta_i`` of a vertical chain by central differences of
 :func:`tensim.physics.riser.turning_angles` (written here, independently of the banded
-elimination and the band assembly under test).
+elimination and the band assembly under test). The bending margin is a mass of the margin's
+step ``H``: the step itself, or 20 steps for a 1 ms sub-step of a 20 ms step
+(docs/theory.md#stick-onset-sub-steps).
 """
 
 from __future__ import annotations
@@ -49,8 +51,9 @@ def _lateral_gradients(rest):
 
 
 def _dense_reference(
-    h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb, b
-):
+    h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb, b,
+    margin_step,
+):  # fmt: skip
     n = rest.size
     dof = 2 * (n + 1)
     K = np.zeros((dof, dof))
@@ -83,10 +86,19 @@ def _dense_reference(
         M[2 * j, 2 * j + 2] += b[j]
         M[2 * j + 2, 2 * j] += b[j]
     grad = _lateral_gradients(rest)
-    Kb, Cb = np.zeros((dof, dof)), np.zeros((dof, dof))
-    for part, factor in ((0, 1.0 + BENDING_MARGIN), (1, BENDING_MARGIN)):  # lateral, vertical
-        Kb[part::2, part::2] = factor * grad.T @ np.diag(kb) @ grad
-        Cb[part::2, part::2] = factor * grad.T @ np.diag(cb) @ grad
+    # the bending operator: the trapezoidal increment (h) on the lateral displacements, the
+    # margin (a mass of the step H = margin_step) on the lateral and the vertical ones
+    big, m = margin_step, BENDING_MARGIN
+    Ab = np.zeros((dof, dof))
+    lateral_k, lateral_c = grad.T @ np.diag(kb) @ grad, grad.T @ np.diag(cb) @ grad
+    for part, (fk, fc) in (
+        (0, (0.25 * h * h + 0.25 * big * big * m, 0.5 * h + 0.5 * big * m)),
+        (1, (0.25 * big * big * m, 0.5 * big * m)),
+    ):
+        Ab[part::2, part::2] = fk * lateral_k + fc * lateral_c
+    Kb, Cb = np.zeros((dof, dof)), np.zeros((dof, dof))  # lateral, for the top's known shift
+    Kb[0::2, 0::2] = (1.0 + m * (big / h) ** 2) * lateral_k
+    Cb[0::2, 0::2] = (1.0 + m * big / h) * lateral_c
     v = np.zeros(dof)
     v[0::2], v[1::2] = vx, vz
     dr0 = h * v
@@ -95,7 +107,7 @@ def _dense_reference(
     dr0[top_x], dv0[top_x] = top_dx, top_dvx
     dr0[0:2] = 0.0
     free = [k for k in range(2, dof) if k != top_x]
-    S = M + 0.5 * h * (C + Cb) + 0.25 * h * h * (K + Kb)
+    S = M + 0.5 * h * C + 0.25 * h * h * K + Ab
     rhs = h * f - 0.5 * h * (K @ dr0 + C @ dv0) - M[:, top_x] * top_dvx
     # the bending loads in f are at the predicted mid-step state: the top node's known shift
     rhs -= h * (Kb[:, top_x] * 0.5 * (top_dx - h * vx[-1]) + Cb[:, top_x] * 0.5 * top_dvx)
@@ -108,10 +120,11 @@ def _dense_reference(
     return dv, unit
 
 
+@pytest.mark.parametrize("margin", [1.0, 20.0])  # the margin's step over h (sub-steps: 20)
 @pytest.mark.parametrize("coupled_mass", [0.0, 1.0])
 @pytest.mark.parametrize("bending", [0.0, 1.0])
 @pytest.mark.parametrize("h", [0.001, 0.02])
-def test_block_solve_equals_dense_trapezoidal_step(h, bending, coupled_mass):
+def test_block_solve_equals_dense_trapezoidal_step(h, bending, coupled_mass, margin):
     x, z, vx, vz, rest, ea, c, mass, added = _chain()
     n = rest.size
     fx, fz = np.zeros(n + 1), np.zeros(n + 1)
@@ -126,8 +139,9 @@ def test_block_solve_equals_dense_trapezoidal_step(h, bending, coupled_mass):
     # an element's coupling b = m_e / 12 is under a sixth of its nodes' lumped masses
     b = coupled_mass * np.minimum(mass[:-1], mass[1:]) / 6.0
     dv_ref, unit_ref = _dense_reference(
-        h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb, b
-    )
+        h, x, z, vx, vz, rest, ea, c, mass, added, force_x, force_z, top_dx, top_dvx, kb, cb, b,
+        margin * h,
+    )  # fmt: skip
     rhs_x, rhs_z = h * force_x, h * force_z
     dvx, dvz, ux, uz = (np.zeros(n + 1) for _ in range(4))
     w = implicit_axial_solve(
@@ -155,6 +169,7 @@ def test_block_solve_equals_dense_trapezoidal_step(h, bending, coupled_mass):
         lateral_bending_bands(rest, kb),
         lateral_bending_bands(rest, cb),
         b,
+        margin * h,
     )
     scale = np.abs(dv_ref).max()
     assert np.abs(dvx - dv_ref[0::2]).max() < 1e-10 * scale
