@@ -146,7 +146,7 @@ def _parts():
     def ring(n, rs, ten, st, saved, wk, h):
         for _ in range(n):
             _restore(st, saved)
-            ring_update(st, wk, rs, ten, h, 0.0, 0.0, False, None)
+            ring_update(st, wk, rs, ten, h, 0.0, 0.0, False, None, h)
 
     @njit
     def tensioner(n, step, win, pl, ten, st, saved, wk, out):

@@ -327,9 +327,7 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
         top_dx, top_dvx = connection_motion(pl, ten, st, wk)
         _save_step_start(st, wk)
         was_stuck = st.scalar[ANY_STUCK] > 0.0
-        friction = ring_update(st, wk, rs, ten, h, top_dx, top_dvx, False, None)
-        if win.onset_substeps > 1 and _sticks(st, wk, ten):
-            friction = _onset_substeps(step, win, pl, rs, ten, st, wk, out, top_dx, top_dvx)
+        friction = _riser_step(step, win, pl, rs, ten, st, wk, out, top_dx, top_dvx)
         _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck)
         if step + 1 > win.i_energy:
             _energy(out.stats, st, wk, rs, h)
@@ -368,68 +366,86 @@ def _sticks(st, wk, ten):
 
 
 @njit(cache=True, error_model="numpy")
-def _onset_substeps(step, win, pl, rs, ten, st, wk, out, top_dx, top_dvx):
-    """Redo the riser's part of a step with a stick onset in ``win.onset_substeps`` sub-steps
-    (docs/theory.md#stick-onset-sub-steps); returns the friction at its end [N].
+def _riser_step(step, win, pl, rs, ten, st, wk, out, top_dx, top_dvx):
+    """The riser's part of the step (:func:`ring_update`); a step after which a slipping
+    cylinder is stuck is taken again in ``win.onset_substeps`` sub-steps
+    (docs/theory.md#stick-onset-sub-steps). Returns the friction at its end [N].
 
     The platform's step and the connection's velocity stay those of the step; the top
     node's horizontal motion is shared evenly and the platform's tilt interpolated. Each
     sub-step is the imex riser step with its own axial state and slow loads
-    (:func:`slow_riser_loads`, :func:`ring_update`; the bending margin that of the step,
+    (:func:`slow_riser_loads`; the bending margin that of the step,
     :func:`tensim.solver.imex_axial._bending_bands`), so the ring sticks at the sub-step where
     it reaches the connection's velocity and the riser's end tensions at the sub-steps
     enter the extremes (their centred sub-step mean, as at the steps). The cylinders'
-    strokes advance by their rates; the step's end recomputes them.
+    strokes advance by their rates; the step's end recomputes them. One call site of the
+    riser step for both passes (the compiled loop's size, and its compile time).
     """
-    n_sub = win.onset_substeps
-    h = win.dt / n_sub
     top = st.rx.size - 1
-    for k in range(st.s_cyl.size):  # the step's previous rate and stuck flag, kept
+    n_sub = 1
+    friction = 0.0
+    in_window = step >= win.i_stats
+    top_a, bottom_a, top_b, bottom_b = 0.0, 0.0, 0.0, 0.0
+    d = pl.d
+    while True:
+        h = win.dt / n_sub
+        if n_sub > 1:
+            _restart_step(st, wk)
+            top_b, bottom_b = wk.tension[top - 1], wk.tension[0]  # the step's start
+        for j in range(n_sub):
+            if n_sub > 1:
+                axial_state(rs, st, wk)
+                t_mid = (step + (j + 0.5) / n_sub) * win.dt
+                tilt_end = platform_tilt(st.x, d)  # the platform is at the step's end
+                tilt_rate = st.v[4] * d[0] - st.v[3] * d[1]
+                tilt_mid = tilt_end - ((step + 1) * win.dt - t_mid) * tilt_rate
+                slow_riser_loads(rs, st, wk, t_mid, h, 0.5 * math.pi - tilt_mid)
+                if j > 1:
+                    _substep_extremes(out.stats, 9, in_window, top_a, top_b, wk.tension[top - 1])
+                    _substep_extremes(out.stats, 11, in_window, bottom_a, bottom_b, wk.tension[0])
+                if j > 0:
+                    top_a, bottom_a = top_b, bottom_b
+                    top_b, bottom_b = wk.tension[top - 1], wk.tension[0]
+            friction = ring_update(
+                st, wk, rs, ten, h, top_dx / n_sub, top_dvx / n_sub, False, None, win.dt
+            )
+            if n_sub > 1:
+                for k in range(st.s_cyl.size):
+                    st.s_cyl[k] += h * st.rate_cyl[k]
+        if n_sub > 1 or win.onset_substeps <= 1 or not _sticks(st, wk, ten):
+            break
+        n_sub = win.onset_substeps
+    if n_sub > 1:
+        top_end = tension_of_element(
+            st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping,
+            top - 1,
+        )  # fmt: skip
+        bottom_end = tension_of_element(
+            st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping, 0
+        )
+        _substep_extremes(out.stats, 9, in_window, top_a, top_b, top_end)
+        _substep_extremes(out.stats, 11, in_window, bottom_a, bottom_b, bottom_end)
+        for k in range(st.s_cyl.size):  # the step's previous rate and stuck flag
+            wk.prev_rate[k] = wk.cyl_save[4, k]
+            wk.prev_stuck[k] = wk.cyl_save[5, k] != 0.0
+    return friction
+
+
+@njit(cache=True, error_model="numpy")
+def _restart_step(st, wk):
+    """The riser's and the cylinders' state back at the start of the step
+    (:func:`_save_step_start`), keeping the step's previous rate and stuck flag (written by
+    the first pass's solve) in ``wk.cyl_save`` rows 4-5."""
+    for k in range(st.s_cyl.size):
         wk.cyl_save[4, k] = wk.prev_rate[k]
         wk.cyl_save[5, k] = 1.0 if wk.prev_stuck[k] else 0.0
         st.rate_cyl[k] = wk.cyl_save[0, k]
         st.stuck_cyl[k] = wk.cyl_save[1, k] != 0.0
         st.fric_cyl[k] = wk.cyl_save[2, k]
         st.s_cyl[k] = wk.cyl_save[3, k]
-    for i in range(top + 1):
+    for i in range(st.rx.size):
         st.rx[i], st.rz[i] = wk.rx_save[i], wk.rz_save[i]
         st.vx[i], st.vz[i] = wk.vx_old[i], wk.vz_old[i]
-    in_window = step >= win.i_stats
-    # end tensions of the two previous sub-states (the step's start first)
-    top_a, bottom_a = 0.0, 0.0
-    top_b, bottom_b = wk.tension[top - 1], wk.tension[0]
-    friction = 0.0
-    d = pl.d
-    tilt_end = platform_tilt(st.x, d)  # the platform is at the step's end
-    tilt_rate = st.v[4] * d[0] - st.v[3] * d[1]
-    for j in range(n_sub):
-        axial_state(rs, st, wk)
-        t_mid = (step + (j + 0.5) / n_sub) * win.dt
-        tilt_mid = tilt_end - ((step + 1) * win.dt - t_mid) * tilt_rate
-        slow_riser_loads(rs, st, wk, t_mid, h, 0.5 * math.pi - tilt_mid)
-        if j > 1:
-            _substep_extremes(out.stats, 9, in_window, top_a, top_b, wk.tension[top - 1])
-            _substep_extremes(out.stats, 11, in_window, bottom_a, bottom_b, wk.tension[0])
-        if j > 0:
-            top_a, bottom_a = top_b, bottom_b
-            top_b, bottom_b = wk.tension[top - 1], wk.tension[0]
-        friction = ring_update(
-            st, wk, rs, ten, h, top_dx / n_sub, top_dvx / n_sub, False, None, win.dt
-        )
-        for k in range(st.s_cyl.size):
-            st.s_cyl[k] += h * st.rate_cyl[k]
-    top_end = tension_of_element(
-        st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping, top - 1
-    )
-    bottom_end = tension_of_element(
-        st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping, 0
-    )
-    _substep_extremes(out.stats, 9, in_window, top_a, top_b, top_end)
-    _substep_extremes(out.stats, 11, in_window, bottom_a, bottom_b, bottom_end)
-    for k in range(st.s_cyl.size):
-        wk.prev_rate[k] = wk.cyl_save[4, k]
-        wk.prev_stuck[k] = wk.cyl_save[5, k] != 0.0
-    return friction
 
 
 @njit(cache=True, error_model="numpy")

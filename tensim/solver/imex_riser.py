@@ -93,7 +93,7 @@ def slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
 
 
 @njit(cache=True, error_model="numpy")
-def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, margin_step=0.0):
+def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, margin_step):
     """Right sides ``H (F_slow + F_ax)``, the cylinders' gas at the mid-step stroke on the
     ring, and the implicit solve (:func:`implicit_axial_solve`: axial, and the bending
     springs' increment; ``free_bottom``: a released riser; ``margin_step``: the bending
@@ -147,7 +147,7 @@ def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, margin_step=0.
 
 
 @njit(cache=True, error_model="numpy")
-def ring_update(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, valve, margin_step=0.0):
+def ring_update(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, valve, margin_step):
     """Implicit axial solve (:func:`axial_solve`) and the ring's stick/slip step
     (:func:`tensim.solver.stick_slip.ring_step`, with the anti-recoil ``valve`` after a
     release, else None); advances the riser state. ``top_dx`` [m], ``top_dvx`` [m/s]: the top

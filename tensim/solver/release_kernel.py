@@ -190,7 +190,7 @@ def _sub_step(rel, pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl):
     valve = RingValve(_valve(rel, ten, st, rsc, t + h), rel.caps, valve_cyl)
     energy.save_positions(rel, st)
     w_old, h_old = rsc[W_COL], (rsc[H_MUD], rsc[H_SEA])
-    pull = ring_update(st, wk, rs, ten, h, top_dx, top_dvx, True, valve)  # the bottom free
+    pull = ring_update(st, wk, rs, ten, h, top_dx, top_dvx, True, valve, h)  # bottom free
     if rel.column and m_col > 0.0:
         w_old = rsc[W_COL]
         rsc[W_COL] = w_old + h * f_col / m_col
