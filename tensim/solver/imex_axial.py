@@ -179,6 +179,23 @@ def _node_blocks(i, n, tangent_x, tangent_z, node_mass, added_mass, work):
 
 
 @njit(cache=True, error_model="numpy")
+def _band_entries(i, n, k_coef, c_coef, bend_k, bend_c):
+    """``k_coef K_b + c_coef C_b`` at node i: the diagonal, the coupling to node i-1 and i+1,
+    to node i-2 and i+2 (zeros past the ends)."""
+    diag = c_coef * bend_c[i, 0] + k_coef * bend_k[i, 0]
+    below, above, below2, above2 = 0.0, 0.0, 0.0, 0.0
+    if i > 0:
+        below = c_coef * bend_c[i - 1, 1] + k_coef * bend_k[i - 1, 1]
+    if i < n:
+        above = c_coef * bend_c[i, 1] + k_coef * bend_k[i, 1]
+    if i >= 2:
+        below2 = c_coef * bend_c[i - 2, 2] + k_coef * bend_k[i - 2, 2]
+    if i + 2 <= n:
+        above2 = c_coef * bend_c[i, 2] + k_coef * bend_k[i, 2]
+    return diag, below, above, below2, above2
+
+
+@njit(cache=True, error_model="numpy")
 def _bending_bands(i, n, h, margin_step, bend_k, bend_c):
     """The bending part of the step matrix at node i, lateral then vertical entries: the
     diagonal, the coupling to node i-1 and i+1, to node i-2 and i+2.
@@ -190,16 +207,7 @@ def _bending_bands(i, n, h, margin_step, bend_k, bend_c):
     at each switch of the step would pump those modes (an undamped riser did grow)."""
     ak = 0.25 * h * h + 0.25 * margin_step * margin_step * BENDING_MARGIN
     ac = 0.5 * h + 0.5 * margin_step * BENDING_MARGIN
-    below, above, below2, above2 = 0.0, 0.0, 0.0, 0.0
-    diag = ac * bend_c[i, 0] + ak * bend_k[i, 0]
-    if i > 0:
-        below = ac * bend_c[i - 1, 1] + ak * bend_k[i - 1, 1]
-    if i < n:
-        above = ac * bend_c[i, 1] + ak * bend_k[i, 1]
-    if i >= 2:
-        below2 = ac * bend_c[i - 2, 2] + ak * bend_k[i - 2, 2]
-    if i + 2 <= n:
-        above2 = ac * bend_c[i, 2] + ak * bend_k[i, 2]
+    diag, below, above, below2, above2 = _band_entries(i, n, ak, ac, bend_k, bend_c)
     if margin_step == h:  # the vertical entries are m / (1 + m) of the lateral ones
         f = BENDING_MARGIN / (1.0 + BENDING_MARGIN)
         v_diag, v_below, v_above, v_below2, v_above2 = (
@@ -208,16 +216,7 @@ def _bending_bands(i, n, h, margin_step, bend_k, bend_c):
     else:
         vk = 0.25 * margin_step * margin_step * BENDING_MARGIN
         vc = 0.5 * margin_step * BENDING_MARGIN
-        v_diag = vc * bend_c[i, 0] + vk * bend_k[i, 0]
-        v_below, v_above, v_below2, v_above2 = 0.0, 0.0, 0.0, 0.0
-        if i > 0:
-            v_below = vc * bend_c[i - 1, 1] + vk * bend_k[i - 1, 1]
-        if i < n:
-            v_above = vc * bend_c[i, 1] + vk * bend_k[i, 1]
-        if i >= 2:
-            v_below2 = vc * bend_c[i - 2, 2] + vk * bend_k[i - 2, 2]
-        if i + 2 <= n:
-            v_above2 = vc * bend_c[i, 2] + vk * bend_k[i, 2]
+        v_diag, v_below, v_above, v_below2, v_above2 = _band_entries(i, n, vk, vc, bend_k, bend_c)
     return (
         diag, below, above, below2, above2, v_diag, v_below, v_above, v_below2, v_above2
     )  # fmt: skip
