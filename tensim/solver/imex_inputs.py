@@ -206,6 +206,7 @@ class Work(NamedTuple):
     rz_save: np.ndarray
     cyl_save: np.ndarray  # (6, n_cyl): the cylinders' rate, stuck, friction, stroke, and the
     # step's previous rate and stuck flag
+    sub_ends: np.ndarray  # (4,) end tensions of the two previous sub-states of a redone step
 
 
 #: The outputs the reference kernel fills too (all but the per-step series).
@@ -490,6 +491,7 @@ def workspace(model: CoupledModel, n_cyl: int) -> Work:
         node(),
         node(),
         np.zeros((6, n_cyl)),
+        np.zeros(4),
     )
 
 

@@ -327,7 +327,26 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
         top_dx, top_dvx = connection_motion(pl, ten, st, wk)
         _save_step_start(st, wk)
         was_stuck = st.scalar[ANY_STUCK] > 0.0
-        friction = _riser_step(step, win, pl, rs, ten, st, wk, out, top_dx, top_dvx)
+        # the riser's step; a step after which a slipping cylinder is stuck is taken again in
+        # sub-steps (docs/theory.md#stick-onset-sub-steps); one call site of the riser step
+        n_sub = 1
+        friction = 0.0
+        while True:
+            for j in range(n_sub):
+                if n_sub > 1:
+                    _substep_loads(step, j, n_sub, win, pl, rs, st, wk, out)
+                friction = ring_update(
+                    st, wk, rs, ten, h / n_sub, top_dx / n_sub, top_dvx / n_sub, False, None, h
+                )
+                if n_sub > 1:
+                    for k in range(st.s_cyl.size):  # recomputed at the step's end
+                        st.s_cyl[k] += h / n_sub * st.rate_cyl[k]
+            if n_sub > 1 or win.onset_substeps <= 1 or not _sticks(st, wk, ten):
+                break
+            n_sub = win.onset_substeps
+            _restart_step(st, wk)
+        if n_sub > 1:
+            _substeps_end(step, win, rs, st, wk, out)
         _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck)
         if step + 1 > win.i_energy:
             _energy(out.stats, st, wk, rs, h)
@@ -366,76 +385,66 @@ def _sticks(st, wk, ten):
 
 
 @njit(cache=True, error_model="numpy")
-def _riser_step(step, win, pl, rs, ten, st, wk, out, top_dx, top_dvx):
-    """The riser's part of the step (:func:`ring_update`); a step after which a slipping
-    cylinder is stuck is taken again in ``win.onset_substeps`` sub-steps
-    (docs/theory.md#stick-onset-sub-steps). Returns the friction at its end [N].
+def _substep_loads(step, j, n_sub, win, pl, rs, st, wk, out):
+    """Sub-step j of ``n_sub`` of a step redone at a stick onset
+    (docs/theory.md#stick-onset-sub-steps): the axial state and the slow loads of the
+    sub-state (at the sub-step's midpoint, the platform's tilt interpolated over the step),
+    and its end tensions into the extremes through the centred sub-step mean
+    (``wk.sub_ends``: the top and bottom tensions of the two previous sub-states).
 
-    The platform's step and the connection's velocity stay those of the step; the top
-    node's horizontal motion is shared evenly and the platform's tilt interpolated. Each
-    sub-step is the imex riser step with its own axial state and slow loads
-    (:func:`slow_riser_loads`; the bending margin that of the step,
-    :func:`tensim.solver.imex_axial._bending_bands`), so the ring sticks at the sub-step where
-    it reaches the connection's velocity and the riser's end tensions at the sub-steps
-    enter the extremes (their centred sub-step mean, as at the steps). The cylinders'
-    strokes advance by their rates; the step's end recomputes them. One call site of the
-    riser step for both passes (the compiled loop's size, and its compile time).
+    The platform's step and the connection's velocity stay those of the step; the bending
+    margin of the sub-step's solve is the step's (:func:`tensim.solver.imex_axial._bending_bands`).
     """
+    h = win.dt / n_sub
     top = st.rx.size - 1
-    n_sub = 1
-    friction = 0.0
-    in_window = step >= win.i_stats
-    top_a, bottom_a, top_b, bottom_b = 0.0, 0.0, 0.0, 0.0
     d = pl.d
-    while True:
-        h = win.dt / n_sub
-        if n_sub > 1:
-            _restart_step(st, wk)
-            top_b, bottom_b = wk.tension[top - 1], wk.tension[0]  # the step's start
-        for j in range(n_sub):
-            if n_sub > 1:
-                axial_state(rs, st, wk)
-                t_mid = (step + (j + 0.5) / n_sub) * win.dt
-                tilt_end = platform_tilt(st.x, d)  # the platform is at the step's end
-                tilt_rate = st.v[4] * d[0] - st.v[3] * d[1]
-                tilt_mid = tilt_end - ((step + 1) * win.dt - t_mid) * tilt_rate
-                slow_riser_loads(rs, st, wk, t_mid, h, 0.5 * math.pi - tilt_mid)
-                if j > 1:
-                    _substep_extremes(out.stats, 9, in_window, top_a, top_b, wk.tension[top - 1])
-                    _substep_extremes(out.stats, 11, in_window, bottom_a, bottom_b, wk.tension[0])
-                if j > 0:
-                    top_a, bottom_a = top_b, bottom_b
-                    top_b, bottom_b = wk.tension[top - 1], wk.tension[0]
-            friction = ring_update(
-                st, wk, rs, ten, h, top_dx / n_sub, top_dvx / n_sub, False, None, win.dt
-            )
-            if n_sub > 1:
-                for k in range(st.s_cyl.size):
-                    st.s_cyl[k] += h * st.rate_cyl[k]
-        if n_sub > 1 or win.onset_substeps <= 1 or not _sticks(st, wk, ten):
-            break
-        n_sub = win.onset_substeps
-    if n_sub > 1:
-        top_end = tension_of_element(
-            st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping,
-            top - 1,
-        )  # fmt: skip
-        bottom_end = tension_of_element(
-            st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping, 0
-        )
-        _substep_extremes(out.stats, 9, in_window, top_a, top_b, top_end)
-        _substep_extremes(out.stats, 11, in_window, bottom_a, bottom_b, bottom_end)
-        for k in range(st.s_cyl.size):  # the step's previous rate and stuck flag
-            wk.prev_rate[k] = wk.cyl_save[4, k]
-            wk.prev_stuck[k] = wk.cyl_save[5, k] != 0.0
-    return friction
+    axial_state(rs, st, wk)
+    t_mid = (step + (j + 0.5) / n_sub) * win.dt
+    tilt_rate = st.v[4] * d[0] - st.v[3] * d[1]  # the platform is at the step's end
+    tilt_mid = platform_tilt(st.x, d) - ((step + 1) * win.dt - t_mid) * tilt_rate
+    slow_riser_loads(rs, st, wk, t_mid, h, 0.5 * math.pi - tilt_mid)
+    _substep_extremes(
+        j, step >= win.i_stats, out.stats, wk.sub_ends, wk.tension[top - 1], wk.tension[0]
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def _substep_extremes(j, in_window, stats, ends, top_t, bottom_t):
+    """Sub-state j's end tensions [N]: the centred sub-step mean ``(T_{j-2} + 2 T_{j-1} +
+    T_j) / 4`` of the one before into the extremes (``stats`` slots 9-12) from ``j = 2``, and
+    ``ends`` (top, bottom of j-2; top, bottom of j-1) shifted; sub-state 0 is the step's
+    start, already in ``ends[2:]``."""
+    if j > 1 and in_window:
+        minmax(stats, 9, 0.25 * (ends[0] + 2.0 * ends[2] + top_t))
+        minmax(stats, 11, 0.25 * (ends[1] + 2.0 * ends[3] + bottom_t))
+    if j > 0:
+        ends[0], ends[1] = ends[2], ends[3]
+        ends[2], ends[3] = top_t, bottom_t
+
+
+@njit(cache=True, error_model="numpy")
+def _substeps_end(step, win, rs, st, wk, out):
+    """The end of a step taken in sub-steps: the last sub-state's centred mean with the
+    step's end state into the extremes, and the step's previous rate and stuck flag back."""
+    top = st.rx.size - 1
+    top_t = tension_of_element(
+        st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping, top - 1
+    )
+    bottom_t = tension_of_element(
+        st.rx, st.rz, st.vx, st.vz, rs.rest_length, rs.axial_stiffness, rs.axial_damping, 0
+    )
+    _substep_extremes(2, step >= win.i_stats, out.stats, wk.sub_ends, top_t, bottom_t)
+    for k in range(st.s_cyl.size):
+        wk.prev_rate[k] = wk.cyl_save[4, k]
+        wk.prev_stuck[k] = wk.cyl_save[5, k] != 0.0
 
 
 @njit(cache=True, error_model="numpy")
 def _restart_step(st, wk):
     """The riser's and the cylinders' state back at the start of the step
     (:func:`_save_step_start`), keeping the step's previous rate and stuck flag (written by
-    the first pass's solve) in ``wk.cyl_save`` rows 4-5."""
+    the first pass's solve) in ``wk.cyl_save`` rows 4-5, and the start's end tensions in
+    ``wk.sub_ends`` (the state's axial state is still that of the start)."""
     for k in range(st.s_cyl.size):
         wk.cyl_save[4, k] = wk.prev_rate[k]
         wk.cyl_save[5, k] = 1.0 if wk.prev_stuck[k] else 0.0
@@ -446,14 +455,8 @@ def _restart_step(st, wk):
     for i in range(st.rx.size):
         st.rx[i], st.rz[i] = wk.rx_save[i], wk.rz_save[i]
         st.vx[i], st.vz[i] = wk.vx_old[i], wk.vz_old[i]
-
-
-@njit(cache=True, error_model="numpy")
-def _substep_extremes(stats, slot, in_window, before, value, after):
-    """Widen the end-tension extremes (``stats`` slots ``slot``, ``slot + 1``: 9 the top,
-    11 the bottom) with the centred sub-step mean ``(before + 2 value + after) / 4`` [N]."""
-    if in_window:
-        minmax(stats, slot, 0.25 * (before + 2.0 * value + after))
+    top = st.rx.size - 1  # the step's start: sub-state 0 of the centred sub-step means
+    wk.sub_ends[2], wk.sub_ends[3] = wk.tension[top - 1], wk.tension[0]
 
 
 @njit(cache=True, error_model="numpy")
