@@ -15,7 +15,8 @@ See ``docs/theory.md#coupled-integrator``. One step ``H`` (about 20 ms, set by
    node moved horizontally with the platform's connection point and vertically by the
    Moreau stick/slip step on the Delassus scalar of the same factorisation
    (:func:`tensim.solver.stick_slip.ring_step`); the cylinders' gas and end stops at the
-   predicted mid-step stroke;
+   predicted mid-step stroke; a step after which a slipping cylinder is stuck is taken again,
+   for the riser, in sub-steps of at most 1 ms (docs/theory.md#stick-onset-sub-steps);
 5. statistics of every step (with the continuous-time tension extreme
    ``n F_hyd(s) +- B`` at each stick onset), per-step series in the statistics window,
    samples every ``stride`` steps.
