@@ -139,7 +139,7 @@ def _parts():
                 h, st.vx, st.vz, wk.tangent_x, wk.tangent_z, wk.length, wk.tension,
                 rs.axial_spring, rs.axial_damping, rs.node_mass, rs.added_mass, wk.rhs_x,
                 wk.rhs_z, 0.0, 0.0, wk.dvx, wk.dvz, wk.unit_x, wk.unit_z, wk.thomas, False,
-                rs.bend_band, rs.bend_damping_band, rs.mass_coupling,
+                rs.bend_band, rs.bend_damping_band, rs.mass_coupling, h,
             )  # fmt: skip
 
     @njit

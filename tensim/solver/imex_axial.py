@@ -74,7 +74,7 @@ def implicit_axial_solve(
     bend_stiffness,
     bend_damping,
     mass_coupling,
-    margin_step=0.0,
+    margin_step,
 ):
     """Velocity changes ``dv`` (N+1,) x 2 of one step and the ring's response ``S^-1 e``.
 
@@ -94,12 +94,10 @@ def implicit_axial_solve(
     [N s/m] (:mod:`tensim.solver.imex_bending`; zeros: the axial step alone).
     ``mass_coupling`` (N,) [kg]: each element's lateral mass coupling ``b_j``
     (:func:`tensim.physics.riser.lateral_mass_coupling`; zeros: lumped masses).
-    ``margin_step`` [s]: the step whose bending margin the matrix carries (0: ``h``; a
-    sub-step of a longer step keeps that step's, :func:`_bending_bands`).
+    ``margin_step`` [s]: the step whose bending margin the matrix carries (``h``, or for a
+    sub-step of a longer step that step's, :func:`_bending_bands`).
     """
     n = vx.size - 1
-    if margin_step <= 0.0:
-        margin_step = h
     _add_known_motion(
         h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
         rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
@@ -207,16 +205,10 @@ def _bending_bands(i, n, h, margin_step, bend_k, bend_c):
     at each switch of the step would pump those modes (an undamped riser did grow)."""
     ak = 0.25 * h * h + 0.25 * margin_step * margin_step * BENDING_MARGIN
     ac = 0.5 * h + 0.5 * margin_step * BENDING_MARGIN
+    vk = 0.25 * margin_step * margin_step * BENDING_MARGIN
+    vc = 0.5 * margin_step * BENDING_MARGIN
     diag, below, above, below2, above2 = _band_entries(i, n, ak, ac, bend_k, bend_c)
-    if margin_step == h:  # the vertical entries are m / (1 + m) of the lateral ones
-        f = BENDING_MARGIN / (1.0 + BENDING_MARGIN)
-        v_diag, v_below, v_above, v_below2, v_above2 = (
-            f * diag, f * below, f * above, f * below2, f * above2
-        )  # fmt: skip
-    else:
-        vk = 0.25 * margin_step * margin_step * BENDING_MARGIN
-        vc = 0.5 * margin_step * BENDING_MARGIN
-        v_diag, v_below, v_above, v_below2, v_above2 = _band_entries(i, n, vk, vc, bend_k, bend_c)
+    v_diag, v_below, v_above, v_below2, v_above2 = _band_entries(i, n, vk, vc, bend_k, bend_c)
     return (
         diag, below, above, below2, above2, v_diag, v_below, v_above, v_below2, v_above2
     )  # fmt: skip

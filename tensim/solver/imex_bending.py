@@ -58,18 +58,18 @@ def lateral_bending_bands(rest_length: np.ndarray, springs: np.ndarray) -> np.nd
 
 
 @njit(cache=True, error_model="numpy")
-def add_known_top_motion(h, stiffness, damping, vx_top, top_dx, top_dvx, rhs_x, margin_step=0.0):
+def add_known_top_motion(h, stiffness, damping, vx_top, top_dx, top_dvx, rhs_x, margin_step):
     """The bending terms of the top node's prescribed horizontal motion subtracted from
     ``rhs_x`` (N+1,) [N s]: ``H (K_b e_N (top_dx - H vx_top) / 2 + C_b e_N top_dvx / 2)``
     times ``1 + BENDING_MARGIN`` (the trapezoidal increment and the margin), its mid-step
     shift from the predicted state (``vx_top`` [m/s] the top node's horizontal velocity at
     the start of the step, ``top_dx`` [m] / ``top_dvx`` [m/s] its prescribed displacement and
     velocity change); ``stiffness``, ``damping`` (N+1, 3): the bands of ``K_b`` [N/m] and
-    ``C_b`` [N s/m] (:func:`lateral_bending_bands`). ``margin_step`` [s] (0: ``h``): the
+    ``C_b`` [N s/m] (:func:`lateral_bending_bands`). ``margin_step`` [s] (``h`` or longer): the
     step whose margin a sub-step ``h`` keeps (:func:`tensim.solver.imex_axial._bending_bands`),
     which scales the margin's share by ``(margin_step / h)^2`` and ``margin_step / h``."""
     n = rhs_x.size - 1
-    ratio = 1.0 if margin_step <= 0.0 else margin_step / h
+    ratio = margin_step / h
     shift = 0.5 * (top_dx - h * vx_top) * (1.0 + BENDING_MARGIN * ratio * ratio)
     dv = 0.5 * top_dvx * (1.0 + BENDING_MARGIN * ratio)
     for i in range(max(n - 2, 0), n):

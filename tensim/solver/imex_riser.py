@@ -97,7 +97,8 @@ def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, margin_step):
     """Right sides ``H (F_slow + F_ax)``, the cylinders' gas at the mid-step stroke on the
     ring, and the implicit solve (:func:`implicit_axial_solve`: axial, and the bending
     springs' increment; ``free_bottom``: a released riser; ``margin_step``: the bending
-    margin's step, 0 for ``h``). Returns the ring's Delassus scalar ``w`` [1/kg]."""
+    margin's step, ``h`` or the longer step of a sub-step). Returns the ring's Delassus
+    scalar ``w`` [1/kg]."""
     nn = st.rx.size
     top = nn - 1
     for i in range(nn):
@@ -152,7 +153,7 @@ def ring_update(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, valve, margin_
     (:func:`tensim.solver.stick_slip.ring_step`, with the anti-recoil ``valve`` after a
     release, else None); advances the riser state. ``top_dx`` [m], ``top_dvx`` [m/s]: the top
     node's prescribed horizontal motion; ``free_bottom``: a released riser (node 0 free);
-    ``margin_step`` [s]: the bending margin's step (0: ``h``; :func:`axial_solve`).
+    ``margin_step`` [s]: the bending margin's step (``h``; :func:`axial_solve`).
 
     Returns the friction (plus valve) force of all cylinders [N] over the step."""
     top = st.rx.size - 1

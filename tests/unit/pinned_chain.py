@@ -23,7 +23,7 @@ def advance(h, x, z, vx, vz, element, spring, mass, rhs_x, rhs_z, pull, bands, c
     rhs_z[-1] += h * pull
     implicit_axial_solve(
         h, vx, vz, *element, spring, np.zeros(n1 - 1), mass, np.zeros(n1), rhs_x, rhs_z,
-        0.0, 0.0, dvx, dvz, ux, uz, work, False, *bands, coupling,
+        0.0, 0.0, dvx, dvz, ux, uz, work, False, *bands, coupling, h,
     )  # fmt: skip
     x += h * (vx + 0.5 * dvx)
     z[1:] += h * (vz[1:] + 0.5 * dvz[1:])

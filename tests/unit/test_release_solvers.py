@@ -43,7 +43,7 @@ def _solve(a: dict[str, np.ndarray], free: bool, h: float = 0.01) -> tuple:
     out = (dvx, dvz, ux, uz, work)
     bending = lateral_bending_bands(a["rest"], np.full(n1, 3.0e7))
     coupling = np.minimum(a["mass"][:-1], a["mass"][1:]) / 6.0
-    w = implicit_axial_solve(*args, *rest, *out, free, bending, 0.01 * bending, coupling)
+    w = implicit_axial_solve(*args, *rest, *out, free, bending, 0.01 * bending, coupling, h)
     return w, dvx, dvz, uz, rhs_z, ux
 
 
