@@ -40,6 +40,27 @@ from tensim.channels import AUXILIARY, COORDINATES, describe, dimensions
 from tensim.io.atomic import atomic_path
 from tensim.result import Result
 
+#: gzip (level 1) with byte shuffle: a third to a half off the size of a time history
+GZIP: dict[str, Any] = {"compression": "gzip", "compression_opts": 1, "shuffle": True}
+
+
+def storage_filters(name: str) -> dict[str, Any]:
+    """HDF5 filters of dataset ``name``: gzip for time histories; none for the coordinates
+    (``time``) and the riser's profiles (one column per node or element). A profile's
+    float64 noise shrinks by only a quarter under gzip, at about 14 times the write time of
+    the plain data (0.4 s of a regular1 run), so it is stored as it is."""
+    if name in COORDINATES:
+        return {}
+    profile = any(d in ("node", "element") for d in _dimensions_of(name))
+    return {} if profile else GZIP
+
+
+def _dimensions_of(name: str) -> tuple[str, ...]:
+    try:
+        return dimensions(name)
+    except KeyError:  # a name outside the channel table: a time history
+        return ("time",)
+
 
 def _unjson(value: Any) -> Any:
     if isinstance(value, dict):
@@ -65,9 +86,7 @@ def _write(result: Result, target: Any) -> None:
             group.attrs[key] = text
         scales = _write_coordinates(group, result)
         for name, data in result.channels.items():
-            ds = group.create_dataset(
-                name, data=data, compression="gzip", compression_opts=1, shuffle=True
-            )
+            ds = group.create_dataset(name, data=data, **storage_filters(name))
             ds.attrs["units"], ds.attrs["long_name"] = describe(name)
             _label(ds, dimensions(name), scales)
         if result.static:
@@ -95,9 +114,7 @@ def write_series(group: h5py.Group, series: dict[str, np.ndarray], theta: Any = 
         if name == "time":
             continue
         data = np.asarray(data)
-        ds = sub.create_dataset(
-            name, data=data, compression="gzip", compression_opts=1, shuffle=True
-        )
+        ds = sub.create_dataset(name, data=data, **storage_filters(name))
         ds.attrs["units"], ds.attrs["long_name"] = describe(name)
         second = None
         if data.ndim == 2 and name.startswith("fatigue_stress_"):

@@ -4,10 +4,10 @@
 The file has the layout of :mod:`tensim.io.hdf5` (one run group, ``time``, one dataset per
 channel with ``units`` / ``long_name``, ``static/``, the summary and metadata as JSON
 attributes, ``complete``), so :func:`tensim.io.hdf5.read_result` reads it unchanged. The
-datasets grow along time (chunked, byte-shuffled, gzip level 1); the run's arrays are never
-held whole: samples are kept until they fill whole chunks, which are written once each
-(appending a few rows at a time to a compressed chunk would decompress and recompress it
-every time).
+datasets grow along time (chunked; filters of :func:`tensim.io.hdf5.storage_filters`);
+the run's arrays are never held whole: samples are kept until they fill whole chunks,
+which are written once each (appending a few rows at a time to a compressed chunk would
+decompress and recompress it every time).
 The file is written beside its target and renamed into place by :meth:`StreamWriter.close`
 (atomic, as :func:`tensim.io.hdf5.write_result`); a run that fails or is interrupted is
 closed with ``complete = False`` and keeps the samples written so far.
@@ -19,13 +19,13 @@ import json
 import math
 import os
 from pathlib import Path
-from typing import Any
 
 import h5py
 import numpy as np
 
 from tensim._version import __version__
 from tensim.channels import describe
+from tensim.io.hdf5 import storage_filters
 from tensim.result import Result, jsonable
 
 #: Samples per HDF5 chunk along time.
@@ -64,24 +64,19 @@ class StreamWriter:
             return
         for name, parts in self.pending.items():
             data = np.concatenate(parts)
-            self._append(name, data[:rows], compressed=name != "time")
+            self._append(name, data[:rows])
             self.pending[name] = [data[rows:]]
         self.pending_rows -= rows
 
-    def _append(self, name: str, data: np.ndarray, compressed: bool) -> None:
+    def _append(self, name: str, data: np.ndarray) -> None:
         if name not in self.group:
-            options: dict[str, Any] = {
-                "compression": "gzip",
-                "compression_opts": 1,
-                "shuffle": True,
-            }
             ds = self.group.create_dataset(
                 name,
                 shape=(0, *data.shape[1:]),
                 maxshape=(None, *data.shape[1:]),
                 dtype=data.dtype,
                 chunks=(CHUNK_SAMPLES, *data.shape[1:]),
-                **(options if compressed else {}),
+                **storage_filters(name),
             )
             ds.attrs["units"], ds.attrs["long_name"] = describe(name)
         ds = self.group[name]
@@ -104,7 +99,7 @@ class StreamWriter:
         rest = {k: v for k, v in meta.items() if k != "case_yaml"}
         self.group.attrs["metadata_json"] = json.dumps(jsonable(rest))
         if "time" not in self.group:
-            self._append("time", np.zeros(0), compressed=False)
+            self._append("time", np.zeros(0))
         if result.static:
             static = self.group.create_group("static")
             for name, data in result.static.items():

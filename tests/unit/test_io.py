@@ -78,3 +78,25 @@ def test_bytes_built_elsewhere_write_the_same_file(tmp_path):
     back = read_result(path)
     np.testing.assert_array_equal(back["stroke"], np.sin(back.time))
     assert back.complete and back.summary["case"] == "demo"
+
+
+def test_riser_profiles_are_stored_plain_and_histories_gzipped(tmp_path):
+    """The riser's profiles (a column per node or element) barely compress, so they are
+    written without filters; the time histories keep gzip. Both read back exactly."""
+    t = np.linspace(0, 1, 11)
+    rng = np.random.default_rng(3)
+    moment = rng.normal(size=(11, 5))
+    result = Result(
+        "demo",
+        t,
+        {"tension": 1e6 + t, "riser_bending_moment": moment},
+        summary={"case": "demo"},
+        metadata={"complete": True},
+    )
+    result.static["riser_node_elevation"] = np.arange(5.0)
+    path = write_result(result, tmp_path / "demo.h5")
+    with h5py.File(path) as f:
+        assert f["demo/riser_bending_moment"].compression is None
+        assert f["demo/tension"].compression == "gzip"
+        assert f["demo/time"].compression is None
+    np.testing.assert_array_equal(read_result(path)["riser_bending_moment"], moment)
