@@ -1,6 +1,6 @@
 """Compiled IMEX time loop of the coupled system (the default integrator, ``imex``).
 
-See ``docs/theory.md#coupled-integrator``. One step ``H`` (about 20 ms, set by
+See ``docs/theory.md#coupled-integrator``. One step ``H`` (about 25 ms, set by
 :func:`tensim.model.time_step.imex_time_step`, not by the shortest riser element):
 
 1. riser axial state at ``t_n`` (:func:`tensim.physics.riser.axial_forces_into`): element
@@ -336,8 +336,11 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
             for j in range(n_sub):
                 if n_sub > 1:
                     _substep_loads(step, j, n_sub, win, pl, rs, st, wk, out)
+                # the top's velocity change in the first sub-step, then its step-end velocity
+                # (that of the platform's step) over the sub-steps' equal displacements
+                top_dvx_j = top_dvx if j == 0 else 0.0
                 friction = ring_update(
-                    st, wk, rs, ten, h / n_sub, top_dx / n_sub, top_dvx / n_sub, False, None, h
+                    st, wk, rs, ten, h / n_sub, top_dx / n_sub, top_dvx_j, False, None, h
                 )
                 if n_sub > 1:
                     for k in range(st.s_cyl.size):  # recomputed at the step's end
