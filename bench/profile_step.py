@@ -283,7 +283,9 @@ def profile_reference(case_path: Path, overrides: list[str]) -> float:
 def main() -> int:
     case = REPO / "cases" / "regular1.yaml"
     rows = profile_step(case, [])
-    print(f"imex step on {case.name} (us per step of 20 ms):")
+    from tensim.model.time_step import IMEX_ACCURACY_STEP
+
+    print(f"imex step on {case.name} (us per step of {1e3 * IMEX_ACCURACY_STEP:g} ms):")
     for name, us in rows:
         print(f"  {name:48s} {us:8.2f}")
     if "--reference" in sys.argv:

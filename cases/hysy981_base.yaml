@@ -49,8 +49,9 @@ riser:
   added_mass_coefficient: 1.0  # docs/theory.md#hydrodynamic-loads
 solver:
   integrator: imex             # riser axial part implicit (trapezoidal), docs/theory.md
-  dt: auto                     # [s] the integrator's own rule: 20 ms for imex (the reference
-                               # symplectic_euler takes 2.33 ms, below its axial limit 2.64 ms)
+  dt: auto                     # [s] the integrator's own rule: 25 ms for imex (the reference
+                               # symplectic_euler takes 0.143 ms: its explicit bending dashpots
+                               # on the 1.3 m top elements)
   duration: 1000.0             # [s] the paper's runs
 output:
   dt: 0.1                      # [s] stored samples; statistics use every step

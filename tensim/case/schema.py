@@ -54,7 +54,7 @@ class SolverSection(StrictModel):
     ``integrator`` names the coupled scheme (``docs/theory.md#coupled-integrator``):
     ``imex`` (default: riser axial springs and dashpots implicit by the trapezoidal rule,
     bending, Morison and the platform explicit, the tensioner friction a Moreau step on the
-    ring's Delassus scalar; a step of about 20 ms) or ``symplectic_euler`` (the reference:
+    ring's Delassus scalar; a step of about 25 ms) or ``symplectic_euler`` (the reference:
     semi-implicit Euler with the axial dashpots and the friction implicit, dt below 90 % of
     the highest axial mode's explicit limit). ``dt: auto`` (default) takes each
     integrator's step from its stability and accuracy rule (``tensim.model.time_step``); a

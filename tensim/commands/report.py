@@ -39,16 +39,17 @@ from tensim.commands.report_tables import (
 )
 from tensim.errors import CaseError
 from tensim.io.paper_reference import paper_reference
+from tensim.model.time_step import IMEX_ACCURACY_STEP
 from tensim.result import Result
 
 LOG = logging.getLogger(__name__)
 MN = 1e6
 QUICK = ("solver.duration=300", "output.transient=200")
 QUICK_IRREGULAR = ("solver.duration=300", "output.transient=100")
-CONVERGENCE = {  # the default integrator at its automatic step (20 ms), the step halved,
-    # and the riser elements doubled at the automatic step
+CONVERGENCE = {  # the default integrator at its automatic step, the step halved, and the
+    # riser elements doubled at the automatic step
     "base": QUICK,
-    "half_dt": (*QUICK, "solver.dt=0.01"),
+    "half_dt": (*QUICK, f"solver.dt={IMEX_ACCURACY_STEP / 2!r}"),
     "double_elements": (*QUICK, "riser.n_elements=200"),
 }
 Runner = Callable[..., Result]  # runner(case_name, *overrides) -> Result
@@ -231,11 +232,13 @@ def coupled_section(
 def convergence_section(run: Runner) -> list[str]:
     """Halving dt and doubling the riser elements, regular waves 1, 300 s runs."""
     results = {name: run("regular1", *overrides) for name, overrides in CONVERGENCE.items()}
+    step = 1e3 * IMEX_ACCURACY_STEP  # [ms]
     return [
         "## Convergence (regular waves 1, hysteretic, 300 s, statistics over 200-300 s)",
         "",
-        "The default imex step (20 ms) against 10 ms, and the shipped 100 graded elements (1.3 m "
-        "at the top, 21 m in the middle) against 200, both at 20 ms (the bending is implicit). "
+        f"The default imex step ({step:g} ms) against {step / 2:g} ms, and the shipped 100 graded "
+        f"elements (1.3 m at the top, 21 m in the middle) against 200, both at {step:g} ms (the "
+        "bending is implicit). "
         "Target: changes < 0.5 % (docs/validation.md#stick-slip-and-convergence).",
         "",
         *table(convergence_rows(results)),

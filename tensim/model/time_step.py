@@ -8,7 +8,7 @@ never from ``output.dt``:
   mode with the bending dashpots explicit;
 - ``imex`` (default): the axial part and the bending springs' tangent are implicit and
   unconditionally stable, so the step is the accuracy step ``IMEX_ACCURACY_STEP`` (period
-  error of the first axial mode ``(omega H)^2 / 12``: 0.04 % at 20 ms) whatever the mesh,
+  error of the first axial mode ``(omega H)^2 / 12``: 0.06 % at 25 ms) whatever the mesh,
   unless the explicit end stop on the tension ring is stiffer (90 % of its limit).
 
 An automatic step is rounded down to ``SAMPLE_GRID / k`` (k whole), so that the usual
@@ -31,7 +31,7 @@ from tensim.physics.tensioner import Tensioner
 #: Safety factor on every explicit stability limit.
 SAFETY = 0.9
 #: Accuracy step of the IMEX integrator [s].
-IMEX_ACCURACY_STEP = 0.02
+IMEX_ACCURACY_STEP = 0.025
 #: Longest riser sub-step of an imex step in which a cylinder sticks [s]: such a step is
 #: redone in sub-steps (docs/theory.md#stick-onset-sub-steps).
 ONSET_SUBSTEP = 1.0e-3
@@ -73,7 +73,7 @@ def imex_inclination_limit(riser: RiserModel, h: float) -> float:
     mass ``M + (H^2/4) (m - sin(alpha)) K_b`` positive (docs/theory.md#coupled-integrator),
     so ``sin(alpha) < m + 4 / (H^2 omega_b^2)`` with ``omega_b`` the highest bending frequency
     (:func:`element_omega_bound`; the dashpots' smaller part is left out). 90 deg (any
-    inclination) for coarse meshes, about ``asin(m)`` = 14.5 deg for 1 m elements at 20 ms."""
+    inclination) for coarse meshes, about ``asin(m)`` = 14.5 deg for 1 m elements at 25 ms."""
     omega, _ = element_omega_bound(
         riser.rest_length, riser.bend_stiffness, riser.bend_damping, lateral_mass_floor(riser)
     )

@@ -128,11 +128,11 @@ def test_n_minus_one_runs_with_lower_mean_tension(tmp_path, regular1_short):
 
 
 def test_imex_stops_a_riser_leaning_past_its_bending_stability(tmp_path):
-    """480 elements (0.27 m at the top) at the 20 ms step in a 3 m/s current: the lower flex
+    """480 elements (0.27 m at the top) at the 25 ms step in a 3 m/s current: the lower flex
     joint leans about 15 deg, past the 14.5 deg to which the implicit bending's explicit
     remainder is stable for that mesh (sin(alpha) < 0.25 + 4 / (H omega_b)^2): the run ends
     with exit 2 naming the angle and the way out, its file kept marked incomplete; 30
-    elements (4.3 m at the top, limit 60 deg) in the same current lean as far and run."""
+    elements (4.3 m at the top, limit 40 deg) in the same current lean as far and run."""
     current = "environment.current={surface_speed: 3.0}"
     result = invoke("regular1", tmp_path, current, "riser.n_elements=480")
     assert result.exit_code == 2, result.output

@@ -4,9 +4,9 @@ See ``docs/theory.md#coupled-integrator`` and
 ``docs/validation.md#stick-slip-and-convergence``. Runs: regular1 (hysteretic), 300 s with the
 statistics over 200-300 s (steady: ``transient_drift`` below 1e-3 in every run, asserted).
 
-- step: the imex default (``solver.dt: auto``, 20 ms) against half its step (10 ms);
+- step: the imex default (``solver.dt: auto``, 25 ms) against half its step (12.5 ms);
 - mesh: 200 against the shipped 100 graded elements (0.65 m against 1.3 m at the top, 10 m
-  against 21 m in the middle; both at the automatic 20 ms: the bending is implicit, so the
+  against 21 m in the middle; both at the automatic 25 ms: the bending is implicit, so the
   step does not follow the shortest element);
 - scheme: the imex default against the reference ``symplectic_euler`` at its own automatic
   step (0.143 ms, set by the explicit bending dashpots of the 1.3 m elements), itself shown
@@ -30,7 +30,7 @@ REFERENCE = "solver.integrator=symplectic_euler"
 
 RUNS = {
     "imex": SHORT,
-    "imex_half_dt": (*SHORT, "solver.dt=0.01"),
+    "imex_half_dt": (*SHORT, "solver.dt=0.0125"),
     "imex_double_elements": (*SHORT, "riser.n_elements=200"),
     "reference": (*SHORT, REFERENCE),
     "reference_half_dt": (*SHORT, REFERENCE, f"solver.dt={0.1 / 1396!r}"),
@@ -81,13 +81,14 @@ def test_window_is_steady(name):
 
 
 def test_automatic_steps():
-    assert coupled_run("regular1", *RUNS["imex"]).summary["solver_dt"] == pytest.approx(0.02)
+    assert coupled_run("regular1", *RUNS["imex"]).summary["solver_dt"] == pytest.approx(0.025)
     step = coupled_run("regular1", *RUNS["reference"]).summary["solver_dt"]
     assert step == pytest.approx(0.1 / 698)  # 90 % of the bending dashpots' 0.159 ms, on grid
-    # the riser's sub-steps of a stick-onset step: 1 ms, 20 (10) per step of 20 (10) ms
+    # the riser's sub-steps of a stick-onset step, the fewest of at most 1 ms: 25 of 1 ms per
+    # step of 25 ms, 13 of 0.96 ms per step of 12.5 ms
     assert coupled_run("regular1", *RUNS["imex"]).summary["solver_inner_dt"] == pytest.approx(1e-3)
     half = coupled_run("regular1", *RUNS["imex_half_dt"]).summary["solver_inner_dt"]
-    assert half == pytest.approx(1e-3)
+    assert half == pytest.approx(0.0125 / 13)
     assert math.isnan(coupled_run("regular1", *RUNS["reference"]).summary["solver_inner_dt"])
 
 

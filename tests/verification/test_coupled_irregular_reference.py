@@ -2,7 +2,7 @@
 
 See ``docs/theory.md#coupled-integrator``. The shipped irregular case (P-M Hs 5 m, Tz 10 s,
 seed 1, 1000 s, statistics over the paper's 800-1000 s) run with the default ``imex``
-(20 ms) and with ``symplectic_euler`` at its own automatic step (0.143 ms, shown converged in
+(25 ms) and with ``symplectic_euler`` at its own automatic step (0.143 ms, shown converged in
 its step on regular waves by ``tests/verification/test_coupled_convergence.py``): tension
 extremes and range, stroke range, riser top- and bottom-tension ranges, the maximum bending
 moment and the flex-joint angle agree within 0.5 %. Slow: the reference run takes about

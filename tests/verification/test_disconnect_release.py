@@ -37,7 +37,7 @@ OFF = [
     "riser.drag_coefficient=0",
     "riser.axial_drag_coefficient=0",
     "mud={model: column, darcy_factor: 0, exit_loss: 0}",
-    "output.dt=0.02",
+    "output.dt=0.025",
     "output.transient=0",
 ]
 

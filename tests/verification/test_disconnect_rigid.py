@@ -44,7 +44,7 @@ RIGID = [
     "riser.drag_coefficient=0",
     "riser.axial_drag_coefficient=0",
     "mud={model: column, darcy_factor: 0, exit_loss: 0}",  # sea water inside, frictionless
-    "output.dt=0.1",  # 5 solver steps of 20 ms (the bending is implicit: its EI x 100 sets no step)
+    "output.dt=0.1",  # 4 solver steps of 25 ms (the bending is implicit: its EI x 100 sets no step)
     "output.transient=0",
 ]
 
