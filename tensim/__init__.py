@@ -11,6 +11,10 @@ from tensim._version import __version__
 # compiles a first run about 20 % faster than numba's default 3 and the kernels run as fast,
 # with bit-identical results (docs/validation.md#performance); a NUMBA_OPT already set wins.
 os.environ.setdefault("NUMBA_OPT", "1")
+# Nor is LLVM's loop vectoriser worth its compile time here: without it a first run compiles
+# 9-13 % faster, the loop runs as fast (within 2 %) and the results are bit-identical (the
+# kernels' loops are short, and carry dependencies or reductions it may not reorder).
+os.environ.setdefault("NUMBA_LOOP_VECTORIZE", "0")
 
 if TYPE_CHECKING:
     from tensim.case.schema import Case
