@@ -51,15 +51,8 @@ def storage_filters(name: str) -> dict[str, Any]:
     the plain data (0.4 s of a regular1 run), so it is stored as it is."""
     if name in COORDINATES:
         return {}
-    profile = any(d in ("node", "element") for d in _dimensions_of(name))
+    profile = any(d in ("node", "element") for d in dimensions(name))
     return {} if profile else GZIP
-
-
-def _dimensions_of(name: str) -> tuple[str, ...]:
-    try:
-        return dimensions(name)
-    except KeyError:  # a name outside the channel table: a time history
-        return ("time",)
 
 
 def _unjson(value: Any) -> Any:
