@@ -27,9 +27,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from tensim.errors import RunError
+from tensim.jit import compiled_helper
 from tensim.physics.mooring_line import LineType, anchor_uplift, segment_top_tensions
 from tensim.physics.mooring_table import FairleadForceTable, bicubic_pair_into
 
@@ -226,7 +226,7 @@ class MooringSystem:
             raise RunError(f"mooring line {status + 1} left its table at {_format_offset(x)}")
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def mooring_force_into(
     x: np.ndarray,
     fairleads_body: np.ndarray,
@@ -286,7 +286,7 @@ def mooring_force_into(
     return status
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def mooring_force_kernel(
     x: np.ndarray,
     fairleads_body: np.ndarray,

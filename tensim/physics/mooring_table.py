@@ -23,8 +23,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from tensim.jit import compiled_entry, compiled_helper
 from tensim.physics.mooring_line import LineType, MoorPyLine
 
 LOG = logging.getLogger(__name__)
@@ -156,7 +156,7 @@ def tabulate(
     return FairleadForceTable(line_type, spans, heights, horizontal, vertical)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _span(knots: np.ndarray, x: float) -> int:
     """Knot span ``l`` with ``knots[l] <= x < knots[l+1]`` (the last span closed)."""
     n_coef = knots.size - _DEGREE - 1
@@ -173,7 +173,7 @@ def _span(knots: np.ndarray, x: float) -> int:
     return low
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _cubic_basis_into(
     knots: np.ndarray,
     x: float,
@@ -211,7 +211,7 @@ def _cubic_basis_into(
     return span
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _cubic_values(knots: np.ndarray, x: float) -> tuple[int, float, float, float, float]:
     """Knot span ``l`` and ``N_{l-3..l}(x)``: the values of :func:`_cubic_basis_into`
     (the same operations, unrolled on scalars, without the slopes; for the time loop)."""
@@ -233,7 +233,7 @@ def _cubic_values(knots: np.ndarray, x: float) -> tuple[int, float, float, float
     return s, p0, p1, p2, p3
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarray]:
     """Knot span ``l`` and the 4 non-zero cubic B-splines ``N_{l-3..l}`` and derivatives at x.
 
@@ -253,7 +253,7 @@ def _cubic_basis(knots: np.ndarray, x: float) -> tuple[int, np.ndarray, np.ndarr
     return span, values, slopes
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def bicubic_pair_into(
     knots_x: np.ndarray,
     knots_z: np.ndarray,
@@ -284,7 +284,7 @@ def bicubic_pair_into(
     return value_a, value_b
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def bicubic(
     knots_x: np.ndarray, knots_z: np.ndarray, coefficients: np.ndarray, x: float, z: float
 ) -> tuple[float, float, float]:
@@ -308,7 +308,7 @@ def bicubic(
     return value, d_x, d_z
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_entry
 def _bicubic_points(knots_x, knots_z, coef_h, coef_v, xs, zs):
     """:func:`bicubic` of both splines at each point: six arrays (H, dH/dX, dH/dZ, V, ...)."""
     out = np.empty((6, xs.size))

@@ -41,7 +41,8 @@ import math
 from dataclasses import dataclass, replace
 
 import numpy as np
-from numba import njit
+
+from tensim.jit import compiled_entry, compiled_helper
 
 # Graded mesh (docs/theory.md#lumped-mass-model): element size ``f(s)`` times the middle
 # elements', ``f = min(1, a_t + d_t / G_t, a_b + d_b / G_b)`` with ``d`` the distance beyond
@@ -290,7 +291,7 @@ def axial_bar_mode(
 # --- compiled kernels for the time loop ------------------------------------------------
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _wrap(angle: float) -> float:
     """Angle wrapped to [-pi, pi) [rad]."""
     while angle >= math.pi:
@@ -300,7 +301,7 @@ def _wrap(angle: float) -> float:
     return angle
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _turn(cross: float, dot: float) -> float:
     """``atan2(cross, dot)`` [rad]: the angle from one element to the next. For ``|cross| <=
     0.1 dot`` (a turn under 5.7 deg, every interior node of a riser) by the series of
@@ -319,7 +320,7 @@ def _turn(cross: float, dot: float) -> float:
     return math.atan2(cross, dot)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def turning_angles_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -354,7 +355,7 @@ def turning_angles_into(
         last_dx, last_dz, last_rate = dx, dz, phi_rate
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def turning_angles(
     x: np.ndarray,
     z: np.ndarray,
@@ -375,7 +376,7 @@ def turning_angles(
     return theta, rate
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def axial_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -410,7 +411,7 @@ def axial_forces_into(
         fz[j + 1] -= t_j * tz
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def bending_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -446,7 +447,7 @@ def bending_forces_into(
         fz[j + 1] += gz
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def internal_forces_into(
     x: np.ndarray,
     z: np.ndarray,
@@ -479,7 +480,7 @@ def internal_forces_into(
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_entry
 def internal_forces(
     x: np.ndarray,
     z: np.ndarray,
@@ -524,7 +525,7 @@ def internal_forces(
     return fx, fz
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_entry
 def element_tension(
     x: np.ndarray,
     z: np.ndarray,
@@ -542,7 +543,7 @@ def element_tension(
     return out
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def tension_of_element(
     x: np.ndarray,
     z: np.ndarray,
@@ -560,7 +561,7 @@ def tension_of_element(
     return axial_tension(ea[j], rest_length[j], axial_damping[j], length, rate)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def axial_tension(
     ea: float, rest_length: float, damping: float, length: float, stretch_rate: float
 ) -> float:
@@ -569,7 +570,7 @@ def axial_tension(
     return ea * (length - rest_length) / rest_length + damping * stretch_rate
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def bending_moment(
     x: np.ndarray,
     z: np.ndarray,

@@ -12,12 +12,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from tensim.jit import compiled_helper
 from tensim.physics.riser import _wrap
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def end_shape_factors(x: float) -> tuple[float, float]:
     """Shape factors (f_adj, f_end) [-] of the end tangent for ``x = T h^2 / EI`` [-].
 
@@ -37,7 +37,7 @@ def end_shape_factors(x: float) -> tuple[float, float]:
     return (1.0 - r_over_sinh) / x, (r_coth - 1.0) / x
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def end_tangent_offset(
     length: float, tension: float, ei: float, end_moment: float, adjacent_moment: float
 ) -> float:
@@ -55,7 +55,7 @@ def end_tangent_offset(
     return length * (adjacent_moment * f_adj + end_moment * f_end) / ei
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def flex_joint_angles(
     x: np.ndarray,
     z: np.ndarray,

@@ -8,15 +8,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from tensim.jit import compiled_entry, compiled_helper
 from tensim.physics.morison import morison_force, morison_point
 
-_morison = njit(cache=True)(morison_force)
-_morison_point = njit(cache=True)(morison_point)
+_morison = compiled_helper(morison_force, error_model="python")
+_morison_point = compiled_helper(morison_point, error_model="python")
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def node_tangents(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unit tangent at each node [-], (N+1,) x 2: the mean of the adjacent element directions."""
     n = x.size - 1
@@ -32,7 +32,7 @@ def node_tangents(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     return tx / norm, tz / norm
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_entry
 def node_mass_matrices(
     x: np.ndarray, z: np.ndarray, node_mass: np.ndarray, added_mass: np.ndarray
 ) -> np.ndarray:
@@ -51,7 +51,7 @@ def node_mass_matrices(
     return out
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def hydro_loads(
     x: np.ndarray,
     z: np.ndarray,
@@ -103,7 +103,7 @@ def hydro_loads(
     return force[:, 0].copy(), force[:, 2].copy()
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def hydro_loads_into(
     x: np.ndarray,
     z: np.ndarray,

@@ -7,17 +7,16 @@ steps of :mod:`tensim.solver.stick_slip`.
 
 from __future__ import annotations
 
-from numba import njit
-
+from tensim.jit import compiled_helper
 from tensim.physics.tensioner import pressure_friction_raw, stribeck_raw, viscous_raw
 
 #: The friction part laws of :mod:`tensim.physics.tensioner`, compiled for the kernels.
-stribeck_friction = njit(cache=True, error_model="numpy")(stribeck_raw)
-viscous_friction = njit(cache=True, error_model="numpy")(viscous_raw)
-pressure_friction = njit(cache=True, error_model="numpy")(pressure_friction_raw)
+stribeck_friction = compiled_helper(stribeck_raw)
+viscous_friction = compiled_helper(viscous_raw)
+pressure_friction = compiled_helper(pressure_friction_raw)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def slip_friction_raw(
     v: float,
     n: float,
@@ -54,7 +53,7 @@ def slip_friction_raw(
     return n * force, n * slope
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def static_friction_bound_raw(n: float, fs: float, stribeck: bool, pressure: bool) -> float:
     """Largest friction of ``n`` cylinders at rest [N]: ``n (Fs [Stribeck] + Fs [pressure])``."""
     total = 0.0

@@ -27,8 +27,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from tensim.jit import compiled_entry
 from tensim.physics.mooring import mooring_force_into
 from tensim.physics.riser import element_tension, internal_forces_into, tension_of_element
 from tensim.physics.riser_angles import flex_joint_angles
@@ -108,7 +108,7 @@ STAT = {name: i for i, name in enumerate(STATS)}
 OK, NOT_FINITE, GAS_VOLUME, END_STOP_TRAVEL, MOORING_TABLE = 0, 1, 2, 3, 4
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_entry
 def run_kernel(
     n_steps,
     dt,

@@ -9,20 +9,19 @@ hydrodynamics are linear).
 
 from __future__ import annotations
 
-from numba import njit
-
+from tensim.jit import compiled_helper
 from tensim.physics.mooring import mooring_force_into
 from tensim.solver.loop_tables import interp_2d, interp_3d, modal_radiation_step
 from tensim.solver.platform_kernel import _loads_into
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def platform_tilt(x, d):
     """Tilt of the platform in the riser plane [rad] (heading vector ``d``)."""
     return x[4] * d[0] - x[3] * d[1]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def connection_loads_into(f, horizontal, tension, d, connection, tens_cyl, cyl_x, cyl_y):
     """Add the riser's and the tensioner's loads on the platform to ``f`` (6,) [N, N m]: the
     riser's horizontal force [N] in the riser plane (heading vector ``d``) at the connection
@@ -41,7 +40,7 @@ def connection_loads_into(f, horizontal, tension, d, connection, tens_cyl, cyl_x
     f[5] += cx * fyp - cy * fxp
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal):
     """Semi-implicit Euler step h [s] of the platform from t [s] with the tensioner's ``tension``
     and the riser's ``horizontal`` force [N] at the connection; returns the mooring status
@@ -110,7 +109,7 @@ def platform_step(pl, mo, ten, st, wk, t, h, tension, horizontal):
     return status
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def connection_motion(pl, ten, st, wk):
     """The riser top's prescribed horizontal motion over the step just taken by the
     platform: returns (displacement [m], velocity change [m/s]) of the top node in the riser

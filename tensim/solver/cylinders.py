@@ -9,8 +9,7 @@ taking ``ten``, ``st`` read the imex loop's named tuples (:mod:`tensim.solver.im
 
 from __future__ import annotations
 
-from numba import njit
-
+from tensim.jit import compiled_entry, compiled_helper
 from tensim.physics.tensioner import end_stop_raw, gas_margins_raw, hydraulic_force_raw
 from tensim.physics.tensioner_friction import (
     pressure_friction,
@@ -19,7 +18,7 @@ from tensim.physics.tensioner_friction import (
 )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def gas_force(s, gas, linear, f_lin, k_lin, s_lin):
     """Gas force of one cylinder [N]: Eq. (7) (``gas`` = Ar, Ap, VA0, PA0, VB0, PB0, k), or
     the tangent ``f_lin + k_lin (s - s_lin)`` of the ``linear`` model."""
@@ -28,14 +27,14 @@ def gas_force(s, gas, linear, f_lin, k_lin, s_lin):
     return hydraulic_force_raw(s, gas[0], gas[1], gas[2], gas[3], gas[4], gas[5], gas[6])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def gas_volume_lost(s, gas):
     """Whether a gas volume of a cylinder at stroke s [m] has reached zero."""
     hp, lp = gas_margins_raw(s, gas[0], gas[1], gas[2], gas[4])
     return hp <= 0.0 or lp <= 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def friction_parts(friction, v, stuck, fs, fc, vl, kv, av, stribeck, viscous, pressure):
     """(Stribeck, viscous, pressure) split of one cylinder's friction [N].
 
@@ -55,7 +54,7 @@ def friction_parts(friction, v, stuck, fs, fc, vl, kv, av, stribeck, viscous, pr
     return a, b, c
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def cylinder_strokes(x, top_z, ten, connection, s_cyl):
     """Stroke of each cylinder [m] into ``s_cyl``; returns the stroke and relative
     displacement [m] at the moonpool centre."""
@@ -70,7 +69,7 @@ def cylinder_strokes(x, top_z, ten, connection, s_cyl):
     return ten.s_ref + (z_conn - top_z) - ten.rd_ref, z_conn - top_z
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_entry
 def hydraulic(ten, s, v):
     """Gas plus end-stop force of one cylinder [N] at stroke s [m], stroke rate v [m/s]."""
     return gas_force(s, ten.gas, ten.linear, ten.f_lin, ten.k_lin, ten.s_lin) + end_stop_raw(
@@ -78,7 +77,7 @@ def hydraulic(ten, s, v):
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def same_cylinder(st, ten, k):
     """Whether cylinder k has the previous one's stroke and rate (both active): the same
     hydraulic force (cylinders on one ring with no tilt lever arm)."""
@@ -90,7 +89,7 @@ def same_cylinder(st, ten, k):
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def extreme_stroke(st, ten):
     """The stroke [m] of the active cylinder farthest from mid-stroke."""
     extreme = 0.0

@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from tensim.jit import compiled_helper
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def implicit_axial_damping(
     vx,
     vz,

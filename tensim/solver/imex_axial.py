@@ -26,12 +26,11 @@ numerical damping, period error ``(omega H)^2 / 12``.
 
 from __future__ import annotations
 
-from numba import njit
-
+from tensim.jit import compiled_helper
 from tensim.solver.imex_bending import BENDING_MARGIN, add_known_top_motion
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _element_blocks(tx, tz, length, tension, k, c, h):
     """(S block, A = stiffness, D = damping) entries (xx, xz, zz) of one element."""
     g = tension / length  # geometric (string) stiffness [N/m]
@@ -48,7 +47,7 @@ def _element_blocks(tx, tz, length, tension, k, c, h):
     return s_xx, s_xz, s_zz, a_xx, a_xz, a_zz, d_xx, d_xz, d_zz
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def implicit_axial_solve(
     h,
     vx,
@@ -123,7 +122,7 @@ def implicit_axial_solve(
     return unit_z[n]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _add_known_motion(
     h, vx, vz, tangent_x, tangent_z, length, tension, stiffness, damping,
     rhs_x, rhs_z, top_dx, top_dvx, work, free_bottom,
@@ -152,7 +151,7 @@ def _add_known_motion(
         rhs_z[j + 1] -= fz
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _node_blocks(i, n, tangent_x, tangent_z, node_mass, added_mass, work):
     """Node i's diagonal block (d00, d01, d11) without bending, and the S blocks of the
     elements below and above it (xx, xz, zz each; zeros past the ends)."""
@@ -176,7 +175,7 @@ def _node_blocks(i, n, tangent_x, tangent_z, node_mass, added_mass, work):
     return d00, d01, d11, sb_xx, sb_xz, sb_zz, sa_xx, sa_xz, sa_zz
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _band_entries(i, n, k_coef, c_coef, bend_k, bend_c):
     """``k_coef K_b + c_coef C_b`` at node i: the diagonal, the coupling to node i-1 and i+1,
     to node i-2 and i+2 (zeros past the ends)."""
@@ -193,7 +192,7 @@ def _band_entries(i, n, k_coef, c_coef, bend_k, bend_c):
     return diag, below, above, below2, above2
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _bending_bands(i, n, h, margin_step, bend_k, bend_c):
     """The bending part of the step matrix at node i, lateral then vertical entries: the
     diagonal, the coupling to node i-1 and i+1, to node i-2 and i+2.
@@ -214,7 +213,7 @@ def _bending_bands(i, n, h, margin_step, bend_k, bend_c):
     )  # fmt: skip
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _eliminate_forward(
     h, tangent_x, tangent_z, node_mass, added_mass, bend_k, bend_c, coupling,
     rhs_x, rhs_z, work, first, margin_step,
@@ -292,7 +291,7 @@ def _eliminate_forward(
         work[i, 10], work[i, 11] = (i01, i11) if i == n else (0.0, 0.0)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _substitute_back(work, first, dvx, dvz, unit_x, unit_z):
     """Back substitution ``y_i = c_i - P_i y_{i+1} - Q_i y_{i+2}`` for the right side
     (``dv``) and for a unit vertical load on the top node (``S^-1 e``)."""

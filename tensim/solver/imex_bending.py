@@ -31,8 +31,8 @@ horizontal motion is prescribed: its known mid-step shift enters the right side
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from tensim.jit import compiled_helper
 from tensim.model.time_step import BENDING_MARGIN
 
 
@@ -57,7 +57,7 @@ def lateral_bending_bands(rest_length: np.ndarray, springs: np.ndarray) -> np.nd
     return bands
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def add_known_top_motion(h, stiffness, damping, vx_top, top_dx, top_dvx, rhs_x, margin_step):
     """The bending terms of the top node's prescribed horizontal motion subtracted from
     ``rhs_x`` (N+1,) [N s]: ``H (K_b e_N (top_dx - H vx_top) / 2 + C_b e_N top_dvx / 2)``

@@ -36,8 +36,8 @@ import math
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from tensim.jit import compiled_entry, compiled_helper
 from tensim.physics.riser import tension_of_element, turning_angles_into
 from tensim.physics.riser_angles import flex_joint_angles
 from tensim.physics.riser_stress import fibre_von_mises_squared
@@ -79,7 +79,7 @@ STAT_STRESS_SQUARED_MAX, STAT_STRESS_ELEMENT, STAT_STRESS_TIME = 36, 37, 38
 N_STATS = 39
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def state_turning_angles(st, wk, top_axis):
     """Turning angles of the state at t into ``wk.theta_out`` (and rates): the moments of
     the samples, envelopes and probes. The loads take them at the predicted mid-step state
@@ -90,7 +90,7 @@ def state_turning_angles(st, wk, top_axis):
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def write_sample(j, st, wk, rs, ten, out, rd, flex_upper, flex_lower, bottom_t):
     """Output sample j of the state at the start of the step (its turning angles from
     :func:`state_turning_angles` first)."""
@@ -130,7 +130,7 @@ def write_sample(j, st, wk, rs, ten, out, rd, flex_upper, flex_lower, bottom_t):
         out.moment[j, e] = rs.bend_stiffness[e] * wk.theta_out[e]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _series(i, st, wk, rs, out):
     """Per-step records of the statistics window (tension, stroke, riser probes)."""
     out.series_tension[i] = st.scalar[TENSION]
@@ -146,7 +146,7 @@ def _series(i, st, wk, rs, out):
         out.probe_moment[i, p] = (1.0 - w) * moment_a + w * moment_b
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _node_tension(tension, node):
     """Effective tension at a node [N]: the mean of its elements' (one at the ends)."""
     if node == 0:
@@ -156,7 +156,7 @@ def _node_tension(tension, node):
     return 0.5 * (tension[node - 1] + tension[node])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _observe(step, win, pl, mo, rs, ten, st, wk, out):
     """Axial state and slow loads of the state at step ``step``; its sample and statistics."""
     h = win.dt
@@ -213,7 +213,7 @@ def _observe(step, win, pl, mo, rs, ten, st, wk, out):
         _series(step - win.i_stats, st, wk, rs, out)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _stress_envelope(stats, rs, wk, t):
     """Every-step envelopes of the bending moment and the von Mises stress of each element
     (at its more loaded end node; docs/theory.md#riser-stress)."""
@@ -237,7 +237,7 @@ def _stress_envelope(stats, rs, wk, t):
             stats[STAT_STRESS_TIME] = t
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
     """Strokes, tension, stick onsets and stick/slip events at the end of a step."""
     h = win.dt
@@ -292,7 +292,7 @@ def _tensioner_state(step, win, pl, ten, st, wk, out, friction, was_stuck):
             sc[LAST_STUCK_TENSION] = tension
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _failure(st, ten):
     """(status, detail) of the state after a step: finite, gas volumes, end-stop travel."""
     top = st.rx.size - 1
@@ -307,7 +307,7 @@ def _failure(st, ten):
     return OK, 0.0
 
 
-@njit(cache=True, error_model="numpy", **NO_REFCOUNT)
+@compiled_entry(**NO_REFCOUNT)
 def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     """Advance the coupled state from step ``start`` to ``stop`` (module docstring).
 
@@ -363,7 +363,7 @@ def run_imex(win, pl, mo, rs, ten, st, wk, out, start, stop):
     return OK, stop, 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _save_step_start(st, wk):
     """The riser's and the cylinders' state at the start of the step (``wk.*_old``,
     ``wk.*_save``), for the energy rule and for a step redone in sub-steps."""
@@ -379,7 +379,7 @@ def _save_step_start(st, wk):
         wk.cyl_save[3, k] = st.s_cyl[k]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _sticks(st, wk, ten):
     """Whether a slipping cylinder stuck in the step just taken (a stick onset)."""
     for k in range(st.s_cyl.size):
@@ -388,7 +388,7 @@ def _sticks(st, wk, ten):
     return False
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _substep_loads(step, j, n_sub, win, pl, rs, st, wk, out):
     """Sub-step j of ``n_sub`` of a step redone at a stick onset
     (docs/theory.md#stick-onset-sub-steps): the axial state and the slow loads of the
@@ -412,7 +412,7 @@ def _substep_loads(step, j, n_sub, win, pl, rs, st, wk, out):
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _substep_extremes(j, in_window, stats, ends, top_t, bottom_t):
     """Sub-state j's end tensions [N]: the centred sub-step mean ``(T_{j-2} + 2 T_{j-1} +
     T_j) / 4`` of the one before into the extremes (``stats`` slots 9-12) from ``j = 2``, and
@@ -426,7 +426,7 @@ def _substep_extremes(j, in_window, stats, ends, top_t, bottom_t):
         ends[2], ends[3] = top_t, bottom_t
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _substeps_end(step, win, rs, st, wk, out):
     """The end of a step taken in sub-steps: the last sub-state's centred mean with the
     step's end state into the extremes, and the step's previous rate and stuck flag back."""
@@ -443,7 +443,7 @@ def _substeps_end(step, win, rs, st, wk, out):
         wk.prev_stuck[k] = wk.cyl_save[5, k] != 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _restart_step(st, wk):
     """The riser's and the cylinders' state back at the start of the step
     (:func:`_save_step_start`), keeping the step's previous rate and stuck flag (written by
@@ -463,7 +463,7 @@ def _restart_step(st, wk):
     wk.sub_ends[2], wk.sub_ends[3] = wk.tension[top - 1], wk.tension[0]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _energy(stats, st, wk, rs, h):
     """Work of each load over one step with the mid-step velocities (second-order rule)."""
     for k in range(st.tens_cyl.size):
@@ -493,7 +493,7 @@ def _energy(stats, st, wk, rs, h):
     stats[34] += power * h
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _end_stop_events(stats, st, ten, out, t):
     """End-stop contacts: one event per contact with its largest stroke and force."""
     extreme = extreme_stroke(st, ten)

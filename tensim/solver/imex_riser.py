@@ -11,8 +11,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
+from tensim.jit import compiled_helper
 from tensim.physics.riser import axial_forces_into, bending_forces_into
 from tensim.physics.riser_hydro import hydro_loads_into
 from tensim.solver.cylinders import hydraulic, same_cylinder
@@ -21,7 +20,7 @@ from tensim.solver.loop_tables import interp_3d
 from tensim.solver.stick_slip import ring_step
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def axial_state(rs, st, wk):
     """Element tangents, lengths and tensions of the state, and its axial forces in
     ``wk.fx``, ``wk.fz`` (cleared first)."""
@@ -45,7 +44,7 @@ def axial_state(rs, st, wk):
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
     """Bending, Morison and weight at the predicted mid-step state into ``wk.gx``, ``wk.gz``."""
     nn = st.rx.size
@@ -92,7 +91,7 @@ def slow_riser_loads(rs, st, wk, t_mid, h, top_axis):
         wk.hz[i] += wk.gz[i]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, margin_step):
     """Right sides ``H (F_slow + F_ax)``, the cylinders' gas at the mid-step stroke on the
     ring, and the implicit solve (:func:`implicit_axial_solve`: axial, and the bending
@@ -147,7 +146,7 @@ def axial_solve(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, margin_step):
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def ring_update(st, wk, rs, ten, h, top_dx, top_dvx, free_bottom, valve, margin_step):
     """Implicit axial solve (:func:`axial_solve`) and the ring's stick/slip step
     (:func:`tensim.solver.stick_slip.ring_step`, with the anti-recoil ``valve`` after a

@@ -7,10 +7,10 @@ deviation, the two halves of the window, the stuck fraction.
 
 from __future__ import annotations
 
-from numba import njit
+from tensim.jit import compiled_helper
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def minmax(stats, i_min, value):
     """Widen the (min, max) pair of slots ``i_min``, ``i_min + 1`` of ``stats`` to ``value``."""
     if value < stats[i_min]:
@@ -23,7 +23,7 @@ def minmax(stats, i_min, value):
 END_TENSION_HISTORY = 5
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def end_tension_extremes(stats, history, at, top_t, bottom_t, in_window):
     """Widen the riser top- and bottom-tension extremes (``stats`` slots 9-12) with the
     centred step mean ``(T_{n-2} + 2 T_{n-1} + T_n) / 4`` of step ``n - 1``
@@ -47,7 +47,7 @@ def end_tension_extremes(stats, history, at, top_t, bottom_t, in_window):
     history[at + 3], history[at + 2] = history[at + 2], bottom_t
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def accumulate_statistics(
     stats,
     first_half,

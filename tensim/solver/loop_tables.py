@@ -9,10 +9,11 @@ views and allocate nothing: it runs without reference counting.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from tensim.jit import compiled_helper
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def interp_rows(table: np.ndarray, position: float, out: np.ndarray) -> None:
     """Row-linear interpolation of ``table`` (n, ...) at fractional index ``position``,
     written into ``out`` (the shape of one row); the last row holds beyond the end."""
@@ -27,7 +28,7 @@ def interp_rows(table: np.ndarray, position: float, out: np.ndarray) -> None:
         flat[k] = (1.0 - f) * a[k] + f * b[k]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, work, v, force):
     """Block state-space radiation: ``z_b = Phi_b z_b + Gamma_b v_j`` per (i, j) entry, then
     ``force_i -= C_b z_b``; each block drives one force DOF from one velocity DOF."""
@@ -46,7 +47,7 @@ def radiation_step(phi, gamma, cr, block_start, block_in, block_out, zr, work, v
         force[i] -= acc
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _row_weights(n, position):
     """(row i, weight f of row i+1) of a fractional row index; the last row beyond the end."""
     i = int(position)
@@ -56,7 +57,7 @@ def _row_weights(n, position):
     return i, f
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def interp_2d(table, position, out):
     """Row-linear interpolation of ``table`` (n, a) at a fractional row into ``out`` (a,)
     (as :func:`interp_rows`, without views)."""
@@ -65,7 +66,7 @@ def interp_2d(table, position, out):
         out[a] = (1.0 - f) * table[i, a] + f * table[i + 1, a]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def interp_3d(table, position, out):
     """Row-linear interpolation of ``table`` (n, a, b) into ``out`` (a, b)."""
     i, f = _row_weights(table.shape[0], position)
@@ -74,7 +75,7 @@ def interp_3d(table, position, out):
             out[a, b] = (1.0 - f) * table[i, a, b] + f * table[i + 1, a, b]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def modal_radiation_step(pl, zr, work, v, force):
     """Radiation ZOH step in modal coordinates (:mod:`tensim.solver.radiation_modal`):
     ``z'_r <- sum val z'_col + gamma_r v_j`` per block, then ``force_i -= sum c_r z'_r``."""

@@ -16,14 +16,15 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-import numba
 import numpy as np
+
+from tensim.jit import compiled_entry, compiled_helper
 
 if TYPE_CHECKING:
     from tensim.model.platform import PlatformModel
 
 
-@numba.njit(cache=True, error_model="numpy")
+@compiled_helper
 def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho):
     """Sum of the non-radiation loads (6,) at one instant (:func:`_loads_into`; one
     allocation: the result)."""
@@ -32,7 +33,7 @@ def _loads(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask,
     return f
 
 
-@numba.njit(cache=True, error_model="numpy")
+@compiled_helper
 def _loads_into(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, mask, rho, f):
     """Sum of the non-radiation loads (6,) at one instant, written into ``f``.
 
@@ -65,7 +66,7 @@ def _loads_into(x, v, fexc, ufl, stiffness, fconst, blin, bquad, pos, area, cd, 
         f[5] += r0 * fe1 - r1 * fe0
 
 
-@numba.njit(cache=True, error_model="numpy")
+@compiled_entry
 def _run_state_space(
     n,
     dt,
@@ -133,7 +134,7 @@ def _run_state_space(
     return out
 
 
-@numba.njit(cache=True, error_model="numpy")
+@compiled_helper
 def _memory(kernel, history, n, lag_half, dt):
     """Trapezoidal sum over accepted steps: dt sum_k w_k K((n-k) dt + lag) v_k."""
     mu = np.zeros(6)
@@ -145,7 +146,7 @@ def _memory(kernel, history, n, lag_half, dt):
     return dt * mu
 
 
-@numba.njit(cache=True, error_model="numpy")
+@compiled_entry
 def _run_convolution(
     n,
     dt,
@@ -238,11 +239,11 @@ def _common(model: PlatformModel) -> tuple:
 def simulate_state_space(model: PlatformModel) -> np.ndarray:
     """Displacements (n+1, 6), state-space radiation."""
     ss = model.radiation
-    return _run_state_space(*_common(model), ss.a, ss.b, ss.c)  # type: ignore[call-arg]
+    return _run_state_space(*_common(model), ss.a, ss.b, ss.c)
 
 
 def simulate_convolution(model: PlatformModel) -> np.ndarray:
     """Displacements (n+1, 6), radiation by convolution of K(t) (half-step samples)."""
     if model.kernel.shape[0] < 3:
         raise ValueError("the model was built without K(t) samples (radiation.method)")
-    return _run_convolution(*_common(model), np.ascontiguousarray(model.kernel))  # type: ignore[call-arg]
+    return _run_convolution(*_common(model), np.ascontiguousarray(model.kernel))

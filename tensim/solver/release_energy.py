@@ -29,8 +29,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
+from tensim.jit import compiled_helper
 from tensim.physics.mud_column import column_drive_raw, column_energy_raw, column_mass_raw
 from tensim.physics.tensioner import gas_energy_raw
 
@@ -39,7 +38,7 @@ E_START, W_PLATFORM, D_TENSIONER, W_LOADS, W_COLUMN, W_EXIT, E_FLUX = range(33, 
 (H_MUD, H_SEA, W_COL) = (3, 4, 5)
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def mechanical_energy(rel, rs, ten, st, rsc):
     """E [J] of the released system (module docstring)."""
     nn = st.rz.size
@@ -77,7 +76,7 @@ def mechanical_energy(rel, rs, ten, st, rsc):
     return energy
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def save_positions(rel, st):
     """Node positions before a step, into the release's scratch arrays."""
     for i in range(st.rz.size):
@@ -85,7 +84,7 @@ def save_positions(rel, st):
         rel.z_old[i] = st.rz[i]
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def accumulate_work(rel, rs, ten, st, wk, rsc, h, f_col, m_col, w_old, h_old, valve_cyl):
     """Add one step's work (module docstring) to the release scalars. ``f_col`` [N] and
     ``m_col`` [kg]: the column's net force and mass at the step's start, ``w_old`` [m/s] its
@@ -121,7 +120,7 @@ def accumulate_work(rel, rs, ten, st, wk, rsc, h, f_col, m_col, w_old, h_old, va
         rsc[E_FLUX] += (m_new - m_col) * (0.5 * w_mid * w_mid + rel.g * z_mid)
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def work_done(rsc):
     """W [J] since the release (module docstring)."""
     return (

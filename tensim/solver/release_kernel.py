@@ -24,8 +24,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
+from tensim.jit import compiled_entry, compiled_helper
 from tensim.physics.lmrp import contact_force_raw, drag_force_raw, release_factor_raw
 from tensim.physics.mud_column import (
     column_drive_raw,
@@ -97,7 +96,7 @@ assert energy.E_START > STROKE_RELEASE and energy.E_FLUX < N_RELEASE_SCALARS
 LIFT_OFF = 0.05
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _column_loads(rel, rs, st, wk, rsc):
     """Column forces: wall friction and exit loss on the riser (into ``wk.gz``); returns the
     net force on the column [N] and its mass [kg]."""
@@ -127,7 +126,7 @@ def _column_loads(rel, rs, st, wk, rsc):
     return force, mass
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _bottom_loads(rel, st, wk, rsc, t_mid):
     """LMRP weight, drag, wellhead reaction (ramped) and BOP contact on node 0 [N]."""
     v0 = st.vz[0]
@@ -140,7 +139,7 @@ def _bottom_loads(rel, st, wk, rsc, t_mid):
     )
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _valve(rel, ten, st, rsc, t):
     """Valve coefficient [N s2/m2] at t, the caps per cylinder into ``caps``."""
     if not rel.has_valve:
@@ -154,7 +153,7 @@ def _valve(rel, ten, st, rsc, t):
     return valve_coefficient_raw(gas[0], rel.rho_oil, rel.cd, area, rel.k_line, rel.line_area)
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _loads(rel, pl, rs, st, wk, rsc, t, h):
     """Axial state, slow loads and the release's extra loads at t; returns the column's
     (force, mass)."""
@@ -175,7 +174,7 @@ def _loads(rel, pl, rs, st, wk, rsc, t, h):
     return 0.0, 0.0
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _sub_step(rel, pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl):
     """One step of length h [s] from t [s]; returns the mooring status (-1: ok)."""
     top = st.rx.size - 1
@@ -204,7 +203,7 @@ def _sub_step(rel, pl, mo, rs, ten, st, wk, rsc, t, h, valve_cyl):
     return -1
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _tensioner_release(rel, pl, ten, st, rsc, pull, t):
     """Strokes, tension and the valve's stroke-rate trigger at the end of a step."""
     top = st.rx.size - 1
@@ -223,7 +222,7 @@ def _tensioner_release(rel, pl, ten, st, rsc, pull, t):
         rsc[T_TRIGGER] = t
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _records(rel, rs, ten, st, wk, rsc, t, h, u_old, valve_cyl):
     """Summary extremes of the released phase and the resolved-window trace."""
     top = st.rx.size - 1
@@ -271,7 +270,7 @@ def _records(rel, rs, ten, st, wk, rsc, t, h, u_old, valve_cyl):
         )
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _trace(rsc, st, trace, t):
     n = int(rsc[N_TRACE])
     if n < trace.shape[0]:
@@ -288,7 +287,7 @@ def _trace(rsc, st, trace, t):
         rsc[N_TRACE] += 1.0
 
 
-@njit(cache=True)
+@compiled_helper(error_model="python")
 def _sample_release(j, rel, pl, rs, ten, st, wk, out, rsc, rout):
     """Output sample j (the connected channels and the release channels)."""
     top = st.rx.size - 1
@@ -311,7 +310,7 @@ def _sample_release(j, rel, pl, rs, ten, st, wk, out, rsc, rout):
     row[7] = energy.work_done(rsc)
 
 
-@njit(cache=True)
+@compiled_entry(error_model="python")
 def run_release(win, pl_fine, pl, mo, rs, ten, rel, st, wk, out, rsc, rout, trace, start, stop):
     """Advance the released system from outer step ``start`` to ``stop``.
 

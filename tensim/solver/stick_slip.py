@@ -50,8 +50,8 @@ import math
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from tensim.jit import compiled_helper
 from tensim.physics.recoil_valve import valve_force_raw
 from tensim.physics.tensioner import Tensioner
 from tensim.physics.tensioner_friction import slip_friction_raw, static_friction_bound_raw
@@ -67,7 +67,7 @@ class RingValve(NamedTuple):
     force: np.ndarray  # (n,) written: each cylinder's valve force over the step [N]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def friction_step(
     v_free: float,
     effective_mass: float,
@@ -121,7 +121,7 @@ def friction_step(
     return force, v, False
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def riser_top_step(
     mass: float,
     dt: float,
@@ -166,7 +166,7 @@ def riser_top_step(
     return friction, v, stuck, platform_velocity - v
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _ring_residual(u, mass, dt, v_free, v_conn, weight, law, valve):
     """``G(u) = m (u - v_free) / dt - sum_k (F_k + V_k)(v_conn_k - u)`` and ``dG/du``.
 
@@ -190,7 +190,7 @@ def _ring_residual(u, mass, dt, v_free, v_conn, weight, law, valve):
     return value, slope
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _weights(v_conn, active, skip, weight, valve):
     """Multiplicity of each active, not ``skip``-ped (``skip[k] != 0``) cylinder among those
     with the same ``v_conn`` (the first of a group counts them all, the others 0). With a
@@ -210,7 +210,7 @@ def _weights(v_conn, active, skip, weight, valve):
         weight[first] += 1.0
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _outward(u, direction, mass, dt, v_free, v_conn, weight, law, valve):
     """A point beyond ``u`` in ``direction`` (-1 or +1) where G has that direction's sign."""
     step = max(abs(v_free - u), 1e-3)
@@ -221,7 +221,7 @@ def _outward(u, direction, mass, dt, v_free, v_conn, weight, law, valve):
     return point
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve):
     """Root of the smooth G on (lo, hi) (G(lo) < 0 < G(hi)): Newton safeguarded by bisection."""
     u = 0.5 * (lo + hi)
@@ -240,7 +240,7 @@ def _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve):
     return u
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _sorted_breakpoints(v_conn, active, out):
     """The active cylinders' ``v_conn`` in increasing order into ``out`` (insertion sort);
     returns their number."""
@@ -256,7 +256,7 @@ def _sorted_breakpoints(v_conn, active, out):
     return count
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _slip_root(lower, upper, mass, dt, v_free, v_conn, active, group, weight, law, valve):
     """Ring velocity with every cylinder slipping: the root of the smooth G between the
     breakpoints ``lower`` and ``upper`` (bracketed outward where they are infinite); clears
@@ -276,7 +276,7 @@ def _slip_root(lower, upper, mass, dt, v_free, v_conn, active, group, weight, la
     return _root(lo, hi, mass, dt, v_free, v_conn, weight, law, valve)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def _cylinder_forces(solution, share, v_conn, active, group, law, friction, rate, stuck, valve):
     """Each cylinder's friction, stroke rate and stuck flag (and valve force) at the ring
     velocity ``solution``: the sticking ``group`` shares ``share``, the others slip."""
@@ -299,7 +299,7 @@ def _cylinder_forces(solution, share, v_conn, active, group, law, friction, rate
                 valve.force[k], _ = valve_force_raw(rate[k], valve.coefficient, valve.cap[k])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def ring_step(
     mass: float,
     dt: float,
@@ -387,7 +387,7 @@ def ring_step(
     return solution
 
 
-@njit(cache=True, error_model="numpy")
+@compiled_helper
 def stick_onset_tension(hydraulic_force: float, approach_stroke_rate: float, bound: float) -> float:
     """Continuous-time tension extreme at a slip-to-stick transition [N].
 

@@ -49,7 +49,10 @@ def test_dissipative_terms_have_their_sign(summary):
 
 
 def test_compiled_and_plain_python_kernels_agree(cases_dir):
-    """The numba kernels and their uncompiled Python functions (the plain path) agree."""
+    """The numba kernels and their uncompiled Python functions (the plain path, every step
+    helper in Python too) agree. Tolerance: round-off (1e-16) of CPython's against LLVM's
+    floating-point evaluation order grows through 1600 stick-slip steps to about 1e-9; a
+    wrong or missing term would differ by far more than 1e-8."""
     for integrator, dt in (("symplectic_euler", 0.0015625), ("imex", 0.0125)):
         case = tensim.load_case(
             cases_dir / "regular1.yaml",
@@ -68,4 +71,4 @@ def test_compiled_and_plain_python_kernels_agree(cases_dir):
         slow, status_slow, _, _, _ = coupled.simulate(model, compiled=False)
         assert status_fast == status_slow == 0
         for name in ("scalars", "platform", "tension", "stats"):
-            assert fast[name] == pytest.approx(slow[name], rel=1e-9, abs=1e-6), integrator
+            assert fast[name] == pytest.approx(slow[name], rel=1e-8, abs=1e-6), integrator
