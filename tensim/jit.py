@@ -49,7 +49,8 @@ def compiled_helper(function: Callable[..., Any] | None = None, /, **options: An
 
     def decorate(python_function: Callable[..., Any]) -> Any:
         dispatcher = numba.njit(**{**HELPER_OPTIONS, **options})(python_function)
-        dispatcher.__class__ = CompiledHelper  # a subclass adding no slots: same layout
+        if isinstance(dispatcher, CPUDispatcher):  # not under NUMBA_DISABLE_JIT=1
+            dispatcher.__class__ = CompiledHelper  # a subclass adding no slots: same layout
         return dispatcher
 
     return decorate(function) if function is not None else decorate

@@ -8,6 +8,9 @@ compiled run, statics included, must make no call from Python into a helper.
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
 
 import numba
 import pytest
@@ -61,3 +64,17 @@ def test_a_helper_runs_compiled_in_compiled_code_and_plain_from_python():
     assert integer_square(big) == 2**80  # Python's integers: plain Python ran
     assert caller(big) == (2**80) % 2**64  # int64 arithmetic wraps: machine code ran
     assert _wrap(7.0) == pytest.approx(7.0 - 2 * math.pi)
+
+
+def test_the_kernels_import_with_numba_disabled():
+    """Under ``NUMBA_DISABLE_JIT=1`` (debugging) numba returns plain functions, and the
+    kernels must still import and run as Python."""
+    code = "from tensim.physics.riser import _wrap; print(type(_wrap).__name__, _wrap(7.0))"
+    env = {**os.environ, "NUMBA_DISABLE_JIT": "1"}
+    done = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=False
+    )
+    assert done.returncode == 0, done.stderr
+    name, value = done.stdout.split()
+    assert name == "function"
+    assert float(value) == pytest.approx(7.0 - 2 * math.pi)
