@@ -48,17 +48,22 @@ def test_dissipative_terms_have_their_sign(summary):
     assert summary["energy_per_cycle"] == pytest.approx(summary["work_friction"] / cycles)
 
 
-def test_compiled_and_plain_python_kernels_agree(cases_dir):
+@pytest.mark.parametrize(("duration", "rel"), [(0.25, 1e-10), (2.5, 1e-8)])
+def test_compiled_and_plain_python_kernels_agree(cases_dir, duration, rel):
     """The numba kernels and their uncompiled Python functions (the plain path, every step
-    helper in Python too) agree. Tolerance: round-off (1e-16) of CPython's against LLVM's
-    floating-point evaluation order grows through 1600 stick-slip steps to about 1e-9; a
-    wrong or missing term would differ by far more than 1e-8."""
+    helper in Python too) agree. The two evaluate the same floating-point operations in a
+    different order here and there; the stick-slip dynamics amplify that round-off, not
+    monotonically. Measured (largest relative difference beyond 1e-6 absolute): 3e-13
+    after 0.25 s (160 reference steps), so 1e-10 there; after 2.5 s 1.2e-9 (reference
+    scheme) and 5.1e-9 (imex), after 1 s up to 2.2e-8, so 1e-8 at 2.5 s, where the run
+    is stuck 43 % of the time and slips the rest (95 % stuck in the first 0.25 s). A wrong
+    or missing term differs by far more."""
     for integrator, dt in (("symplectic_euler", 0.0015625), ("imex", 0.0125)):
         case = tensim.load_case(
             cases_dir / "regular1.yaml",
             [
                 "riser.n_elements=20",  # the plain path is slow: 6.5 m top elements, 1.7 ms limit
-                "solver.duration=2.5",
+                f"solver.duration={duration}",
                 "output.transient=0",
                 "output.dt=0.0625",
                 "solver.ramp=1",
@@ -71,4 +76,4 @@ def test_compiled_and_plain_python_kernels_agree(cases_dir):
         slow, status_slow, _, _, _ = coupled.simulate(model, compiled=False)
         assert status_fast == status_slow == 0
         for name in ("scalars", "platform", "tension", "stats"):
-            assert fast[name] == pytest.approx(slow[name], rel=1e-8, abs=1e-6), integrator
+            assert fast[name] == pytest.approx(slow[name], rel=rel, abs=1e-6), integrator
